@@ -46,7 +46,7 @@ for _ in $(seq 50); do grep -q ' port ' "$work/plant.out" 2>/dev/null && break; 
 port=$(grep -o 'port [0-9]*' "$work/plant.out" | head -1 | cut -d' ' -f2)
 [[ -n $port ]] || { echo "bench_jitter: twip-plant did not start: $(cat "$work/plant.err")" >&2; exit 1; }
 
-cyclictest -m -t1 -p "$prio" -i "$interval_us" -l "$loops" -h 10000 -q >"$work/cyclic.out" 2>"$work/cyclic.err" &
+cyclictest -m -t1 -p "$prio" -i "$interval_us" -l "$loops" -v -q >"$work/cyclic.out" 2>"$work/cyclic.err" &
 cyclic=$!
 pids+=($cyclic)
 "$fw" --bus "udp:127.0.0.1:0,peer=127.0.0.1:$port" --rate "$rate" --priority "$prio" \
@@ -62,22 +62,33 @@ field() { sed -n "s/.*$1 \([0-9.]*\).*/\1/p" <<<"$2"; }
 wake=${timing#*wake_latency_us }; wake=${wake%%;*}
 compute=${timing#*compute_us }; compute=${compute%%;*}
 overruns=$(sed -n 's/.*overruns \([0-9]*\).*/\1/p' <<<"$timing")
-ticks=$(sed -n 's/.*ticks \([0-9]*\).*/\1/p' <<<"$timing")
+ticks=$(sed -n 's/.*ticks \([0-9]*\) period.*/\1/p' <<<"$timing")
+causes=$(sed -n 's/.*overruns [0-9]* (\([^)]*\)).*/\1/p' <<<"$timing")
+flate=$(sed -n 's/.*late wake-ups \([0-9]*\).*/\1/p' <<<"$timing")
 
-# cyclictest -h: one "latency_us count" line per 1 us bin, then "# Max Latencies: N".
-# Also counted: wake-ups at least one period late (plus the histogram's overflows), the
-# deadlines the machine itself missed, which bound how few overruns any loop can have here.
-read -r c50 c99 c999 cmax clate < <(awk -v period="$interval_us" '
-  /^[0-9]+[ \t]+[0-9]+/ { n[$1 + 0] = $2 + 0; total += $2; if ($1 + 0 >= period) late += $2 }
-  /# Histogram Overflows:/ { late += $4 }
-  /# Max Latencies:/ { max = $4 + 0 }
+# cyclictest -v: one "thread: loop: latency_us" line per wake-up. Unlike twip-fw, cyclictest
+# never skips a deadline: after a wake-up at least one period late, its next deadline has
+# already passed and it "wakes" at once with the backlog as its latency. Those catch-up
+# samples (the previous sample >= one period) are dropped so that both sides count one
+# sample per real sleep, with twip-fw's quantile rule (smallest t with >= q of the samples).
+# The wake-ups at least one period late are the deadlines the machine itself missed, which
+# bound how few overruns any loop can have here; twip-fw counts its own the same way.
+read -r c50 c99 c999 cmax clate cdropped < <(awk -v period="$interval_us" '
+  $1 ~ /^[0-9]+:$/ && $2 ~ /^[0-9]+:$/ && $3 ~ /^[0-9]+$/ {
+    lat = $3 + 0
+    if (started && prev >= period) { dropped++ } else {
+      n[lat]++; total++; if (lat > max) max = lat; if (lat >= period) late++
+    }
+    prev = lat; started = 1
+  }
   END {
     q[1] = 0.5; q[2] = 0.99; q[3] = 0.999
     for (i = 1; i <= 3; i++) {
-      need = q[i] * total; seen = 0; v[i] = max
-      for (us = 0; us <= 10000; us++) { seen += n[us]; if (seen >= need && seen > 0) { v[i] = us; break } }
+      need = q[i] * total; if (need > int(need)) need = int(need) + 1
+      seen = 0; v[i] = max
+      for (us = 0; us <= max; us++) { seen += n[us]; if (seen >= need && seen > 0) { v[i] = us; break } }
     }
-    printf "%d %d %d %d %d\n", v[1], v[2], v[3], max, late
+    printf "%d %d %d %d %d %d\n", v[1], v[2], v[3], max, late, dropped
   }' "$work/cyclic.out")
 
 f50=$(field p50 "$wake"); f99=$(field p99 "$wake"); f999=$(field p99.9 "$wake"); fmax=$(field max "$wake")
@@ -88,8 +99,9 @@ printf '%-22s %8s %8s %8s %8s\n' "cyclictest" "$c50" "$c99" "$c999" "$cmax"
 printf '%-22s %8s %8s %8s %8s\n' "twip-fw" "$f50" "$f99" "$f999" "$fmax"
 printf '%-22s %8s %8s %8s %8s\n' "twip-fw step compute" "$(field p50 "$compute")" "$(field p99 "$compute")" \
   "$(field p99.9 "$compute")" "$(field max "$compute")"
-printf 'twip-fw ticks %s, overruns %s\n' "$ticks" "$overruns"
-printf 'cyclictest wake-ups at least one period (%s us) late: %s\n' "$interval_us" "$clate"
+printf 'twip-fw ticks %s, overruns %s (%s)\n' "$ticks" "$overruns" "$causes"
+printf 'wake-ups at least one period (%s us) late: cyclictest %s, twip-fw %s (cyclictest catch-up samples dropped: %s)\n' \
+  "$interval_us" "$clate" "$flate" "$cdropped"
 if (( ticks < loops )); then echo "note: twip-fw ended after $ticks of $loops ticks (see its line below); both measured over that window"; fi
 grep -h -v 'timing:' "$work/fw.out" || true
 kill "${pids[0]}" 2>/dev/null || true

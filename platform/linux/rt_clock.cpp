@@ -25,6 +25,12 @@ uint64_t MonotonicClock::now_ns() const {
   return static_cast<uint64_t>(ts.tv_sec) * 1000000000u + static_cast<uint64_t>(ts.tv_nsec);
 }
 
+void MonotonicClock::sleep_until_ns(uint64_t t_ns) {
+  const timespec at = to_timespec(t_ns);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, nullptr) == EINTR) {
+  }
+}
+
 std::string enter_realtime(int priority) {
   std::string refused;
   sched_param sp{};
@@ -39,16 +45,14 @@ std::string enter_realtime(int priority) {
   return "not permitted: " + refused + "; running without, expect more jitter";
 }
 
-RtTicker::RtTicker(uint32_t period_ns) : period_ns_(period_ns) {
+RtTicker::RtTicker(uint32_t period_ns, TickClock& clock) : clock_(clock), period_ns_(period_ns) {
   next_ns_ = clock_.now_ns() + period_ns_;
 }
 
 hal::LoopTiming RtTicker::wait_next(bool& overran) {
   // The previous tick's deadline is this tick's start.
   const bool ran_late = ticks_ > 0 && done_ns_ > next_ns_;
-  const timespec at = to_timespec(next_ns_);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, nullptr) == EINTR) {
-  }
+  clock_.sleep_until_ns(next_ns_);
   prev_woke_ns_ = woke_ns_;
   woke_ns_ = clock_.now_ns();
   const uint64_t latency = woke_ns_ > next_ns_ ? woke_ns_ - next_ns_ : 0u;
@@ -63,11 +67,14 @@ hal::LoopTiming RtTicker::wait_next(bool& overran) {
   uint64_t following = next_ns_ + period_ns_;
   while (following <= woke_ns_) {
     following += period_ns_;
+    ++skipped_ticks_;
     skipped = true;
   }
   next_ns_ = following;
   overran = ran_late || skipped;
   if (overran) ++overruns_;
+  if (ran_late) ++late_finishes_;
+  if (skipped) ++late_wakeups_;
   t.overruns = overruns_;
   last_ = t;
   ++ticks_;

@@ -13,9 +13,21 @@
 
 namespace twip::platform {
 
-class MonotonicClock final : public hal::Clock {
+// A monotonic clock that can also sleep until an absolute time on itself.
+class TickClock : public hal::Clock {
+ public:
+  // Returns once now_ns() >= t_ns (at once when t_ns has passed).
+  virtual void sleep_until_ns(uint64_t t_ns) = 0;
+
+ protected:
+  ~TickClock() = default;
+};
+
+// CLOCK_MONOTONIC; sleeps with clock_nanosleep(TIMER_ABSTIME), resumed after signals.
+class MonotonicClock final : public TickClock {
  public:
   uint64_t now_ns() const override;
+  void sleep_until_ns(uint64_t t_ns) override;
 };
 
 // SCHED_FIFO at `priority` and mlockall(MCL_CURRENT | MCL_FUTURE); "" when both took, else
@@ -24,7 +36,8 @@ std::string enter_realtime(int priority);
 
 class RtTicker {
  public:
-  explicit RtTicker(uint32_t period_ns);
+  // The first tick starts one period after construction.
+  RtTicker(uint32_t period_ns, TickClock& clock);
 
   // Sleeps until the next tick's start. Returns this tick's period and wake latency, the
   // previous tick's compute time and the overruns so far; `overran` when the previous tick
@@ -36,16 +49,23 @@ class RtTicker {
   const TimingStats& wake_latency() const { return wake_; }
   const TimingStats& compute() const { return compute_; }
   uint32_t overruns() const { return overruns_; }
+  // The two causes of an overrun (one tick can have both, so they may sum to more):
+  uint32_t late_wakeups() const { return late_wakeups_; }    // woke at or after the next tick's start
+  uint32_t late_finishes() const { return late_finishes_; }  // work ended after the next tick's start
+  uint64_t skipped_ticks() const { return skipped_ticks_; }  // tick starts passed over, never run
   uint64_t ticks() const { return ticks_; }
 
  private:
-  MonotonicClock clock_;
+  TickClock& clock_;
   uint64_t period_ns_;
   uint64_t next_ns_ = 0;      // scheduled start of the coming tick
   uint64_t woke_ns_ = 0;      // wake-up of the current tick
   uint64_t prev_woke_ns_ = 0;
   uint64_t done_ns_ = 0;      // end of the current tick's work
   uint32_t overruns_ = 0;
+  uint32_t late_wakeups_ = 0;
+  uint32_t late_finishes_ = 0;
+  uint64_t skipped_ticks_ = 0;
   uint64_t ticks_ = 0;
   hal::LoopTiming last_{};
   TimingStats wake_;

@@ -176,7 +176,8 @@ int run(const FwArgs& a) {
     const std::string refused = enter_realtime(a.priority);
     if (!refused.empty()) std::cerr << "twip-fw: warning: " << refused << "\n";
     std::cerr << "twip-fw: real time at " << a.rate_hz << " Hz on " << bus->describe() << "\n";
-    RtTicker ticker(static_cast<uint32_t>(1000000000u / a.rate_hz));
+    MonotonicClock clock;
+    RtTicker ticker(static_cast<uint32_t>(1000000000u / a.rate_hz), clock);
     bool armed_once = false;
     for (uint64_t n = 0; n < max_ticks; ++n) {
       bool overran = false;
@@ -203,9 +204,11 @@ int run(const FwArgs& a) {
         break;
       }
     }
-    std::printf("twip-fw: timing: ticks %llu period_us %u wake_latency_us %s; compute_us %s; overruns %u\n",
+    std::printf("twip-fw: timing: ticks %llu period_us %u wake_latency_us %s; compute_us %s; overruns %u "
+                "(late wake-ups %u, late finishes %u, ticks skipped %llu)\n",
                 static_cast<unsigned long long>(ticker.ticks()), 1000000u / a.rate_hz,
-                ticker.wake_latency().summary().c_str(), ticker.compute().summary().c_str(), ticker.overruns());
+                ticker.wake_latency().summary().c_str(), ticker.compute().summary().c_str(), ticker.overruns(),
+                ticker.late_wakeups(), ticker.late_finishes(), static_cast<unsigned long long>(ticker.skipped_ticks()));
   }
   app->stop();
   if (tap) tap->flush();

@@ -74,11 +74,12 @@ int run(const PlantArgs& a) {
     if (udp && faults_active && a.faults.garbage_every_ticks > 0 && tick % a.faults.garbage_every_ticks == 0)
       udp->send_raw_datagram(kGarbage, sizeof kGarbage);
   };
+  MonotonicClock clock;
   std::optional<RtTicker> ticker;
   if (!a.lockstep) {
     const std::string refused = enter_realtime(a.priority);
     if (!refused.empty()) std::cerr << "twip-plant: warning: " << refused << "\n";
-    ticker.emplace(static_cast<uint32_t>(s.plant.tick_s * 1e9 + 0.5));
+    ticker.emplace(static_cast<uint32_t>(s.plant.tick_s * 1e9 + 0.5), clock);
     opt.pace = [&] {
       bool overran = false;
       ticker->wait_next(overran);

@@ -1,4 +1,5 @@
-# Host-in-the-loop: twip-plant and twip-fw as two processes over UDP on 127.0.0.1.
+# Host-in-the-loop: twip-plant and twip-fw as two processes over UDP on 127.0.0.1, in lockstep
+# and in real time.
 if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
   twip_add_test(hil_lockstep_test LABEL hil SOURCES lockstep_hil_test.cpp TIMEOUT 600)
   target_compile_definitions(hil_lockstep_test PRIVATE
@@ -6,4 +7,9 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
     TWIP_SIM_BIN="$<TARGET_FILE:twip-sim>")
   target_include_directories(hil_lockstep_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hil_lockstep_test twip-fw twip-plant twip-sim)
+  twip_add_test(hil_realtime_test LABEL hil SOURCES realtime_hil_test.cpp TIMEOUT 120)
+  target_compile_definitions(hil_realtime_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>")
+  target_include_directories(hil_realtime_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_realtime_test twip-fw twip-plant)
 endif()

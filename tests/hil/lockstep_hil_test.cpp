@@ -30,8 +30,6 @@ int held_ticks(const std::string& plant_out) {
   return std::stoi(m[1].str());
 }
 
-bool zero_torque(const std::string& hex) { return hex == "00000000" || hex == "00000080"; }
-
 // Runs a pair to the end; both must exit 0 within the bound.
 void run_to_end(HilPair& p, std::chrono::milliseconds bound) {
   const auto plant_rc = p.plant->wait(bound);
@@ -257,18 +255,10 @@ TEST_CASE("GIVEN a running firmware WHEN it gets SIGTERM THEN it zeroes torque, 
   const auto rc = p.fw->wait(5s);
   REQUIRE(rc.has_value());
   CHECK(*rc == 0);
-  const auto lines = candump_lines(read_file(dir + "/fw.candump"));
-  REQUIRE(lines.size() >= 4);
   // The last frames it sent: zero torque then idle, for both drivers.
-  const auto& tail = std::vector<DumpLine>(lines.end() - 4, lines.end());
-  CHECK(tail[0].id == 0x02E);
-  CHECK(zero_torque(tail[0].data));
-  CHECK(tail[1].id == 0x027);
-  CHECK(tail[1].data == "01000000");
-  CHECK(tail[2].id == 0x04E);
-  CHECK(zero_torque(tail[2].data));
-  CHECK(tail[3].id == 0x047);
-  CHECK(tail[3].data == "01000000");
+  const std::string dump = read_file(dir + "/fw.candump");
+  INFO("candump: " << dump.substr(dump.size() > 400 ? dump.size() - 400 : 0));
+  CHECK(ends_with_zero_torque_and_idle(candump_lines(dump)));
   p.plant->signal(SIGTERM);
   CHECK(p.plant->wait(5s).has_value());
   std::filesystem::remove_all(dir);

@@ -15,3 +15,4 @@ twip_warnings(platform_linux_socketcan_test)
 add_test(NAME platform_linux_socketcan_test COMMAND platform_linux_socketcan_test)
 set_tests_properties(platform_linux_socketcan_test PROPERTIES LABELS "unit" TIMEOUT 60 SKIP_RETURN_CODE 77
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+twip_add_test(platform_linux_rt_ticker_test LABEL unit SOURCES rt_ticker_test.cpp LIBS twip_platform_linux_rt)
