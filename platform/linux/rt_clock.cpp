@@ -1,8 +1,10 @@
 #include "platform/linux/rt_clock.hpp"
 
+#include <fcntl.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -16,6 +18,24 @@ timespec to_timespec(uint64_t ns) {
 }
 
 uint32_t to_us(uint64_t ns) { return static_cast<uint32_t>(std::min<uint64_t>(ns / 1000u, UINT32_MAX)); }
+
+// PM QoS, as cyclictest does: asks the kernel to keep every CPU out of idle states that take
+// longer than 0 us to leave (waking a vCPU from halt costs tens of us). The request holds
+// while the file is open, so the descriptor is kept until the process exits. "" or why not.
+std::string hold_zero_cpu_latency() {
+  static int fd = -1;
+  if (fd >= 0) return "";
+  const int f = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+  if (f < 0) return std::string("/dev/cpu_dma_latency (") + std::strerror(errno) + ")";
+  const int32_t zero_us = 0;
+  if (write(f, &zero_us, sizeof zero_us) != static_cast<ssize_t>(sizeof zero_us)) {
+    const std::string why = std::string("/dev/cpu_dma_latency (") + std::strerror(errno) + ")";
+    close(f);
+    return why;
+  }
+  fd = f;
+  return "";
+}
 
 }  // namespace
 
@@ -40,6 +60,11 @@ std::string enter_realtime(int priority) {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
     if (!refused.empty()) refused += " and ";
     refused += std::string("mlockall (") + std::strerror(errno) + ")";
+  }
+  const std::string qos = hold_zero_cpu_latency();
+  if (!qos.empty()) {
+    if (!refused.empty()) refused += " and ";
+    refused += qos;
   }
   if (refused.empty()) return "";
   return "not permitted: " + refused + "; running without, expect more jitter";

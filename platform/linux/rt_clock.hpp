@@ -30,8 +30,9 @@ class MonotonicClock final : public TickClock {
   void sleep_until_ns(uint64_t t_ns) override;
 };
 
-// SCHED_FIFO at `priority` and mlockall(MCL_CURRENT | MCL_FUTURE); "" when both took, else
-// the one warning line saying what was refused (the loop still runs, with more jitter).
+// SCHED_FIFO at `priority`, mlockall(MCL_CURRENT | MCL_FUTURE) and a zero CPU wake-up
+// latency request (/dev/cpu_dma_latency, held until exit); "" when all took, else the one
+// warning line saying what was refused (the loop still runs, with more jitter).
 std::string enter_realtime(int priority);
 
 class RtTicker {
