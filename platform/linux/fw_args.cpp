@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "platform/linux/flag_number.hpp"
+#include "sim_host/scenario/scenario.hpp"
+#include "sim_host/sil/firmware_in_the_loop.hpp"
 
 namespace twip::platform {
 
@@ -10,12 +12,14 @@ namespace {
 
 double number(const std::string& flag, const std::string& text) { return flag_number<FwUsageError>(flag, text); }
 
+// The scenario files' names; "none" (no controller) is not firmware.
 ControllerKind controller(const std::string& name) {
-  if (name == "lqr") return ControllerKind::kLqr;
-  if (name == "smc") return ControllerKind::kSmc;
-  if (name == "smc-epe") return ControllerKind::kSmcEpe;
-  if (name == "smc-epe-plus") return ControllerKind::kSmcEpePlus;
-  throw FwUsageError("--controller: unknown controller '" + name + "' (expected lqr, smc, smc-epe, smc-epe-plus)");
+  const std::optional<sim::ControllerChoice> choice = sim::controller_from_name(name);
+  ControllerKind kind = ControllerKind::kSmcEpe;
+  if (choice && sim::firmware_kind(*choice, kind)) return kind;
+  const std::string expected = " (expected lqr, smc, smc-epe, smc-epe-plus)";
+  if (choice) throw FwUsageError("--controller: '" + name + "' is not a firmware controller" + expected);
+  throw FwUsageError("--controller: unknown controller '" + name + "'" + expected);
 }
 
 }  // namespace
