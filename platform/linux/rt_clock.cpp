@@ -19,24 +19,6 @@ timespec to_timespec(uint64_t ns) {
 
 uint32_t to_us(uint64_t ns) { return static_cast<uint32_t>(std::min<uint64_t>(ns / 1000u, UINT32_MAX)); }
 
-// PM QoS, as cyclictest does: asks the kernel to keep every CPU out of idle states that take
-// longer than 0 us to leave (waking a vCPU from halt costs tens of us). The request holds
-// while the file is open, so the descriptor is kept until the process exits. "" or why not.
-std::string hold_zero_cpu_latency() {
-  static int fd = -1;
-  if (fd >= 0) return "";
-  const int f = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
-  if (f < 0) return std::string("/dev/cpu_dma_latency (") + std::strerror(errno) + ")";
-  const int32_t zero_us = 0;
-  if (write(f, &zero_us, sizeof zero_us) != static_cast<ssize_t>(sizeof zero_us)) {
-    const std::string why = std::string("/dev/cpu_dma_latency (") + std::strerror(errno) + ")";
-    close(f);
-    return why;
-  }
-  fd = f;
-  return "";
-}
-
 }  // namespace
 
 uint64_t MonotonicClock::now_ns() const {
@@ -51,23 +33,30 @@ void MonotonicClock::sleep_until_ns(uint64_t t_ns) {
   }
 }
 
-std::string enter_realtime(int priority) {
+RealtimeProcess::RealtimeProcess(int priority) {
   std::string refused;
+  const auto refuse = [&refused](const std::string& what, int err) {
+    refused += (refused.empty() ? "" : " and ") + what + " (" + std::strerror(err) + ")";
+  };
   sched_param sp{};
   sp.sched_priority = priority;
-  if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) refused += std::string("SCHED_FIFO ") + std::to_string(priority) +
-                                                            " (" + std::strerror(errno) + ")";
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    if (!refused.empty()) refused += " and ";
-    refused += std::string("mlockall (") + std::strerror(errno) + ")";
+  if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+    const int err = errno;
+    refuse("SCHED_FIFO " + std::to_string(priority), err);
   }
-  const std::string qos = hold_zero_cpu_latency();
-  if (!qos.empty()) {
-    if (!refused.empty()) refused += " and ";
-    refused += qos;
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) refuse("mlockall", errno);
+  // PM QoS, as cyclictest does: keep every CPU out of idle states slower than 0 us to leave.
+  // The request holds while the file stays open.
+  qos_fd_ = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+  const int32_t zero_us = 0;
+  if (qos_fd_ < 0 || write(qos_fd_, &zero_us, sizeof zero_us) != static_cast<ssize_t>(sizeof zero_us)) {
+    refuse("/dev/cpu_dma_latency", errno);
   }
-  if (refused.empty()) return "";
-  return "not permitted: " + refused + "; running without, expect more jitter";
+  if (!refused.empty()) warning_ = "not permitted: " + refused + "; running without, expect more jitter";
+}
+
+RealtimeProcess::~RealtimeProcess() {
+  if (qos_fd_ >= 0) close(qos_fd_);
 }
 
 RtTicker::RtTicker(uint32_t period_ns, TickClock& clock) : clock_(clock), period_ns_(period_ns) {

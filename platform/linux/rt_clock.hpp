@@ -30,10 +30,23 @@ class MonotonicClock final : public TickClock {
   void sleep_until_ns(uint64_t t_ns) override;
 };
 
-// SCHED_FIFO at `priority`, mlockall(MCL_CURRENT | MCL_FUTURE) and a zero CPU wake-up
-// latency request (/dev/cpu_dma_latency, held until exit); "" when all took, else the one
-// warning line saying what was refused (the loop still runs, with more jitter).
-std::string enter_realtime(int priority);
+// The process-wide real-time set-up, held for the object's life: SCHED_FIFO at `priority`,
+// mlockall(MCL_CURRENT | MCL_FUTURE) and a zero CPU wake-up latency request
+// (/dev/cpu_dma_latency, released when the object goes). warning() is "" when all took, else
+// the one line saying what was refused (the loop still runs, with more jitter).
+class RealtimeProcess {
+ public:
+  explicit RealtimeProcess(int priority);
+  ~RealtimeProcess();
+  RealtimeProcess(const RealtimeProcess&) = delete;
+  RealtimeProcess& operator=(const RealtimeProcess&) = delete;
+
+  const std::string& warning() const { return warning_; }
+
+ private:
+  int qos_fd_ = -1;
+  std::string warning_;
+};
 
 class RtTicker {
  public:

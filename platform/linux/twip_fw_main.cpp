@@ -173,8 +173,8 @@ int run(const FwArgs& a) {
       ++n;
     }
   } else {
-    const std::string refused = enter_realtime(a.priority);
-    if (!refused.empty()) std::cerr << "twip-fw: warning: " << refused << "\n";
+    const RealtimeProcess realtime(a.priority);
+    if (!realtime.warning().empty()) std::cerr << "twip-fw: warning: " << realtime.warning() << "\n";
     std::cerr << "twip-fw: real time at " << a.rate_hz << " Hz on " << bus->describe() << "\n";
     MonotonicClock clock;
     RtTicker ticker(static_cast<uint32_t>(1000000000u / a.rate_hz), clock);

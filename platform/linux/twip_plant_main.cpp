@@ -75,10 +75,11 @@ int run(const PlantArgs& a) {
       udp->send_raw_datagram(kGarbage, sizeof kGarbage);
   };
   MonotonicClock clock;
+  std::optional<RealtimeProcess> realtime;
   std::optional<RtTicker> ticker;
   if (!a.lockstep) {
-    const std::string refused = enter_realtime(a.priority);
-    if (!refused.empty()) std::cerr << "twip-plant: warning: " << refused << "\n";
+    realtime.emplace(a.priority);
+    if (!realtime->warning().empty()) std::cerr << "twip-plant: warning: " << realtime->warning() << "\n";
     ticker.emplace(static_cast<uint32_t>(s.plant.tick_s * 1e9 + 0.5), clock);
     opt.pace = [&] {
       bool overran = false;
