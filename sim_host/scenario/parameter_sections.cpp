@@ -54,7 +54,8 @@ void read_motor(TomlFields& f, MotorParams& m) {
   set_if(f, "torque_limit", Bound::kPositive, m.torque_limit_nm);
   set_if(f, "lag", Bound::kNonNegative, m.lag_tau_s);
   set_if(f, "coulomb", Bound::kNonNegative, m.coulomb_nm);
-  f.reject_unknown("torque_limit, lag, coulomb");
+  set_if(f, "coulomb_width", Bound::kPositive, m.coulomb_width_radps);
+  f.reject_unknown("torque_limit, lag, coulomb, coulomb_width");
 }
 
 void read_sensors(TomlFields& f, SensorSuite::Params& s) {

@@ -76,6 +76,8 @@ TEST_CASE("unphysical numbers are rejected") {
   check_names("inf.toml", edited("speed = 0.3", "speed = inf"), 9, "reference.speed", "must be finite");
   check_names("duration.toml", edited("duration = 1.0", "duration = 0"), 15, "run.duration", "must be positive");
   check_names("tilt.toml", edited("theta_b = 0.1", "theta_b = 2.0"), 6, "initial.theta_b", "pi/2");
+  check_names("coulomb_width.toml", std::string(kGoodScenario) + "\n[motor]\ncoulomb_width = 0\n", 19,
+              "motor.coulomb_width", "must be positive");
 }
 
 TEST_CASE("terrain violating eq (13) or eq (12) is rejected, naming x") {

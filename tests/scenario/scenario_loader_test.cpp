@@ -60,6 +60,7 @@ substeps = 8
 torque_limit = 10
 lag = 0.005
 coulomb = 0.2
+coulomb_width = 0.1
 [sensors]
 noise = 0
 gyro_bias = [0.0, 0.01, 0.0]
@@ -78,6 +79,7 @@ encoder_offset = 2147483600
   CHECK(s.plant.motor.torque_limit_nm == 10.0);
   CHECK(s.plant.motor.lag_tau_s == 0.005);
   CHECK(s.plant.motor.coulomb_nm == 0.2);
+  CHECK(s.plant.motor.coulomb_width_radps == 0.1);
   CHECK(s.sensors.imu.gyro_noise_density == 0.0);
   CHECK(s.sensors.wheel.velocity_noise_radps == 0.0);
   CHECK(s.sensors.imu.gyro_bias_radps[1] == 0.01);
