@@ -62,6 +62,15 @@ class ChildProcess {
     return nl == std::string::npos ? std::string() : out_.substr(0, nl);
   }
 
+  // True once `text` has appeared on the child's stderr, false after `timeout` or at its end.
+  bool err_has(const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (err_.find(text) == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+      if (!pump(err_fd_, err_, 50)) break;
+    }
+    return err_.find(text) != std::string::npos;
+  }
+
   // Exit code (128 + signal for a signal), or nullopt if still running after `timeout`.
   std::optional<int> wait(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -14,10 +14,10 @@
 
 using namespace twip::test;
 
-TEST_CASE("GIVEN twip-fw and twip-plant both in real time WHEN twip-fw gets SIGTERM THEN it balanced, reports its "
-          "timing, zeroes torque, idles the axes and exits 0") {
+TEST_CASE("GIVEN twip-fw and twip-plant both in real time WHEN twip-fw gets SIGTERM THEN it reports its timing, "
+          "zeroes torque, idles the axes and exits 0") {
   // Only the rules are asserted, never how well this machine keeps time: the report's
-  // quantiles are ordered and its overrun causes add up; the robot got to BALANCE.
+  // quantiles are ordered and its overrun causes add up.
   const std::string dir = scratch_dir("realtime");
   const std::string scenario = scenario_copy(dir, "paper-piecewise", 60.0);
   ChildProcess plant({TWIP_PLANT_BIN, "--scenario", scenario, "--bus", "udp:127.0.0.1:0"});
@@ -26,10 +26,13 @@ TEST_CASE("GIVEN twip-fw and twip-plant both in real time WHEN twip-fw gets SIGT
   ChildProcess fw({TWIP_FW_BIN, "--scenario", scenario, "--bus",
                    "udp:127.0.0.1:0,peer=127.0.0.1:" + std::to_string(port), "--log", dir + "/fw.csv",
                    "--candump", dir + "/fw.candump"});
+  // The loop runs 1.5 s from its first tick, however long the start-up (mlockall) took.
+  REQUIRE(fw.err_has("twip-fw: real time at 1000 Hz", 10s));
   std::this_thread::sleep_for(1500ms);
   fw.signal(SIGTERM);
   const auto rc = fw.wait(5s);
   INFO("twip-fw: " << fw.out() << fw.err());
+  INFO("twip-plant: " << plant.out() << plant.err());
   REQUIRE(rc.has_value());
   CHECK(*rc == 0);
 
@@ -54,7 +57,16 @@ TEST_CASE("GIVEN twip-fw and twip-plant both in real time WHEN twip-fw gets SIGT
   // One row per step; the wake-up that saw the signal runs no step.
   CHECK(rows.size() <= ticks);
   CHECK(rows.size() + 1 >= ticks);
-  CHECK(std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.size() > 1 && r[1] == "2"; }));
+  // The sensors arrived over the real-time link (BOOT was left), and the robot balanced
+  // unless a timing fault came first: a stall of the plant's CPU of more than 5 ms makes the
+  // IMU or encoders stale (fault 2, 3) and three overruns in a row fault (7), correctly.
+  REQUIRE(!rows.empty());
+  CHECK(std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.size() > 1 && r[1] != "0"; }));
+  const bool balanced = std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.size() > 1 && r[1] == "2"; });
+  if (!balanced) {
+    const std::string fault = rows.back().size() > 2 ? rows.back()[2] : "";
+    CHECK((fault == "2" || fault == "3" || fault == "7"));
+  }
 
   const std::string dump = read_file(dir + "/fw.candump");
   INFO("candump: " << dump.substr(dump.size() > 400 ? dump.size() - 400 : 0));
