@@ -2,6 +2,7 @@
 # in-process loopback), the --bus URL factory and the candump -L logger. Host code: the
 # standard library and exceptions are allowed here, unlike firmware/.
 add_library(twip_platform_linux STATIC
+  async_file_sink.cpp
   can_bus_url.cpp
   candump_log.cpp
   cannelloni_codec.cpp

@@ -7,42 +7,59 @@
 
 namespace twip::platform {
 
-std::string format_candump_line(uint64_t time_us, std::string_view iface, const hal::CanFrame& frame) {
-  char buf[96];
-  int n = std::snprintf(buf, sizeof(buf), "(%010llu.%06llu) %.*s ",
-                        static_cast<unsigned long long>(time_us / 1000000u),
-                        static_cast<unsigned long long>(time_us % 1000000u),
-                        static_cast<int>(iface.size()), iface.data());
-  std::string line(buf, static_cast<size_t>(n));
-  if (frame.extended) {
-    n = std::snprintf(buf, sizeof(buf), "%08X#", static_cast<unsigned>(frame.id & hal::kCanExtendedIdMask));
-  } else {
-    n = std::snprintf(buf, sizeof(buf), "%03X#", static_cast<unsigned>(frame.id & hal::kCanStandardIdMask));
-  }
-  line.append(buf, static_cast<size_t>(n));
-  const unsigned dlc = frame.dlc > hal::kCanMaxDlc ? hal::kCanMaxDlc : frame.dlc;
-  if (frame.remote) {
-    line += 'R';
-    if (dlc > 0) line += static_cast<char>('0' + dlc);
-    return line;
-  }
+size_t format_candump_line(char* out, size_t cap, uint64_t time_us, std::string_view iface,
+                           const hal::CanFrame& frame) {
   static constexpr char kHex[] = "0123456789ABCDEF";
-  for (unsigned i = 0; i < dlc; ++i) {
-    line += kHex[frame.data[i] >> 4];
-    line += kHex[frame.data[i] & 0xF];
+  const unsigned dlc = frame.dlc > hal::kCanMaxDlc ? hal::kCanMaxDlc : frame.dlc;
+  // "(" 10 "." 6 ") " iface " " 8 "#" then R+digit or 2 hex digits a byte, then the newline's room.
+  if (cap < 22 + iface.size() + 10 + 2 * hal::kCanMaxDlc + 2) return 0;
+  int n = std::snprintf(out, cap, "(%010llu.%06llu) %.*s ", static_cast<unsigned long long>(time_us / 1000000u),
+                        static_cast<unsigned long long>(time_us % 1000000u), static_cast<int>(iface.size()),
+                        iface.data());
+  if (n < 0 || static_cast<size_t>(n) + 10 + 2 * hal::kCanMaxDlc + 2 > cap) return 0;  // a time beyond 10 digits
+  size_t len = static_cast<size_t>(n);
+  if (frame.extended) {
+    n = std::snprintf(out + len, cap - len, "%08X#", static_cast<unsigned>(frame.id & hal::kCanExtendedIdMask));
+  } else {
+    n = std::snprintf(out + len, cap - len, "%03X#", static_cast<unsigned>(frame.id & hal::kCanStandardIdMask));
   }
-  return line;
+  if (n < 0) return 0;
+  len += static_cast<size_t>(n);
+  if (frame.remote) {
+    out[len++] = 'R';
+    if (dlc > 0) out[len++] = static_cast<char>('0' + dlc);
+    return len;
+  }
+  for (unsigned i = 0; i < dlc; ++i) {
+    out[len++] = kHex[frame.data[i] >> 4];
+    out[len++] = kHex[frame.data[i] & 0xF];
+  }
+  return len;
 }
 
-CandumpWriter::CandumpWriter(const std::string& path, std::string iface) : out_(path), iface_(std::move(iface)) {
-  if (!out_) throw std::runtime_error("candump: cannot create '" + path + "'");
+std::string format_candump_line(uint64_t time_us, std::string_view iface, const hal::CanFrame& frame) {
+  char buf[160];
+  return std::string(buf, format_candump_line(buf, sizeof buf, time_us, iface, frame));
+}
+
+std::FILE* CandumpWriter::open(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("candump: cannot create '" + path + "'");
+  return f;
+}
+
+CandumpWriter::CandumpWriter(const std::string& path, std::string iface, AsyncFileSink::WhenBehind when_behind)
+    : sink_(open(path), when_behind), iface_(std::move(iface)) {
+  if (iface_.size() > kMaxIfaceChars) throw std::runtime_error("candump: interface name '" + iface_ + "' is too long");
 }
 
 void CandumpWriter::write(uint64_t time_us, const hal::CanFrame& frame) {
-  out_ << format_candump_line(time_us, iface_, frame) << '\n';
+  char line[64 + kMaxIfaceChars];
+  const size_t n = format_candump_line(line, sizeof line - 1, time_us, iface_, frame);
+  if (n == 0) return;
+  line[n] = '\n';
+  sink_.append(line, n + 1);
 }
-
-void CandumpWriter::flush() { out_.flush(); }
 
 uint64_t wall_clock_us() {
   timespec ts{};

@@ -5,27 +5,35 @@
 // a remote frame is ID#R followed by its length digit when non-zero.
 
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 
+#include "platform/linux/async_file_sink.hpp"
 #include "platform/linux/can_backend.hpp"
 
 namespace twip::platform {
 
 std::string format_candump_line(uint64_t time_us, std::string_view iface, const hal::CanFrame& frame);
+// The same line into `out` (no allocation); returns its length, 0 if `cap` is too small.
+size_t format_candump_line(char* out, size_t cap, uint64_t time_us, std::string_view iface, const hal::CanFrame& frame);
 
+// Written by a background thread (AsyncFileSink): kWait never loses a line, kDrop (real
+// time) drops and counts the lines that find the writer behind.
 class CandumpWriter {
  public:
-  // Throws std::runtime_error if the file cannot be created.
-  CandumpWriter(const std::string& path, std::string iface);
+  static constexpr size_t kMaxIfaceChars = 32;
+  // Throws std::runtime_error if the file cannot be created or iface is longer than kMaxIfaceChars.
+  CandumpWriter(const std::string& path, std::string iface,
+                AsyncFileSink::WhenBehind when_behind = AsyncFileSink::WhenBehind::kWait);
   void write(uint64_t time_us, const hal::CanFrame& frame);
-  void flush();
+  void flush() { sink_.flush(); }
+  uint64_t dropped_lines() const { return sink_.dropped_records(); }
 
  private:
-  std::ofstream out_;
+  static std::FILE* open(const std::string& path);
+  AsyncFileSink sink_;
   std::string iface_;
 };
 
@@ -45,6 +53,7 @@ class CandumpTap : public CanBackend {
   std::string describe() const override;
   CanBackend& inner() { return *inner_; }
   void flush() { writer_->flush(); }
+  uint64_t dropped_lines() const { return writer_->dropped_lines(); }
 
  private:
   std::unique_ptr<CanBackend> inner_;

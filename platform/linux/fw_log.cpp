@@ -6,23 +6,20 @@ namespace twip::platform {
 
 namespace {
 constexpr size_t kRowBytes = 192;
-constexpr size_t kMaxBuffer = size_t{64} << 20;
 constexpr const char* kHeader =
     "tick,mode,fault,theta_b_rad,dtheta_b_radps,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,"
     "alpha_hat_rad,tau_cmd_nm,torque_left_nm,torque_right_nm,enable,period_us,wake_latency_us,compute_us,"
     "overruns\n";
 }  // namespace
 
-FwLog::FwLog(const std::string& path, size_t expected_rows) : file_(std::fopen(path.c_str(), "wb")) {
-  if (!file_) throw std::runtime_error(path + ": cannot open the log for writing");
-  capacity_ = std::min(kMaxBuffer, (expected_rows + 1) * kRowBytes);
-  buffer_.reserve(capacity_ + kRowBytes);
-  buffer_.append(kHeader);
+std::FILE* FwLog::open(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": cannot open the log for writing");
+  return f;
 }
 
-FwLog::~FwLog() {
-  flush();
-  std::fclose(file_);
+FwLog::FwLog(const std::string& path, AsyncFileSink::WhenBehind when_behind) : sink_(open(path), when_behind) {
+  sink_.append(kHeader, std::char_traits<char>::length(kHeader));
 }
 
 void FwLog::append(uint32_t tick, const ControlOutput& out, const hal::LoopTiming& timing) {
@@ -36,14 +33,7 @@ void FwLog::append(uint32_t tick, const ControlOutput& out, const hal::LoopTimin
       static_cast<double>(t.alpha_hat_rad), static_cast<double>(t.tau_cmd_nm),
       static_cast<double>(out.actuator.torque_nm[kLeftWheel]), static_cast<double>(out.actuator.torque_nm[kRightWheel]),
       out.actuator.enable ? 1 : 0, timing.period_us, timing.wake_latency_us, timing.compute_us, timing.overruns);
-  if (n > 0) buffer_.append(row, static_cast<size_t>(n));
-  if (buffer_.size() >= capacity_) flush();
-}
-
-void FwLog::flush() {
-  if (!buffer_.empty()) std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
-  std::fflush(file_);
-  buffer_.clear();
+  if (n > 0) sink_.append(row, static_cast<size_t>(n));
 }
 
 }  // namespace twip::platform

@@ -1,7 +1,8 @@
 #pragma once
-// twip-fw's --log: one CSV row per tick of what the firmware saw and did, buffered in memory
-// (reserved up front, so the real-time loop does not allocate) and written at the end or
-// when the buffer is full.
+// twip-fw's --log: one CSV row per tick of what the firmware saw and did, written by a
+// background thread (AsyncFileSink) so the loop never waits on the disk. In lockstep a
+// full buffer waits for the disk (nothing is lost); in real time a row that finds both
+// buffers full is dropped and counted.
 
 #include <cstdint>
 #include <cstdio>
@@ -9,24 +10,24 @@
 
 #include "firmware/loop/control_output.hpp"
 #include "hal/loop_timing.hpp"
+#include "platform/linux/async_file_sink.hpp"
 
 namespace twip::platform {
 
 class FwLog {
  public:
   // Throws std::runtime_error naming the path when it cannot be created.
-  FwLog(const std::string& path, size_t expected_rows);
-  ~FwLog();
-  FwLog(const FwLog&) = delete;
-  FwLog& operator=(const FwLog&) = delete;
+  FwLog(const std::string& path, AsyncFileSink::WhenBehind when_behind);
 
   void append(uint32_t tick, const ControlOutput& out, const hal::LoopTiming& timing);
-  void flush();
+  // Writes what is left and closes the file.
+  void close() { sink_.close(); }
+  uint64_t dropped_rows() const { return sink_.dropped_records(); }
+  bool write_failed() const { return sink_.write_failed(); }
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string buffer_;
-  size_t capacity_ = 0;
+  static std::FILE* open(const std::string& path);
+  AsyncFileSink sink_;
 };
 
 }  // namespace twip::platform

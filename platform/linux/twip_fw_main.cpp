@@ -106,7 +106,8 @@ int run(const FwArgs& a) {
   std::unique_ptr<CanBackend> bus = open_can_bus(a.bus);
   CandumpTap* tap = nullptr;
   if (!a.candump_file.empty()) {
-    auto writer = std::make_unique<CandumpWriter>(a.candump_file, "twip");
+    auto writer = std::make_unique<CandumpWriter>(
+        a.candump_file, "twip", a.lockstep ? AsyncFileSink::WhenBehind::kWait : AsyncFileSink::WhenBehind::kDrop);
     CandumpTap::TimeSource clock = wall_clock_us;
     if (a.lockstep) clock = [&sim_time_us] { return sim_time_us; };
     auto t = std::make_unique<CandumpTap>(std::move(bus), std::move(writer), clock);
@@ -115,7 +116,8 @@ int run(const FwArgs& a) {
   }
   const uint64_t max_ticks = a.duration_s ? static_cast<uint64_t>(*a.duration_s * a.rate_hz + 0.5) : UINT64_MAX;
   std::optional<FwLog> log;
-  if (!a.log_file.empty()) log.emplace(a.log_file, a.duration_s ? static_cast<size_t>(max_ticks) : 600000u);
+  if (!a.log_file.empty())
+    log.emplace(a.log_file, a.lockstep ? AsyncFileSink::WhenBehind::kWait : AsyncFileSink::WhenBehind::kDrop);
 
   auto app = std::make_unique<app::FirmwareApp>(*bus, cfg.app);
   twip::app::BalanceRequest request(cfg.command);
@@ -211,8 +213,19 @@ int run(const FwArgs& a) {
                 ticker.late_wakeups(), ticker.late_finishes(), static_cast<unsigned long long>(ticker.skipped_ticks()));
   }
   app->stop();
-  if (tap) tap->flush();
-  if (log) log->flush();
+  if (tap) {
+    tap->flush();
+    if (tap->dropped_lines() > 0)
+      std::cerr << "twip-fw: warning: " << a.candump_file << ": " << tap->dropped_lines()
+                << " frames not logged (the disk fell behind the loop)\n";
+  }
+  if (log) {
+    log->close();
+    if (log->dropped_rows() > 0)
+      std::cerr << "twip-fw: warning: " << a.log_file << ": " << log->dropped_rows()
+                << " rows dropped (the disk fell behind the loop)\n";
+    if (log->write_failed()) std::cerr << "twip-fw: warning: " << a.log_file << ": writing failed (disk full?)\n";
+  }
   report(*app, *bus, outcome, out.telemetry.mode, out.telemetry.fault);
   std::fflush(stdout);
   return outcome.code;

@@ -16,3 +16,5 @@ add_test(NAME platform_linux_socketcan_test COMMAND platform_linux_socketcan_tes
 set_tests_properties(platform_linux_socketcan_test PROPERTIES LABELS "unit" TIMEOUT 60 SKIP_RETURN_CODE 77
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 twip_add_test(platform_linux_rt_ticker_test LABEL unit SOURCES rt_ticker_test.cpp LIBS twip_platform_linux_rt)
+twip_add_test(platform_linux_async_sink_test LABEL unit SOURCES async_file_sink_test.cpp LIBS ${twip_linux_libs})
+target_include_directories(platform_linux_async_sink_test PRIVATE ${PROJECT_SOURCE_DIR})
