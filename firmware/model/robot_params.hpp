@@ -19,6 +19,21 @@ struct RobotParamsT {
   T c_w = T(0.1);       // N m s/rad, viscous damping of wheel-vs-body rotation; the paper
                         // gives no value: 0.1 costs 0.28 Nm at 0.3 m/s, a geared hub's order
 
+  // The same robot in another scalar (the plant's double <-> the firmware's float).
+  template <typename U>
+  RobotParamsT<U> as() const {
+    RobotParamsT<U> o;
+    o.m_w = static_cast<U>(m_w);
+    o.m_b = static_cast<U>(m_b);
+    o.I_b = static_cast<U>(I_b);
+    o.I_w = static_cast<U>(I_w);
+    o.r = static_cast<U>(r);
+    o.l_c = static_cast<U>(l_c);
+    o.g = static_cast<U>(g);
+    o.c_w = static_cast<U>(c_w);
+    return o;
+  }
+
   // Returns nullptr when every field is physical, else the name of the first bad field.
   const char* validate() const {
     if (!(m_w > T(0))) return "m_w";

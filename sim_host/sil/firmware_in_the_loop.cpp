@@ -6,23 +6,6 @@
 
 namespace twip::sim {
 
-namespace {
-
-RobotParams firmware_robot(const PlantRobotParams& p) {
-  RobotParams r;
-  r.m_w = static_cast<float>(p.m_w);
-  r.m_b = static_cast<float>(p.m_b);
-  r.I_b = static_cast<float>(p.I_b);
-  r.I_w = static_cast<float>(p.I_w);
-  r.r = static_cast<float>(p.r);
-  r.l_c = static_cast<float>(p.l_c);
-  r.g = static_cast<float>(p.g);
-  r.c_w = static_cast<float>(p.c_w);
-  return r;
-}
-
-}  // namespace
-
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
     case ControllerChoice::kNone: return false;
@@ -36,7 +19,7 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
 
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
-  p.loop = ControlLoop::Params::for_robot(firmware_robot(s.plant.robot));
+  p.loop = ControlLoop::Params::for_robot(s.plant.robot.as<float>());
   p.loop.allocator.max_torque_nm = static_cast<float>(s.plant.motor.torque_limit_nm);
   p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
   if (const char* bad = p.motors.validate())

@@ -26,7 +26,7 @@ struct Settling {
 Settling run(ControllerKind kind, double theta_b0, float speed_mps, double duration_s,
              double alpha = 0.0) {
   const twip::RobotParams robot;
-  const auto plant = twip::test::to_double(robot);
+  const auto plant = robot.as<double>();
   const twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
   twip::ReferenceGenerator ref{twip::ReferenceGenerator::Params{}};
   twip::TorqueAllocator alloc{twip::TorqueAllocator::Params{}};

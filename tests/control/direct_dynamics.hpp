@@ -38,17 +38,4 @@ inline Eigen::Vector4d direct_xdot(const RobotParamsT<double>& p, const Eigen::V
   return {x(1), a.ddtheta_b, x(3), a.ddtheta_w};
 }
 
-inline RobotParamsT<double> to_double(const RobotParamsT<float>& f) {
-  RobotParamsT<double> d;
-  d.m_w = f.m_w;
-  d.m_b = f.m_b;
-  d.I_b = f.I_b;
-  d.I_w = f.I_w;
-  d.r = f.r;
-  d.l_c = f.l_c;
-  d.g = f.g;
-  d.c_w = f.c_w;
-  return d;
-}
-
 }  // namespace twip::test

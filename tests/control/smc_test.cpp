@@ -30,7 +30,7 @@ ControllerInput state(float th_b, float dth_b, float th_w, float dth_w) {
 // ds/dt of eq (17) under the direct model of eq (1)-(2) with the given torque.
 double surface_rate(const ControllerInput& in, double tau, double th_b_ref_rate, double alpha) {
   const Eigen::Vector4d x(in.theta_b_rad, in.dtheta_b_radps, in.theta_w_rad, in.dtheta_w_radps);
-  const auto a = twip::test::direct_accel(twip::test::to_double(kRobot), x, alpha, tau);
+  const auto a = twip::test::direct_accel(kRobot.as<double>(), x, alpha, tau);
   return 15.0 * (x(1) - th_b_ref_rate) + 6.0 * a.ddtheta_b + 0.5 * (x(3) - in.vel_ref_mps / kR) +
          a.ddtheta_w - in.acc_ref_mps2 / kR;
 }
@@ -112,7 +112,7 @@ TEST_CASE("on a 10 deg slope at equilibrium SmcEpe holds with the static torque,
   CHECK(epe.tau_nm == doctest::Approx(hold).epsilon(1e-4));
   CHECK(epe.theta_b_ref_rad == th_eq);
   // and that torque leaves the true system at rest
-  const auto acc = twip::test::direct_accel(twip::test::to_double(kRobot),
+  const auto acc = twip::test::direct_accel(kRobot.as<double>(),
                                             Eigen::Vector4d(th_eq, 0, 4, 0), alpha, epe.tau_nm);
   CHECK(acc.ddtheta_b == doctest::Approx(0.0).scale(1.0).epsilon(1e-4));
   CHECK(acc.ddtheta_w == doctest::Approx(0.0).scale(1.0).epsilon(1e-4));

@@ -11,7 +11,7 @@ using twip::RobotParams;
 
 TEST_CASE("f-hat and g-hat equal a direct solve of eq (1)-(2) over the workspace") {
   const RobotParams pf;
-  const auto pd = twip::test::to_double(pf);
+  const auto pd = pf.as<double>();
   const InertiaTerms m = InertiaTerms::from(pf);
   // GIVEN states with lean, rates, damping and slopes up to 0.6 rad of both signs
   const double cases[][5] = {{0.0, 0.0, 0.0, 0.0, 0.0},    {0.2, 0.0, 0.0, 0.0, 0.0},
