@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace twip::platform {
@@ -15,6 +16,24 @@ double flag_number(const std::string& flag, const std::string& text) {
   if (ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(v))
     throw UsageError(flag + ": '" + text + "' is not a number");
   return v;
+}
+
+// A whole number in [lo, hi], else "FLAG: expected a whole number LO..HI".
+template <typename UsageError>
+uint32_t flag_whole(const std::string& flag, const std::string& text, double lo, double hi) {
+  const double v = flag_number<UsageError>(flag, text);
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    throw UsageError(flag + ": expected a whole number " + std::to_string(static_cast<long long>(lo)) + ".." +
+                     std::to_string(static_cast<long long>(hi)));
+  return static_cast<uint32_t>(v);
+}
+
+// A duration in seconds > 0, else "FLAG: expected seconds > 0".
+template <typename UsageError>
+double flag_seconds(const std::string& flag, const std::string& text) {
+  const double s = flag_number<UsageError>(flag, text);
+  if (!(s > 0.0)) throw UsageError(flag + ": expected seconds > 0");
+  return s;
 }
 
 }  // namespace twip::platform

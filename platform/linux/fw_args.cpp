@@ -1,7 +1,5 @@
 #include "platform/linux/fw_args.hpp"
 
-#include <cmath>
-
 #include "platform/linux/flag_number.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
@@ -48,9 +46,7 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
     } else if (f == "--bus") {
       a.bus = value();
     } else if (f == "--rate") {
-      const double hz = number(f, value());
-      if (!(hz >= 10.0 && hz <= 10000.0) || hz != std::floor(hz)) throw FwUsageError("--rate: expected a whole 10..10000 Hz");
-      a.rate_hz = static_cast<uint32_t>(hz);
+      a.rate_hz = flag_whole<FwUsageError>(f, value(), 10, 10000);
     } else if (f == "--controller") {
       a.controller = controller(value());
     } else if (f == "--lockstep") {
@@ -60,17 +56,13 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
     } else if (f == "--candump") {
       a.candump_file = value();
     } else if (f == "--duration") {
-      const double s = number(f, value());
-      if (!(s > 0.0)) throw FwUsageError("--duration: expected seconds > 0");
-      a.duration_s = s;
+      a.duration_s = flag_seconds<FwUsageError>(f, value());
     } else if (f == "--scenario") {
       a.scenario_file = value();
     } else if (f == "--speed") {
       a.speed_mps = number(f, value());
     } else if (f == "--priority") {
-      const double p = number(f, value());
-      if (!(p >= 1.0 && p <= 99.0) || p != std::floor(p)) throw FwUsageError("--priority: expected 1..99");
-      a.priority = static_cast<int>(p);
+      a.priority = static_cast<int>(flag_whole<FwUsageError>(f, value(), 1, 99));
     } else if (f == "--no-trace") {
       a.trace = false;
     } else {

@@ -1,7 +1,5 @@
 #include "platform/linux/plant_args.hpp"
 
-#include <cmath>
-
 #include "platform/linux/flag_number.hpp"
 
 namespace twip::platform {
@@ -17,11 +15,7 @@ double percent(const std::string& flag, const std::string& text) {
 }
 
 uint32_t whole(const std::string& flag, const std::string& text, double lo, double hi) {
-  const double v = number(flag, text);
-  if (!(v >= lo && v <= hi) || v != std::floor(v))
-    throw PlantUsageError(flag + ": expected a whole number " + std::to_string(static_cast<long long>(lo)) + ".." +
-                          std::to_string(static_cast<long long>(hi)));
-  return static_cast<uint32_t>(v);
+  return flag_whole<PlantUsageError>(flag, text, lo, hi);
 }
 
 }  // namespace
@@ -60,9 +54,7 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
     } else if (f == "--seed") {
       a.seed = whole(f, value(), 0, 4294967295.0);
     } else if (f == "--duration") {
-      const double s = number(f, value());
-      if (!(s > 0.0)) throw PlantUsageError("--duration: expected seconds > 0");
-      a.duration_s = s;
+      a.duration_s = flag_seconds<PlantUsageError>(f, value());
     } else if (f == "--timeout-ms") {
       a.timeout_ms = whole(f, value(), 1, 60000);
     } else if (f == "--start-timeout-ms") {
