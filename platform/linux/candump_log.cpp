@@ -11,12 +11,11 @@ size_t format_candump_line(char* out, size_t cap, uint64_t time_us, std::string_
                            const hal::CanFrame& frame) {
   static constexpr char kHex[] = "0123456789ABCDEF";
   const unsigned dlc = frame.dlc > hal::kCanMaxDlc ? hal::kCanMaxDlc : frame.dlc;
-  // "(" 10 "." 6 ") " iface " " 8 "#" then R+digit or 2 hex digits a byte, then the newline's room.
-  if (cap < 22 + iface.size() + 10 + 2 * hal::kCanMaxDlc + 2) return 0;
   int n = std::snprintf(out, cap, "(%010llu.%06llu) %.*s ", static_cast<unsigned long long>(time_us / 1000000u),
                         static_cast<unsigned long long>(time_us % 1000000u), static_cast<int>(iface.size()),
                         iface.data());
-  if (n < 0 || static_cast<size_t>(n) + 10 + 2 * hal::kCanMaxDlc + 2 > cap) return 0;  // a time beyond 10 digits
+  // After "(SECONDS.MICROS) IFACE " come at most 8 id digits, '#' and 2 hex digits a byte.
+  if (n < 0 || static_cast<size_t>(n) + 10 + 2 * hal::kCanMaxDlc + 2 > cap) return 0;
   size_t len = static_cast<size_t>(n);
   if (frame.extended) {
     n = std::snprintf(out + len, cap - len, "%08X#", static_cast<unsigned>(frame.id & hal::kCanExtendedIdMask));
