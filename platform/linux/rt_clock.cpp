@@ -77,14 +77,10 @@ hal::LoopTiming RtTicker::wait_next(bool& overran) {
   t.wake_latency_us = to_us(latency);
   t.compute_us = last_.compute_us;
   // Ticks whose start has already passed are skipped, never run back to back.
-  bool skipped = false;
-  uint64_t following = next_ns_ + period_ns_;
-  while (following <= woke_ns_) {
-    following += period_ns_;
-    ++skipped_ticks_;
-    skipped = true;
-  }
-  next_ns_ = following;
+  const uint64_t passed = latency / period_ns_;  // starts after this one that are already due
+  const bool skipped = passed > 0;
+  skipped_ticks_ += passed;
+  next_ns_ += (passed + 1) * period_ns_;
   overran = ran_late || skipped;
   if (overran) ++overruns_;
   if (ran_late) ++late_finishes_;
