@@ -5,7 +5,8 @@
 set -euo pipefail
 
 host_pkgs=(cmake g++ make pkg-config libeigen3-dev doctest-dev libtomlplusplus-dev
-           libbenchmark-dev python3-matplotlib python3-numpy)
+           libbenchmark-dev python3-matplotlib python3-numpy python3-pil
+           libmujoco-dev)
 cross_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm binutils-arm-none-eabi)
 

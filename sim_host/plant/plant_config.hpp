@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "firmware/model/robot_params.hpp"
+#include "sim_host/mujoco/mujoco_params.hpp"
 
 namespace twip::sim {
 
@@ -32,6 +33,7 @@ struct TerrainSpec {
 enum class DynamicsModel {
   kTerrain,  // wheel centre on the offset curve of z(x), with the curvature term and corner events
   kPaper,    // the paper's eq (1)-(2) with the slope under the wheel, no curvature term
+  kMujoco,   // the MuJoCo rigid-body plant on 3D ground (sim_host/mujoco/README.md)
 };
 
 struct MotorParams {
@@ -48,6 +50,7 @@ struct PlantConfig {
   MotorParams motor{};
   int substeps = 1;                // RK4 substeps per tick (convergence study: plant/README.md)
   double tick_s = 0.001;           // control tick; torque is held over it
+  MujocoParams mujoco{};           // kMujoco only: 3D robot, engine settings, 3D ground
 };
 
 }  // namespace twip::sim

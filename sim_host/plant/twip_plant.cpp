@@ -33,6 +33,7 @@ TwipPlant::TwipPlant(const PlantConfig& config, double initial_contact_x_m,
   const PlantRobotParams& p = config.robot;
   if (const char* bad = p.validate())
     require(false, std::string("robot parameter ") + bad + " is invalid");
+  require(config.model != DynamicsModel::kMujoco, "the MuJoCo model is not a TwipPlant (make_sim_plant builds it)");
   require(config.substeps >= 1, "substeps must be >= 1");
   require(config.tick_s > 0.0 && std::isfinite(config.tick_s), "tick_s must be > 0");
   const MotorParams& m = config.motor;

@@ -42,8 +42,10 @@ void read_plant(TomlFields& f, PlantConfig& c) {
       c.model = DynamicsModel::kTerrain;
     } else if (*model == "paper") {
       c.model = DynamicsModel::kPaper;
+    } else if (*model == "mujoco") {
+      c.model = DynamicsModel::kMujoco;
     } else {
-      f.fail("model", "must be \"terrain\" or \"paper\", got \"" + *model + "\"");
+      f.fail("model", "must be \"terrain\", \"paper\" or \"mujoco\", got \"" + *model + "\"");
     }
   }
   if (const auto n = f.optional_integer("substeps", 1, 1000)) c.substeps = static_cast<int>(*n);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim_host/mujoco/sim_plant.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
@@ -61,9 +62,9 @@ TickController scenario_controller(const Scenario& scenario) {
 
 namespace {
 
-TwipPlant make_plant(const Scenario& s) {
+std::unique_ptr<SimPlant> make_plant(const Scenario& s) {
   try {
-    return TwipPlant(s.plant, s.initial.x_m, s.initial_state());
+    return make_sim_plant(s.plant, s.initial.x_m, s.initial_state());
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(s.path + ": " + e.what());
   }
@@ -72,7 +73,8 @@ TwipPlant make_plant(const Scenario& s) {
 }  // namespace
 
 RunResult run_scenario(const Scenario& s, const TickController& controller, RunLog* log, const RowSink& sink) {
-  TwipPlant plant = make_plant(s);
+  const std::unique_ptr<SimPlant> plant_ptr = make_plant(s);
+  SimPlant& plant = *plant_ptr;
   SensorSuite sensors(s.sensors, s.run.seed);
   const double r = s.plant.robot.r;
   const int ticks = static_cast<int>(std::llround(s.run.duration_s / s.plant.tick_s));
