@@ -60,6 +60,16 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.overrides.planar_torque_limit_nm = parse_positive("--torque-limit", value, 1000.0);
   } else if (take_option(args, i, "--duration", value)) {
     s.overrides.duration_s = parse_positive("--duration", value, 3600.0);
+  } else if (take_option(args, i, "--plant", value)) {
+    if (value == "mujoco") {
+      s.overrides.plant_model = DynamicsModel::kMujoco;
+    } else if (value == "terrain") {
+      s.overrides.plant_model = DynamicsModel::kTerrain;
+    } else if (value == "paper") {
+      s.overrides.plant_model = DynamicsModel::kPaper;
+    } else {
+      throw UsageError("option '--plant' needs terrain, paper or mujoco, got '" + value + "'");
+    }
   } else {
     return false;
   }
@@ -145,6 +155,8 @@ const char* usage_text() {
          "                     is limited to NM/2 (default 38 = 2 x 19 N m). --torque-limit 19\n"
          "                     is the paper's 19 N m read as the whole robot's budget.\n"
          "  --duration S       overrides [run] duration (simulated seconds)\n"
+         "  --plant MODEL      overrides [plant] model: terrain, paper or mujoco (the MuJoCo\n"
+         "                     plant, sim_host/mujoco/README.md)\n"
          "  --no-plots         skip the plots\n"
          "\n"
          "Errors are measured after a 2 s start window (see out/report.md).\n"

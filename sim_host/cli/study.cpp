@@ -21,6 +21,7 @@ void apply_overrides(Scenario& s, const ScenarioOverrides& o) {
   if (o.seed) s.run.seed = *o.seed;
   if (o.planar_torque_limit_nm) s.plant.motor.torque_limit_nm = 0.5 * *o.planar_torque_limit_nm;
   if (o.duration_s) s.run.duration_s = *o.duration_s;
+  if (o.plant_model) s.plant.model = *o.plant_model;
 }
 
 std::vector<ControllerChoice> study_controllers() {

@@ -20,6 +20,7 @@ struct ScenarioOverrides {
   std::optional<uint64_t> seed;                 // [run] seed
   std::optional<double> planar_torque_limit_nm; // total of both motors: each gets half
   std::optional<double> duration_s;             // [run] duration
+  std::optional<DynamicsModel> plant_model;     // [plant] model
 };
 
 void apply_overrides(Scenario& s, const ScenarioOverrides& o);
