@@ -7,6 +7,7 @@ target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/sim_plant.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ground_grid.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mjcf_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/passive_release.cpp
 )
 if(TWIP_MUJOCO_INCLUDE AND TWIP_MUJOCO_LIB)
   message(STATUS "MuJoCo plant: ${TWIP_MUJOCO_LIB}")
