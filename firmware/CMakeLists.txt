@@ -7,7 +7,7 @@ target_compile_definitions(twip_firmware PUBLIC TWIP_CONTROL_RATE_HZ=${TWIP_CONT
 twip_warnings(twip_firmware)
 twip_firmware_flags(twip_firmware)
 
-foreach(part model estimation control supervisor loop protocol app)
+foreach(part model estimation control supervisor loop protocol config app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -39,7 +39,14 @@ struct FlashRegs {  // RM0090 3.9
 namespace flash {
 inline constexpr uint32_t kAcrLatency5Ws = 5u, kAcrPrften = 1u << 8, kAcrIcen = 1u << 9,
                           kAcrDcen = 1u << 10;
-}
+inline constexpr uint32_t kKey1 = 0x45670123u, kKey2 = 0xCDEF89ABu;  // RM0090 3.5.1 unlock
+inline constexpr uint32_t kSrEop = 1u << 0, kSrOperr = 1u << 1, kSrWrperr = 1u << 4,
+                          kSrPgaerr = 1u << 5, kSrPgperr = 1u << 6, kSrPgserr = 1u << 7,
+                          kSrBsy = 1u << 16;
+inline constexpr uint32_t kSrErrors = kSrOperr | kSrWrperr | kSrPgaerr | kSrPgperr | kSrPgserr;
+inline constexpr uint32_t kCrPg = 1u << 0, kCrSer = 1u << 1, kCrSnbShift = 3,
+                          kCrPsizeX32 = 2u << 8, kCrStrt = 1u << 16, kCrLock = 1u << 31;
+}  // namespace flash
 
 struct PwrRegs {  // RM0090 5.4
   Reg CR, CSR;

@@ -8,6 +8,7 @@ twip_add_test(stm32f4_driver_tests LABEL unit
     bmi088_test.cpp
     peripherals_test.cpp
     cansimple_motors_test.cpp
+    internal_flash_test.cpp
     ${twip_stm32f4_dir}/bmi088.cpp
     ${twip_stm32f4_dir}/bxcan.cpp
     ${twip_stm32f4_dir}/can_bit_timing.cpp
@@ -15,6 +16,7 @@ twip_add_test(stm32f4_driver_tests LABEL unit
     ${twip_stm32f4_dir}/can_filter_banks.cpp
     ${twip_stm32f4_dir}/clock_tree.cpp
     ${twip_stm32f4_dir}/control_timer.cpp
+    ${twip_stm32f4_dir}/internal_flash.cpp
     ${twip_stm32f4_dir}/iwdg.cpp
     ${twip_stm32f4_dir}/usart.cpp
   LIBS twip_firmware)
