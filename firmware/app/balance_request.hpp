@@ -20,7 +20,7 @@ class BalanceRequest {
   // The command for the next tick.
   Command next() const {
     Command c = base_;
-    if (mode_ == Mode::kStandby && !released_) c.request = ModeRequest::kBalance;
+    if (mode_ == Mode::kStandby && !released_) c.request = ModeRequest::kArm;
     return c;
   }
   // The mode the loop reported for the tick just run.

@@ -7,11 +7,15 @@ namespace twip {
 
 enum class ControllerKind : uint8_t { kLqr = 0, kSmc = 1, kSmcEpe = 2, kSmcEpePlus = 3 };
 
+// The operator's request as a LEVEL held this tick (a button held down), the same values as
+// the drive-command frame's request byte (protocol::OperatorRequest). The supervisor acts on
+// edges: an arm counts only as a kNone -> kArm edge seen in STANDBY (DESIGN.md section 7).
 enum class ModeRequest : uint8_t {
-  kNone = 0,        // keep the current mode
-  kBalance = 1,     // STANDBY -> BALANCE when the supervisor's entry conditions hold
-  kStandby = 2,     // any mode but FAULT -> STANDBY (torque off)
-  kResetFault = 3,  // FAULT -> STANDBY, only honoured when the fault cause is gone
+  kNone = 0,    // nothing held
+  kArm = 1,     // STANDBY -> BALANCE on a new press, when upright and still
+  kDisarm = 2,  // BALANCE: ramp the reference to rest, hold, then torque off (STANDBY)
+  kEstop = 3,   // any mode: torque zero and drivers idle this tick, latched as FAULT (kEstop)
+  kReset = 4,   // FAULT -> STANDBY, only honoured when the fault cause is gone
 };
 
 enum class ReferenceMode : uint8_t {
@@ -24,10 +28,12 @@ struct Command {
   ModeRequest request = ModeRequest::kNone;
   ControllerKind controller = ControllerKind::kSmcEpe;
   ReferenceMode reference = ReferenceMode::kVelocity;
-  float target_speed_mps = 0.0f;  // path speed for kVelocity
-  float target_pos_m = 0.0f;      // path position for kPosition
-  float remote_speed_mps = 0.0f;  // latest remote command for kRemote
-  bool remote_fresh = false;      // a new remote command arrived this tick
+  float target_speed_mps = 0.0f;       // path speed for kVelocity
+  float target_yaw_rate_radps = 0.0f;  // yaw rate for kVelocity and kPosition (left positive)
+  float target_pos_m = 0.0f;           // path position for kPosition
+  float remote_speed_mps = 0.0f;       // latest remote command for kRemote
+  float remote_yaw_rate_radps = 0.0f;  // latest remote yaw-rate command for kRemote (left positive)
+  bool remote_fresh = false;           // a new remote command arrived this tick
 };
 
 }  // namespace twip

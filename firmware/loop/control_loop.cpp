@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace twip {
+namespace {
+
+// A disarm brings the robot to rest where it is, whatever the operator's reference was.
+Command rest_command(const Command& command) {
+  Command c = command;
+  c.reference = ReferenceMode::kVelocity;
+  c.target_speed_mps = 0.0f;
+  c.target_yaw_rate_radps = 0.0f;
+  return c;
+}
+
+}  // namespace
 
 ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, float dt_s) {
   Params p;
@@ -19,6 +31,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.disturbance.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
   p.allocator.dt_s = dt_s;
+  p.supervisor.dt_s = dt_s;
   return p;
 }
 
@@ -41,6 +54,7 @@ const char* ControlLoop::Params::validate() const {
   if (allocator.validate() != nullptr) return "allocator";
   if (allocator.dt_s != dt_s) return "allocator.dt_s";
   if (supervisor.validate() != nullptr) return "supervisor";
+  if (supervisor.dt_s != dt_s) return "supervisor.dt_s";
   return nullptr;
 }
 
@@ -81,6 +95,7 @@ void ControlLoop::reset() {
   ddtheta_w_radps2_ = 0.0f;
   tau_applied_nm_ = 0.0f;
   saturated_ = false;
+  reference_at_rest_ = false;
 }
 
 void ControlLoop::hold_valid_wheels(const SensorFrame& frame) {
@@ -114,7 +129,12 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ddtheta_b_radps2_ = pitch_rate_.update(att.dtheta_b_radps).derivative;
   ddtheta_w_radps2_ = wheel_rate_.update(wheel_.dtheta_w_radps).derivative;
 
-  const Mode mode = supervisor_.update(frame, att.theta_b_rad, command.request);
+  Supervisor::Input sup_in;
+  sup_in.theta_b_rad = att.theta_b_rad;
+  sup_in.dtheta_b_radps = att.dtheta_b_radps;
+  sup_in.speed_mps = wheel_radius_m_ * wheel_.dtheta_w_radps;
+  sup_in.reference_at_rest = reference_at_rest_;
+  const Mode mode = supervisor_.update(frame, sup_in, command.request);
   const bool balancing = mode == Mode::kBalance;
   const float pos_m = wheel_radius_m_ * wheel_.theta_w_rad;
   if (balancing && before != Mode::kBalance) {
@@ -147,7 +167,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ControllerOutput ctl{};
   TorqueAllocation alloc{};
   if (balancing) {
-    ref = reference_.update(command);
+    ref = reference_.update(supervisor_.disarming() ? rest_command(command) : command);
     ControllerInput in;
     in.theta_b_rad = att.theta_b_rad;
     in.dtheta_b_radps = att.dtheta_b_radps;
@@ -165,6 +185,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     ctl = controllers_.update(command.controller, in);
     alloc = allocator_.update(ctl.tau_nm);
   }
+
+  reference_at_rest_ = balancing && ref.vel_mps == 0.0f;
 
   ControlOutput out;
   out.actuator = supervisor_.gate(alloc.torque_nm, ctl.tau_nm);
@@ -193,6 +215,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   t.alpha_hat_rad = slope_.alpha_rad;
   t.tau_cmd_nm = out.actuator.enable ? ctl.tau_nm : 0.0f;
   t.saturated = out.actuator.enable && alloc.saturated();
+  t.disarming = supervisor_.disarming();
+  t.arm_ready = supervisor_.arm_ready();
   return out;
 }
 

@@ -19,6 +19,8 @@ enum class FaultCode : uint8_t {
   kNonFiniteOutput = 5,  // the controller produced a NaN or infinite torque
   kMotorDriver = 6,      // a motor driver reports an error
   kOverrun = 7,          // the platform reports a loop overrun
+  kEstop = 8,            // the operator's emergency stop
+  kConfigInvalid = 9,    // the parameters failed validation at boot: the robot never arms
 };
 
 struct ActuatorCommand {
@@ -41,6 +43,11 @@ struct Telemetry {
   float alpha_hat_rad = 0.0f;      // slope estimate
   float tau_cmd_nm = 0.0f;         // planar torque the controller asked for (sum of both motors)
   bool saturated = false;          // a motor torque was clipped this tick
+  bool disarming = false;          // BALANCE after a disarm: ramping to rest, then torque off
+  bool arm_ready = false;          // STANDBY, upright and still, arm released: a new arm press balances
+  float heading_rad = 0.0f;        // estimated heading psi, counter-clockwise from above positive
+  float yaw_rate_radps = 0.0f;     // estimated yaw rate dpsi/dt
+  float yaw_rate_ref_radps = 0.0f; // yaw-rate reference
 };
 
 struct ControlOutput {

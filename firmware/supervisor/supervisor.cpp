@@ -8,6 +8,8 @@ namespace {
 
 uint32_t count_up(uint32_t n) { return n == UINT32_MAX ? n : n + 1u; }
 
+bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
+
 // Only a fresh sample is used downstream, so only a fresh sample can poison the chain.
 bool frame_finite(const SensorFrame& f) {
   if (f.imu.fresh) {
@@ -31,16 +33,25 @@ bool any_driver_fault(const SensorFrame& f) {
 }  // namespace
 
 const char* Supervisor::Params::validate() const {
+  if (!positive_finite(dt_s)) return "dt_s";
   if (boot_fresh_ticks < 1u) return "boot_fresh_ticks";
   if (overrun_fault_ticks < 1u) return "overrun_fault_ticks";
   if (!(tilt_limit_rad > 0.0f) || !(tilt_limit_rad < 1.5707964f)) return "tilt_limit_rad";
   if (!(balance_entry_rad > 0.0f) || !(balance_entry_rad < tilt_limit_rad)) return "balance_entry_rad";
+  if (!positive_finite(arm_max_pitch_rate_radps)) return "arm_max_pitch_rate_radps";
+  if (!positive_finite(arm_max_speed_mps)) return "arm_max_speed_mps";
+  // Zero is allowed (torque off once at rest); an hour bounds the tick count.
+  if (!(disarm_hold_s >= 0.0f) || !(disarm_hold_s <= 3600.0f)) return "disarm_hold_s";
   return nullptr;
 }
 
 Supervisor::Supervisor() : Supervisor(Params{}) {}
 
-Supervisor::Supervisor(const Params& params) : params_(params) {}
+Supervisor::Supervisor(const Params& params)
+    : params_(params),
+      disarm_hold_ticks_(params.validate() == nullptr
+                             ? static_cast<uint32_t>(std::lround(params.disarm_hold_s / params.dt_s))
+                             : 0u) {}
 
 void Supervisor::reset() {
   mode_ = Mode::kBoot;
@@ -49,6 +60,10 @@ void Supervisor::reset() {
   imu_stale_ticks_ = 0;
   encoder_stale_ticks_ = {};
   overrun_ticks_ = 0;
+  arm_released_ = false;
+  arm_ready_ = false;
+  disarming_ = false;
+  rest_ticks_ = 0;
 }
 
 void Supervisor::count_ticks(const SensorFrame& frame) {
@@ -78,46 +93,85 @@ bool Supervisor::all_fresh(const SensorFrame& frame) const {
   return frame.imu.fresh && frame.wheel[kLeftWheel].fresh && frame.wheel[kRightWheel].fresh;
 }
 
+bool Supervisor::upright_and_still(const SensorFrame& frame, const Input& in) const {
+  return all_fresh(frame) && std::fabs(in.theta_b_rad) <= params_.balance_entry_rad &&
+         std::fabs(in.dtheta_b_radps) <= params_.arm_max_pitch_rate_radps &&
+         std::fabs(in.speed_mps) <= params_.arm_max_speed_mps;
+}
+
 void Supervisor::latch(FaultCode code) {
   mode_ = Mode::kFault;
   fault_ = code;
+  disarming_ = false;
 }
 
-Mode Supervisor::update(const SensorFrame& frame, float theta_b_rad, ModeRequest request) {
+void Supervisor::enter_standby() {
+  mode_ = Mode::kStandby;
+  fault_ = FaultCode::kNone;
+  disarming_ = false;
+  arm_released_ = false;  // the request of the entering tick decides, see standby()
+}
+
+// A press is consumed whether or not it arms: a refused arm needs a new press, so a button
+// held while the robot is lifted upright never arms by itself.
+void Supervisor::standby(const SensorFrame& frame, const Input& in, ModeRequest request) {
+  if (request == ModeRequest::kArm) {
+    const bool press = arm_released_;
+    arm_released_ = false;
+    if (press && upright_and_still(frame, in)) {
+      mode_ = Mode::kBalance;
+      rest_ticks_ = 0;
+    }
+    return;
+  }
+  arm_released_ = request == ModeRequest::kNone;
+}
+
+void Supervisor::balance(const Input& in, ModeRequest request) {
+  if (request == ModeRequest::kDisarm && !disarming_) {
+    disarming_ = true;
+    rest_ticks_ = 0;
+  }
+  if (!disarming_) return;
+  rest_ticks_ = in.reference_at_rest ? count_up(rest_ticks_) : 0u;
+  if (rest_ticks_ >= disarm_hold_ticks_) enter_standby();
+}
+
+Mode Supervisor::update(const SensorFrame& frame, const Input& in, ModeRequest request) {
   count_ticks(frame);
-  FaultCode now = cause(frame, theta_b_rad);
+  FaultCode now = cause(frame, in.theta_b_rad);
   if (now == FaultCode::kTilt && mode_ != Mode::kBalance && mode_ != Mode::kFault) {
     now = FaultCode::kNone;
   }
-  switch (mode_) {
-    case Mode::kBoot:
-      // Sensors may start late: BOOT waits for them instead of faulting.
-      healthy_ticks_ = (now == FaultCode::kNone && all_fresh(frame)) ? count_up(healthy_ticks_) : 0u;
-      if (healthy_ticks_ >= params_.boot_fresh_ticks) mode_ = Mode::kStandby;
-      break;
-    case Mode::kStandby:
-      if (now != FaultCode::kNone) {
-        latch(now);
-      } else if (request == ModeRequest::kBalance && all_fresh(frame) &&
-                 std::fabs(theta_b_rad) <= params_.balance_entry_rad) {
-        mode_ = Mode::kBalance;
-      }
-      break;
-    case Mode::kBalance:
-      if (now != FaultCode::kNone) {
-        latch(now);
-      } else if (request == ModeRequest::kStandby) {
-        mode_ = Mode::kStandby;
-      }
-      break;
-    case Mode::kFault:
-      // Reset needs every cause gone, the tilt included, and fresh sensors to prove it.
-      if (request == ModeRequest::kResetFault && now == FaultCode::kNone && all_fresh(frame)) {
-        mode_ = Mode::kStandby;
-        fault_ = FaultCode::kNone;
-      }
-      break;
+  const Mode before = mode_;
+  if (request == ModeRequest::kEstop && mode_ != Mode::kFault) {
+    latch(FaultCode::kEstop);
+  } else if (now != FaultCode::kNone && mode_ != Mode::kBoot && mode_ != Mode::kFault) {
+    latch(now);
+  } else {
+    switch (mode_) {
+      case Mode::kBoot:
+        // Sensors may start late: BOOT waits for them instead of faulting.
+        healthy_ticks_ = (now == FaultCode::kNone && all_fresh(frame)) ? count_up(healthy_ticks_) : 0u;
+        if (healthy_ticks_ >= params_.boot_fresh_ticks) enter_standby();
+        break;
+      case Mode::kStandby:
+        standby(frame, in, request);
+        break;
+      case Mode::kBalance:
+        balance(in, request);
+        break;
+      case Mode::kFault:
+        // Reset needs every cause gone (the e-stop released, the tilt included) and fresh
+        // sensors to prove it.
+        if (request == ModeRequest::kReset && now == FaultCode::kNone && all_fresh(frame)) enter_standby();
+        break;
+    }
   }
+  // The tick that enters STANDBY counts as seen in STANDBY: its request, if released, lets
+  // the next tick's press arm.
+  if (mode_ == Mode::kStandby && before != Mode::kStandby) arm_released_ = request == ModeRequest::kNone;
+  arm_ready_ = mode_ == Mode::kStandby && arm_released_ && upright_and_still(frame, in);
   return mode_;
 }
 

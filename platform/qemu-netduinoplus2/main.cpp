@@ -63,12 +63,13 @@ int main() {
     core.reset();
     Command command;
     command.controller = run.kind;
-    command.request = ModeRequest::kBalance;
     ControlOutput out;
     bool finite = true;
     float first_tau = 0.0f;  // planar torque of the first tick with the drivers enabled
     bool enabled = false;
     for (int i = 0; i < kTicks; ++i) {
+      // The operator presses arm once the supervisor is in STANDBY (it arms on the press).
+      command.request = out.telemetry.mode == Mode::kStandby ? ModeRequest::kArm : ModeRequest::kNone;
       const uint32_t start = counter.now();
       out = core.step(frame, command);
       cost[static_cast<size_t>(i)] = counter.since(start);

@@ -94,7 +94,7 @@ int main() {
   // Balance as soon as the supervisor's entry conditions hold; a remote command source
   // (CAN or console) replaces this fixed command.
   Command command;
-  command.request = ModeRequest::kBalance;
+  command.request = ModeRequest::kArm;
   uint32_t seen = 0;
   for (uint32_t n = 0;; ++n) {
     while (board.ticks == seen) __asm volatile("wfi");

@@ -43,7 +43,7 @@ void bench_step(benchmark::State& state, twip::ControllerKind kind) {
   cmd.controller = kind;
   cmd.target_speed_mps = 0.2f;
   for (int i = 0; i < 20; ++i) loop.step(frames[0], cmd);
-  cmd.request = twip::ModeRequest::kBalance;
+  cmd.request = twip::ModeRequest::kArm;
   loop.step(frames[0], cmd);
   cmd.request = twip::ModeRequest::kNone;
   std::size_t k = 0;

@@ -42,7 +42,7 @@ struct ClosedLoop {
     command.controller = kind;
     for (int i = 0; i < 200 && out.telemetry.mode != Mode::kStandby; ++i) tick_held();
     REQUIRE(out.telemetry.mode == Mode::kStandby);
-    command.request = ModeRequest::kBalance;
+    command.request = ModeRequest::kArm;
     tick_held();
     REQUIRE(out.telemetry.mode == Mode::kBalance);
     command.request = ModeRequest::kNone;

@@ -44,7 +44,7 @@ Command request(ModeRequest r, ControllerKind kind = ControllerKind::kSmcEpe) {
 // Boots on still frames and asks for BALANCE; returns once balancing.
 void start_balancing(ControlLoop& loop, const SensorFrame& f, ControllerKind kind) {
   for (int i = 0; i < 50; ++i) loop.step(f, request(ModeRequest::kNone, kind));
-  REQUIRE(loop.step(f, request(ModeRequest::kBalance, kind)).telemetry.mode == Mode::kBalance);
+  REQUIRE(loop.step(f, request(ModeRequest::kArm, kind)).telemetry.mode == Mode::kBalance);
 }
 
 uint32_t bits(float v) { return std::bit_cast<uint32_t>(v); }
@@ -85,7 +85,7 @@ struct Stream {
     return f;
   }
   Command command(int k) const {
-    Command c = request(k == 100 ? ModeRequest::kBalance : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
+    Command c = request(k == 100 ? ModeRequest::kArm : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
     c.target_speed_mps = 0.2f;
     return c;
   }
@@ -185,8 +185,9 @@ TEST_CASE("a NaN sample puts the loop in FAULT with zero torque in the same tick
   CHECK(out.actuator.torque_nm[1] == 0.0f);
   // AND the NaN never reached the estimators: the fault resets and balancing resumes cleanly
   CHECK(std::isfinite(out.telemetry.theta_b_rad));
-  REQUIRE(loop.step(still_frame(0.0f), request(ModeRequest::kResetFault)).telemetry.mode == Mode::kStandby);
-  ControlOutput again = loop.step(still_frame(0.0f), request(ModeRequest::kBalance, ControllerKind::kLqr));
+  REQUIRE(loop.step(still_frame(0.0f), request(ModeRequest::kReset)).telemetry.mode == Mode::kStandby);
+  loop.step(still_frame(0.0f), request(ModeRequest::kNone));  // the operator releases reset, then presses arm
+  ControlOutput again = loop.step(still_frame(0.0f), request(ModeRequest::kArm, ControllerKind::kLqr));
   for (int i = 0; i < 30; ++i) again = loop.step(still_frame(0.05f), request(ModeRequest::kNone, ControllerKind::kLqr));
   CHECK(again.actuator.enable);
   CHECK(std::isfinite(again.actuator.torque_nm[0]));

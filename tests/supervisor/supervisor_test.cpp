@@ -29,7 +29,10 @@ SensorFrame fresh_frame() {
 ActuatorCommand tick(Supervisor& s, const SensorFrame& f, float theta_b = 0.0f,
                      ModeRequest r = ModeRequest::kNone, std::array<float, 2> torque = kTorque,
                      float demand = kTorque[0] + kTorque[1]) {
-  s.update(f, theta_b, r);
+  Supervisor::Input in;
+  in.theta_b_rad = theta_b;
+  in.reference_at_rest = true;
+  s.update(f, in, r);
   return s.gate(torque, demand);
 }
 
@@ -40,7 +43,7 @@ void boot(Supervisor& s) {
 
 void balance(Supervisor& s) {
   boot(s);
-  tick(s, fresh_frame(), 0.0f, ModeRequest::kBalance);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
   REQUIRE(s.mode() == Mode::kBalance);
 }
 
@@ -68,38 +71,160 @@ TEST_CASE("BOOT becomes STANDBY after boot_fresh_ticks healthy ticks and a stale
 TEST_CASE("BOOT waits for late sensors instead of faulting, and ignores a balance request") {
   Supervisor s;
   SensorFrame silent;  // nothing fresh
-  for (int i = 0; i < 100; ++i) CHECK(torque_off(tick(s, silent, 0.0f, ModeRequest::kBalance)));
+  for (int i = 0; i < 100; ++i) CHECK(torque_off(tick(s, silent, 0.0f, ModeRequest::kArm)));
   CHECK(s.mode() == Mode::kBoot);
   CHECK(s.fault() == FaultCode::kNone);
 }
 
-TEST_CASE("STANDBY holds the torque off and enters BALANCE only on request, fresh and near upright") {
+TEST_CASE("STANDBY holds the torque off and enters BALANCE only on an arm press, fresh, near upright and still") {
   Supervisor s;
   boot(s);
   // WHEN no request is made THEN the torque stays off
   CHECK(torque_off(tick(s, fresh_frame(), 0.1f)));
   CHECK(s.mode() == Mode::kStandby);
-  // WHEN balance is asked beyond the entry angle THEN it is refused
-  CHECK(torque_off(tick(s, fresh_frame(), -0.26f, ModeRequest::kBalance)));
+  CHECK(s.arm_ready());
+  // WHEN arm is pressed beyond the entry angle THEN it is refused
+  CHECK(torque_off(tick(s, fresh_frame(), -0.26f, ModeRequest::kArm)));
   CHECK(s.mode() == Mode::kStandby);
-  // WHEN balance is asked while an encoder sample is late this tick THEN it is refused
+  tick(s, fresh_frame());  // released
+  // WHEN arm is pressed while an encoder sample is late this tick THEN it is refused
   SensorFrame late = fresh_frame();
   late.wheel[0].fresh = false;
-  CHECK(torque_off(tick(s, late, 0.0f, ModeRequest::kBalance)));
+  CHECK(torque_off(tick(s, late, 0.0f, ModeRequest::kArm)));
   CHECK(s.mode() == Mode::kStandby);
-  // WHEN balance is asked at the paper's 0.2 rad release THEN the controller's torque passes
-  const ActuatorCommand c = tick(s, fresh_frame(), 0.2f, ModeRequest::kBalance);
+  tick(s, fresh_frame());
+  // WHEN arm is pressed at the paper's 0.2 rad release THEN the controller's torque passes
+  const ActuatorCommand c = tick(s, fresh_frame(), 0.2f, ModeRequest::kArm);
   CHECK(s.mode() == Mode::kBalance);
   CHECK(c.enable);
   CHECK(c.torque_nm == kTorque);
 }
 
-TEST_CASE("BALANCE returns to STANDBY on request and the torque goes off that tick") {
+TEST_CASE("an arm press is refused while the body swings or the wheels roll (limits in Params)") {
   Supervisor s;
+  boot(s);
+  const auto press = [&](float dtheta_b, float speed) {
+    Supervisor::Input in;
+    in.dtheta_b_radps = dtheta_b;
+    in.speed_mps = speed;
+    s.update(fresh_frame(), in, ModeRequest::kNone);
+    s.update(fresh_frame(), in, ModeRequest::kArm);
+    return s.mode();
+  };
+  const float rate = s.params().arm_max_pitch_rate_radps;
+  const float speed = s.params().arm_max_speed_mps;
+  CHECK(press(1.01f * rate, 0.0f) == Mode::kStandby);
+  CHECK(press(0.0f, -1.01f * speed) == Mode::kStandby);
+  CHECK(press(0.99f * rate, 0.99f * speed) == Mode::kBalance);
+}
+
+TEST_CASE("a held arm is one press: a press refused, then the robot set upright, does not arm by itself") {
+  Supervisor s;
+  boot(s);
+  tick(s, fresh_frame(), 0.4f, ModeRequest::kArm);  // lying on its stand: refused
+  for (int i = 0; i < 100; ++i) CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kArm)));
+  CHECK(s.mode() == Mode::kStandby);
+  CHECK_FALSE(s.arm_ready());
+  // WHEN released and pressed again THEN it arms
+  tick(s, fresh_frame());
+  CHECK(s.arm_ready());
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  CHECK(s.mode() == Mode::kBalance);
+}
+
+TEST_CASE("an arm held through boot is not a press: power-up with the button down stays in STANDBY") {
+  Supervisor s;
+  for (int i = 0; i < 200; ++i) CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kArm)));
+  CHECK(s.mode() == Mode::kStandby);
+}
+
+TEST_CASE("a disarm while balancing waits for the reference at rest, holds disarm_hold_s, then turns the torque off") {
+  Supervisor::Params p;
+  p.dt_s = 0.001f;
+  p.disarm_hold_s = 0.05f;  // 50 ticks
+  Supervisor s(p);
   balance(s);
-  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kStandby)));
+  Supervisor::Input moving;
+  moving.reference_at_rest = false;
+  // WHEN disarm is pressed while the reference still moves THEN the robot keeps balancing
+  s.update(fresh_frame(), moving, ModeRequest::kDisarm);
+  CHECK(s.disarming());
+  for (int i = 0; i < 200; ++i) {
+    s.update(fresh_frame(), moving, ModeRequest::kNone);
+    REQUIRE(s.gate(kTorque, 1.0f).enable);
+  }
+  // WHEN the reference is at rest THEN torque stays on for 50 ticks, then goes off
+  Supervisor::Input rest;
+  rest.reference_at_rest = true;
+  for (int i = 0; i < 49; ++i) {
+    s.update(fresh_frame(), rest, ModeRequest::kNone);
+    REQUIRE(s.gate(kTorque, 1.0f).enable);
+  }
+  s.update(fresh_frame(), rest, ModeRequest::kNone);
+  CHECK(torque_off(s.gate(kTorque, 1.0f)));
   CHECK(s.mode() == Mode::kStandby);
   CHECK(s.fault() == FaultCode::kNone);
+  CHECK_FALSE(s.disarming());
+}
+
+TEST_CASE("the radio-glitch failure: arm held, a glitch read as disarm, arm still held does not re-arm nor loop") {
+  Supervisor::Params p;
+  p.disarm_hold_s = 0.0f;
+  Supervisor s(p);
+  boot(s);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  REQUIRE(s.mode() == Mode::kBalance);
+  for (int i = 0; i < 10; ++i) tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  // WHEN one frame reads as disarm THEN the robot disarms (torque off once at rest)
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kDisarm);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  REQUIRE(s.mode() == Mode::kStandby);
+  // AND the still-held arm, with more glitches, never brings the torque back
+  for (int i = 0; i < 1000; ++i) {
+    const ModeRequest r = i % 50 == 7 ? ModeRequest::kDisarm : ModeRequest::kArm;
+    CHECK(torque_off(tick(s, fresh_frame(), 0.0f, r)));
+  }
+  CHECK(s.mode() == Mode::kStandby);
+}
+
+TEST_CASE("e-stop from every mode: torque zero in the tick that sees it, latched as kEstop, reset then a new press") {
+  // BOOT
+  Supervisor s;
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kEstop)));
+  CHECK(s.fault() == FaultCode::kEstop);
+  // STANDBY
+  s.reset();
+  boot(s);
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kEstop)));
+  CHECK(s.fault() == FaultCode::kEstop);
+  // BALANCE, disarming included
+  s.reset();
+  balance(s);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kDisarm);
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kEstop)));
+  CHECK(s.mode() == Mode::kFault);
+  CHECK(s.fault() == FaultCode::kEstop);
+  // WHEN the e-stop is released and arm pressed THEN nothing: FAULT needs a reset
+  tick(s, fresh_frame());
+  for (int i = 0; i < 10; ++i) CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kArm)));
+  CHECK(s.mode() == Mode::kFault);
+  // WHEN reset THEN STANDBY; an arm held from before the reset does not arm; a new press does
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kReset)));
+  CHECK(s.mode() == Mode::kStandby);
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kArm)));
+  CHECK(s.mode() == Mode::kStandby);
+  tick(s, fresh_frame());
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  CHECK(s.mode() == Mode::kBalance);
+}
+
+TEST_CASE("an e-stop in FAULT keeps the first cause") {
+  Supervisor s;
+  balance(s);
+  tick(s, fresh_frame(), 0.9f);
+  REQUIRE(s.fault() == FaultCode::kTilt);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kEstop);
+  CHECK(s.fault() == FaultCode::kTilt);
 }
 
 TEST_CASE("every fault path in BALANCE zeroes the torque in the tick that sees the cause") {
@@ -208,8 +333,8 @@ TEST_CASE("FAULT is latched: the cause going away or a balance request does not 
   balance(s);
   tick(s, fresh_frame(), 0.9f);
   REQUIRE(s.fault() == FaultCode::kTilt);
-  for (int i = 0; i < 50; ++i) CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kBalance)));
-  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kStandby)));
+  for (int i = 0; i < 50; ++i) CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kArm)));
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kDisarm)));
   CHECK(s.mode() == Mode::kFault);
   CHECK(s.fault() == FaultCode::kTilt);
 }
@@ -222,20 +347,21 @@ TEST_CASE("a fault reset is honoured only in FAULT, with the cause gone, and lea
   tick(s, bad);
   REQUIRE(s.fault() == FaultCode::kMotorDriver);
   // WHEN reset is asked while the driver still reports its error THEN FAULT stays
-  CHECK(torque_off(tick(s, bad, 0.0f, ModeRequest::kResetFault)));
+  CHECK(torque_off(tick(s, bad, 0.0f, ModeRequest::kReset)));
   CHECK(s.mode() == Mode::kFault);
   // WHEN reset is asked with the driver healthy but the robot lying beyond the tilt limit THEN FAULT stays
-  tick(s, fresh_frame(), 1.0f, ModeRequest::kResetFault);
+  tick(s, fresh_frame(), 1.0f, ModeRequest::kReset);
   CHECK(s.mode() == Mode::kFault);
   // WHEN reset is asked with every cause gone THEN STANDBY, torque still off, fault cleared
-  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kResetFault)));
+  CHECK(torque_off(tick(s, fresh_frame(), 0.0f, ModeRequest::kReset)));
   CHECK(s.mode() == Mode::kStandby);
   CHECK(s.fault() == FaultCode::kNone);
   // AND a reset request outside FAULT changes nothing
-  tick(s, fresh_frame(), 0.0f, ModeRequest::kResetFault);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kReset);
   CHECK(s.mode() == Mode::kStandby);
-  tick(s, fresh_frame(), 0.0f, ModeRequest::kBalance);
-  tick(s, fresh_frame(), 0.0f, ModeRequest::kResetFault);
+  tick(s, fresh_frame());
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kArm);
+  tick(s, fresh_frame(), 0.0f, ModeRequest::kReset);
   CHECK(s.mode() == Mode::kBalance);
 }
 
@@ -263,4 +389,13 @@ TEST_CASE("validate names the first bad field") {
   p = {};
   p.overrun_fault_ticks = 0;
   CHECK(std::string(p.validate()) == "overrun_fault_ticks");
+  p = {};
+  p.disarm_hold_s = -0.1f;
+  CHECK(std::string(p.validate()) == "disarm_hold_s");
+  p = {};
+  p.arm_max_speed_mps = 0.0f;
+  CHECK(std::string(p.validate()) == "arm_max_speed_mps");
+  p = {};
+  p.dt_s = NAN;
+  CHECK(std::string(p.validate()) == "dt_s");
 }
