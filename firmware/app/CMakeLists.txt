@@ -2,6 +2,6 @@
 # the IMU and telemetry on the bus, and the one loop that ties them to ControlLoop.
 target_sources(twip_firmware PRIVATE
   can_imu.cpp
-  can_telemetry.cpp
   cansimple_motors.cpp
-  firmware_app.cpp)
+  firmware_app.cpp
+  operator_link.cpp)

@@ -1,38 +1,68 @@
 #pragma once
 // Telemetry onto the CAN bus (hal::TelemetrySink): the scaled state/torque/timing frames
-// every `every_ticks` ticks, and, for lockstep host-in-the-loop, the full-resolution trace
-// frames every tick. A send that fails is counted, never retried (the loop must not wait).
+// and the operator status frames (arm state, heading, yaw rate, link rejections) every
+// `every_ticks` ticks, and, for lockstep host-in-the-loop, the full-resolution trace frames
+// every tick. A send that fails is counted, never retried (the loop must not wait).
 
 #include <cstdint>
 
+#include "firmware/protocol/telemetry_frames.hpp"
+#include "firmware/protocol/trace_frames.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/telemetry_sink.hpp"
 
 namespace twip::app {
 
-class CanTelemetry final : public hal::TelemetrySink {
- public:
-  struct Params {
-    uint32_t every_ticks = 10;  // ticks between telemetry sets; 0 = none (10 keeps a 1 Mbit/s bus ~10 % busy)
-    bool trace = false;         // full-resolution trace frames every tick (not for a 1 Mbit/s bus)
-  };
+struct CanTelemetryParams {
+  uint32_t every_ticks = 10;  // ticks between telemetry sets; 0 = none (10 keeps a 1 Mbit/s bus ~10 % busy)
+  bool trace = false;         // full-resolution trace frames every tick (not for a 1 Mbit/s bus)
+};
 
-  CanTelemetry(hal::CanBus& bus, const Params& params) : bus_(bus), params_(params) {}
+template <typename Bus>
+class CanTelemetryT final : public hal::TelemetrySink {
+ public:
+  using Params = CanTelemetryParams;
+
+  CanTelemetryT(Bus& bus, const Params& params) : bus_(bus), params_(params) {}
 
   // The trace part: call before the tick's torque commands, so that a time master that
   // waits for the torques has the trace of the same tick.
-  void publish_trace(const ControlOutput& output);
+  void publish_trace(const ControlOutput& output) {
+    if (!params_.trace) return;
+    send(protocol::encode_trace_reference(output));
+    send(protocol::encode_trace_estimate(output));
+    send(protocol::encode_trace_position(output));
+    send(protocol::encode_trace_command(output));
+  }
+
   // The scaled frames (decimated); the trace is separate, see publish_trace().
-  void publish(uint32_t tick, const ControlOutput& output, const hal::LoopTiming& timing) override;
+  void publish(uint32_t tick, const ControlOutput& output, const hal::LoopTiming& timing) override {
+    if (!due(tick)) return;
+    send(protocol::encode_telemetry_state(output));
+    send(protocol::encode_telemetry_torque(output));
+    send(protocol::encode_telemetry_timing(timing));
+  }
+
+  // The operator status frames, decimated like publish().
+  void publish_status(uint32_t tick, const protocol::TelemetryStatus& status) {
+    if (!due(tick)) return;
+    send(protocol::encode_telemetry_status(status));
+    send(protocol::encode_telemetry_link(status.link));
+  }
 
   uint32_t failed_sends() const { return failed_sends_; }
 
  private:
-  void send(const hal::CanFrame& frame);
+  bool due(uint32_t tick) const { return params_.every_ticks != 0 && tick % params_.every_ticks == 0; }
+  void send(const hal::CanFrame& frame) {
+    if (bus_.send(frame) != hal::CanResult::kOk) ++failed_sends_;
+  }
 
-  hal::CanBus& bus_;
+  Bus& bus_;
   Params params_;
   uint32_t failed_sends_ = 0;
 };
+
+using CanTelemetry = CanTelemetryT<hal::CanBus>;
 
 }  // namespace twip::app

@@ -1,24 +1,36 @@
 #pragma once
 // FirmwareApp: the firmware as one loop over the HAL on a CAN bus that carries the two
-// ODrive drivers, the IMU and (in lockstep) the time master's SYNC:
-//   frames -> CanSimpleMotors / CanImu -> SensorFrame -> ControlLoop::step ->
-//   trace telemetry -> Set_Input_Torque per driver -> decimated telemetry.
-// The platform owns time. Free-running (real time), it calls drain() then step() on its
-// own clock; in lockstep it calls wait_sync() and steps once per SYNC. A frame that fails
-// to decode, or carries an id nobody here listens to, is counted and dropped.
+// ODrive drivers, the operator's drive commands and (in lockstep) the time master's SYNC,
+// with an IMU that is either on that bus (CanImu) or its own part (the board's BMI088):
+//   frames -> CanSimpleMotors / CanImu / OperatorLink -> SensorFrame + Command ->
+//   ControlLoop::step -> trace telemetry -> Set_Input_Torque per driver -> decimated telemetry.
+// The one tick every runner runs (board, PIL image, twip-fw): the platform owns time and
+// wires parts. Free-running (real time), it calls drain() then step() on its own clock; in
+// lockstep it calls wait_sync() and steps once per SYNC. A frame that fails to decode, or
+// carries an id nobody here listens to, is counted and dropped.
 //
-//   static twip::app::FirmwareApp app{bus, twip::app::FirmwareAppParams{}};  // params valid
-//   app.start();                                  // arm the drivers
-//   while (running) { app.drain(); app.step(command, timing, overrun); }
+// The parameters are validated at construction. A configuration that fails never runs the
+// control loop: every tick reports FAULT (kConfigInvalid) with config_error() naming the bad
+// part, keeps the drivers idle, and can never arm.
+//
+//   static twip::app::FirmwareApp app{bus, twip::app::FirmwareAppParams{}};
+//   app.start();                                  // arm the drivers (they hold zero torque)
+//   while (running) { app.drain(); app.step(timing, overrun); }
 //   app.stop();                                   // zero torque, drivers idle
 
 #include <cstdint>
+#include <utility>
 
 #include "firmware/app/can_imu.hpp"
 #include "firmware/app/can_telemetry.hpp"
 #include "firmware/app/cansimple_motors.hpp"
+#include "firmware/app/operator_link.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
+#include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/nmt_frame.hpp"
+#include "firmware/protocol/sync_frame.hpp"
+#include "firmware/protocol/telemetry_frames.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/loop_timing.hpp"
 
@@ -28,9 +40,18 @@ struct FirmwareAppParams {
   ControlLoop::Params loop{};
   CanSimpleMotorsParams motors{};
   CanTelemetry::Params telemetry{};
+  // Controller and reference the loop runs; the request and the remote speed and yaw rate
+  // come from the operator link (drive-command frames), never from here.
+  Command drive{};
   uint32_t max_frames_per_tick = 64;  // frames drain() takes per tick: a flood cannot stall the loop
 
-  const char* validate() const;  // nullptr, or the bad part ("loop", "motors", ...)
+  // nullptr, or the bad part: "loop", "motors", "max_frames_per_tick", "drive", "link".
+  const char* validate() const;
+  // 0 when valid, else the bad part's number in the status frame (1 loop, 2 motors,
+  // 3 max_frames_per_tick, 4 drive, 5 link).
+  uint8_t config_error_code() const;
+  // The operator link's timing: the loop's tick and its reference's remote timeout.
+  OperatorLink::Params link() const { return {loop.dt_s, loop.reference.remote_timeout_s}; }
 };
 
 struct FirmwareAppCounters {
@@ -48,25 +69,97 @@ enum class SyncWait : uint8_t {
   kStopped = 3,   // NMT Stop arrived: the time master ended the run
 };
 
-class FirmwareApp {
+// Bus: the CAN driver (hal::CanBus, or a concrete bus for direct calls). Imu: a hal::Imu,
+// constructed in place from imu_args; a CanImu also takes its frames from the bus.
+template <typename Bus, typename Imu>
+class FirmwareAppT {
  public:
-  FirmwareApp(hal::CanBus& bus, const FirmwareAppParams& params);
+  template <typename... ImuArgs>
+  FirmwareAppT(Bus& bus, const FirmwareAppParams& params, ImuArgs&&... imu_args)
+      : bus_(bus),
+        params_(params),
+        config_error_(params.validate()),
+        config_error_code_(params.config_error_code()),
+        loop_(params.loop),
+        motors_(bus, params.motors),
+        imu_(std::forward<ImuArgs>(imu_args)...),
+        link_(params.link()),
+        telemetry_(bus, params.telemetry) {}
 
-  // Torque control, passthrough input, closed loop, on both drivers (repeatable).
-  void start();
+  // Torque control, passthrough input, closed loop, on both drivers (repeatable). The
+  // drivers then hold zero torque until the loop balances.
+  void start() {
+    if (config_error_ == nullptr) motors_.arm();
+  }
   // The time master sent NMT Stop (to all nodes or ours): the run is over.
   bool stop_requested() const { return stop_requested_; }
   // Both drivers beat recently, without error, in closed loop (as of the last step()).
   bool drivers_closed_loop() const { return motors_.closed_loop(); }
 
   // Lockstep: takes frames until a SYNC; `timeout_us` bounds each silence, not the total.
-  SyncWait wait_sync(uint32_t timeout_us, uint32_t& tick);
+  SyncWait wait_sync(uint32_t timeout_us, uint32_t& tick) {
+    hal::CanFrame frame;
+    for (;;) {
+      switch (bus_.receive(frame, timeout_us)) {
+        case hal::CanResult::kOk:
+          if (route(frame, tick)) return SyncWait::kSync;
+          if (stop_requested_) return SyncWait::kStopped;
+          break;
+        case hal::CanResult::kTimeout:
+          return SyncWait::kTimeout;
+        default:
+          return SyncWait::kBusError;
+      }
+    }
+  }
+
   // Free-running: takes what has arrived, up to max_frames_per_tick.
-  void drain();
+  void drain() {
+    hal::CanFrame frame;
+    uint32_t tick = 0;
+    for (uint32_t i = 0; i < params_.max_frames_per_tick; ++i) {
+      if (bus_.receive(frame, 0) != hal::CanResult::kOk) return;
+      route(frame, tick);  // free-running: a SYNC is only counted, the platform's clock rules
+    }
+    ++counters_.drain_limited;
+  }
 
   // One control tick on what has been taken since the previous one. `timing` is the
   // previous tick's (telemetry); `overrun` is fed to the supervisor.
-  ControlOutput step(const Command& command, const hal::LoopTiming& timing, bool overrun);
+  ControlOutput step(const hal::LoopTiming& timing, bool overrun) {
+    silent_ticks_ = frames_since_step_ == 0 ? silent_ticks_ + 1u : 0u;
+    frames_since_step_ = 0;
+    SensorFrame frame;
+    frame.imu = imu_.read();
+    frame.wheel = motors_.collect();
+    frame.overrun = overrun;
+    const Command command = link_.command(params_.drive);
+    ControlOutput out;
+    if (config_error_ == nullptr) {
+      out = loop_.step(frame, command);
+    } else {
+      out.telemetry.mode = Mode::kFault;
+      out.telemetry.fault = FaultCode::kConfigInvalid;
+    }
+    telemetry_.publish_trace(out);
+    // Entering FAULT puts the drivers to idle (zero torque first); one torque frame per driver
+    // either way, so a lockstep master counts exactly the tick's two.
+    if (out.telemetry.mode == Mode::kFault && !fault_idled_) {
+      motors_.idle();
+      fault_idled_ = true;
+    } else {
+      motors_.write(out.actuator);
+    }
+    // Leaving FAULT (a reset): the idled drivers go back to closed loop, holding zero torque.
+    if (out.telemetry.mode != Mode::kFault && fault_idled_) {
+      motors_.arm();
+      fault_idled_ = false;
+    }
+    telemetry_.publish(counters_.ticks, out, timing);
+    telemetry_.publish_status(counters_.ticks, status(out));
+    ++counters_.ticks;
+    return out;
+  }
 
   // Consecutive ticks before which no frame at all arrived (a silent bus: the peer is gone).
   uint32_t silent_ticks() const { return silent_ticks_; }
@@ -74,22 +167,87 @@ class FirmwareApp {
   // Zero torque, then both drivers to idle (also done once on entering FAULT).
   void stop() { motors_.idle(); }
 
+  // nullptr, or the part of the parameters that failed validation at construction.
+  const char* config_error() const { return config_error_; }
   const FirmwareAppCounters& counters() const { return counters_; }
-  const CanSimpleMotors<hal::CanBus>& motors() const { return motors_; }
-  const CanImu& imu() const { return imu_; }
+  const CanSimpleMotors<Bus>& motors() const { return motors_; }
+  const Imu& imu() const { return imu_; }
+  Imu& imu() { return imu_; }
+  const OperatorLink& link() const { return link_; }
   const ControlLoop& loop() const { return loop_; }
   uint32_t telemetry_failed_sends() const { return telemetry_.failed_sends(); }
 
  private:
-  // true for a SYNC (its tick in `tick`).
-  bool route(const hal::CanFrame& frame, uint32_t& tick);
+  protocol::TelemetryStatus status(const ControlOutput& out) const {
+    protocol::TelemetryStatus s;
+    const Telemetry& t = out.telemetry;
+    s.heading_rad = t.heading_rad;
+    s.yaw_rate_radps = t.yaw_rate_radps;
+    s.yaw_rate_ref_radps = t.yaw_rate_ref_radps;
+    s.disarming = t.disarming;
+    s.arm_ready = t.arm_ready;
+    s.link_fresh = link_.fresh();
+    s.config_error = config_error_code_;
+    const OperatorLinkCounters& c = link_.counters();
+    s.link.bad_checksum = c.bad_checksum;
+    s.link.out_of_range = c.out_of_range;
+    s.link.bad_format = c.bad_format;
+    s.link.repeated_counter = c.repeated_counter;
+    s.link.skipped_counter = c.skipped_counter;
+    return s;
+  }
 
-  hal::CanBus& bus_;
+  // true for a SYNC (its tick in `tick`).
+  bool route(const hal::CanFrame& frame, uint32_t& tick) {
+    ++frames_since_step_;
+    if (!frame.extended && frame.id == protocol::kNmtId) {
+      const auto nmt = protocol::decode_nmt(frame);
+      if (!nmt.ok()) {
+        ++counters_.malformed_frames;
+      } else if (nmt.value.command == protocol::NmtCommand::kStop) {
+        stop_requested_ = true;  // any node id: the drivers stop too, so the loop cannot run on
+      }
+      return false;
+    }
+    if (!frame.extended && frame.id == protocol::kSyncId) {
+      const auto sync = protocol::decode_sync(frame);
+      if (!sync.ok()) {
+        ++counters_.malformed_frames;
+        return false;
+      }
+      if (sync_seen_) counters_.lost_sync_ticks += sync.value.tick - last_sync_ - 1u;
+      sync_seen_ = true;
+      last_sync_ = sync.value.tick;
+      tick = sync.value.tick;
+      return true;
+    }
+    if (!frame.extended && frame.id == protocol::kDriveCommandId) {
+      link_.accept(frame);  // OperatorLink counts its own rejections
+      return false;
+    }
+    if constexpr (requires { imu_.accept(frame); }) {
+      if (imu_.accept(frame)) return false;  // CanImu counts its own malformed frames
+    }
+    switch (motors_.accept(frame)) {
+      case FrameUse::kTaken:
+      case FrameUse::kMalformed:  // counted by CanSimpleMotors
+        break;
+      case FrameUse::kNotOurs:
+        ++counters_.unknown_frames;
+        break;
+    }
+    return false;
+  }
+
+  Bus& bus_;
   FirmwareAppParams params_;
+  const char* config_error_;
+  uint8_t config_error_code_;
   ControlLoop loop_;
-  CanSimpleMotors<hal::CanBus> motors_;
-  CanImu imu_;
-  CanTelemetry telemetry_;
+  CanSimpleMotors<Bus> motors_;
+  Imu imu_;
+  OperatorLink link_;
+  CanTelemetryT<Bus> telemetry_;
   FirmwareAppCounters counters_{};
   uint32_t last_sync_ = 0;
   bool sync_seen_ = false;
@@ -98,5 +256,8 @@ class FirmwareApp {
   uint32_t frames_since_step_ = 0;
   uint32_t silent_ticks_ = 0;
 };
+
+// The app on a bus that carries the IMU too (twip-fw, the PIL image).
+using FirmwareApp = FirmwareAppT<hal::CanBus, CanImu>;
 
 }  // namespace twip::app

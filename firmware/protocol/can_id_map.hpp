@@ -10,6 +10,7 @@
 //   0x100-0x101  IMU sample (gyro, accel)
 //   0x110-0x112  firmware telemetry (state, torque, timing)
 //   0x113-0x116  full-resolution trace (lockstep host-in-the-loop only)
+//   0x120-0x121  operator status (arm state, heading, yaw rate, config; link rejections)
 // Motor node ids above 3 would reach 0x080 and are rejected by MotorParams::validate().
 // firmware/protocol/twip.dbc describes the same map; a test keeps them equal.
 
@@ -33,5 +34,7 @@ inline constexpr uint32_t kTraceReferenceId = 0x113;
 inline constexpr uint32_t kTraceEstimateId = 0x114;
 inline constexpr uint32_t kTraceCommandId = 0x115;
 inline constexpr uint32_t kTracePositionId = 0x116;
+inline constexpr uint32_t kTelemetryStatusId = 0x120;
+inline constexpr uint32_t kTelemetryLinkId = 0x121;
 
 }  // namespace twip::protocol

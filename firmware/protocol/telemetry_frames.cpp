@@ -20,6 +20,21 @@ int16_t quantise(float value, float lsb) {
 }
 
 uint16_t saturate_u16(uint32_t v) { return v > 0xFFFFu ? uint16_t{0xFFFF} : static_cast<uint16_t>(v); }
+uint8_t saturate_u8(uint32_t v) { return v > 0xFFu ? uint8_t{0xFF} : static_cast<uint8_t>(v); }
+
+constexpr float kPi = 3.14159265358979f;
+constexpr uint8_t kStatusDisarming = 1u << 0;
+constexpr uint8_t kStatusArmReady = 1u << 1;
+constexpr uint8_t kStatusLinkFresh = 1u << 2;
+constexpr uint8_t kStatusConfigInvalid = 1u << 3;
+constexpr uint8_t kStatusFlags = kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid;
+
+// The heading grows without bound while turning; the frame shows it modulo one turn.
+float wrap_pi(float a) {
+  if (!std::isfinite(a)) return a;
+  const float w = a - 2.0f * kPi * std::floor((a + kPi) / (2.0f * kPi));
+  return w < kPi ? w : -kPi;
+}
 
 hal::CanFrame make_frame(uint32_t id) {
   hal::CanFrame f;
@@ -69,6 +84,28 @@ hal::CanFrame encode_telemetry_timing(const hal::LoopTiming& timing) {
   return f;
 }
 
+hal::CanFrame encode_telemetry_status(const TelemetryStatus& st) {
+  hal::CanFrame f = make_frame(kTelemetryStatusId);
+  put_i16_le(&f.data[0], quantise(wrap_pi(st.heading_rad), kTelemetryAngleLsbRad));
+  put_i16_le(&f.data[2], quantise(st.yaw_rate_radps, kTelemetryYawRateLsbRadps));
+  put_i16_le(&f.data[4], quantise(st.yaw_rate_ref_radps, kTelemetryYawRateLsbRadps));
+  f.data[6] = static_cast<uint8_t>((st.disarming ? kStatusDisarming : 0u) | (st.arm_ready ? kStatusArmReady : 0u) |
+                                   (st.link_fresh ? kStatusLinkFresh : 0u) |
+                                   (st.config_error != 0 ? kStatusConfigInvalid : 0u));
+  f.data[7] = st.config_error;
+  return f;
+}
+
+hal::CanFrame encode_telemetry_link(const TelemetryLink& l) {
+  hal::CanFrame f = make_frame(kTelemetryLinkId);
+  put_u16_le(&f.data[0], saturate_u16(l.bad_checksum));
+  put_u16_le(&f.data[2], saturate_u16(l.out_of_range));
+  put_u16_le(&f.data[4], saturate_u16(l.bad_format));
+  f.data[6] = saturate_u8(l.repeated_counter);
+  f.data[7] = saturate_u8(l.skipped_counter);
+  return f;
+}
+
 Decoded<TelemetryState> decode_telemetry_state(const hal::CanFrame& frame) {
   const DecodeError e = check(frame, kTelemetryStateId);
   if (e != DecodeError::kNone) return decode_failure<TelemetryState>(e);
@@ -112,6 +149,39 @@ Decoded<hal::LoopTiming> decode_telemetry_timing(const hal::CanFrame& frame) {
   t.compute_us = get_u16_le(&frame.data[4]);
   t.overruns = get_u16_le(&frame.data[6]);
   return {t, DecodeError::kNone};
+}
+
+Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
+  const DecodeError e = check(frame, kTelemetryStatusId);
+  if (e != DecodeError::kNone) return decode_failure<TelemetryStatus>(e);
+  const uint8_t flags = frame.data[6];
+  const bool invalid = (flags & kStatusConfigInvalid) != 0;
+  if ((flags & ~kStatusFlags) != 0 || invalid != (frame.data[7] != 0)) {
+    return decode_failure<TelemetryStatus>(DecodeError::kBadValue);
+  }
+  TelemetryStatus s;
+  if (!read_scaled(frame, 0, kTelemetryAngleLsbRad, s.heading_rad) ||
+      !read_scaled(frame, 2, kTelemetryYawRateLsbRadps, s.yaw_rate_radps) ||
+      !read_scaled(frame, 4, kTelemetryYawRateLsbRadps, s.yaw_rate_ref_radps)) {
+    return decode_failure<TelemetryStatus>(DecodeError::kNonFinite);
+  }
+  s.disarming = (flags & kStatusDisarming) != 0;
+  s.arm_ready = (flags & kStatusArmReady) != 0;
+  s.link_fresh = (flags & kStatusLinkFresh) != 0;
+  s.config_error = frame.data[7];
+  return {s, DecodeError::kNone};
+}
+
+Decoded<TelemetryLink> decode_telemetry_link(const hal::CanFrame& frame) {
+  const DecodeError e = check(frame, kTelemetryLinkId);
+  if (e != DecodeError::kNone) return decode_failure<TelemetryLink>(e);
+  TelemetryLink l;
+  l.bad_checksum = get_u16_le(&frame.data[0]);
+  l.out_of_range = get_u16_le(&frame.data[2]);
+  l.bad_format = get_u16_le(&frame.data[4]);
+  l.repeated_counter = frame.data[6];
+  l.skipped_counter = frame.data[7];
+  return {l, DecodeError::kNone};
 }
 
 }  // namespace twip::protocol

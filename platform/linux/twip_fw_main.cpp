@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/balance_request.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
@@ -43,8 +42,7 @@ void install_signals() {
 }
 
 struct Config {
-  app::FirmwareAppParams app{};
-  Command command{};
+  app::FirmwareAppParams app{};  // app.drive: controller and reference; the operator arms over the bus
   double tick_s = 0.001;
 };
 
@@ -63,10 +61,10 @@ Config configure(const FwArgs& a) {
     const auto p = sim::FirmwareInTheLoop::Params::for_scenario(s, kind);
     c.app.loop = p.loop;
     c.app.motors.motor = {p.motors.left, p.motors.right};
-    c.command = p.command;
+    c.app.drive = p.command;
   } else {
-    c.command.controller = kind;
-    c.command.reference = ReferenceMode::kVelocity;
+    c.app.drive.controller = kind;
+    c.app.drive.reference = ReferenceMode::kVelocity;
   }
   if (dt != c.app.loop.dt_s) {
     const ControlLoop::Params keep = c.app.loop;
@@ -74,8 +72,8 @@ Config configure(const FwArgs& a) {
     c.app.loop.allocator.max_torque_nm = keep.allocator.max_torque_nm;
     c.app.loop.odometry.counts_per_rev = keep.odometry.counts_per_rev;
   }
-  if (a.speed_mps) c.command.target_speed_mps = static_cast<float>(*a.speed_mps);
-  c.command.controller = kind;
+  if (a.speed_mps) c.app.drive.target_speed_mps = static_cast<float>(*a.speed_mps);
+  c.app.drive.controller = kind;
   c.app.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, a.rate_hz * 3 / 10);  // 300 ms
   c.app.telemetry.every_ticks = std::max<uint32_t>(1, a.rate_hz / 100);               // 100 Hz
   c.app.telemetry.trace = a.trace;
@@ -120,7 +118,6 @@ int run(const FwArgs& a) {
     log.emplace(a.log_file, a.lockstep ? AsyncFileSink::WhenBehind::kWait : AsyncFileSink::WhenBehind::kDrop);
 
   auto app = std::make_unique<app::FirmwareApp>(*bus, cfg.app);
-  twip::app::BalanceRequest request(cfg.command);
   Outcome outcome;
   ControlOutput out;
   hal::LoopTiming timing;
@@ -169,8 +166,7 @@ int run(const FwArgs& a) {
       first = false;
       last_tick = tick;
       sim_time_us = static_cast<uint64_t>(tick) * tick_us;
-      out = app->step(request.next(), timing, false);
-      request.saw(out.telemetry.mode);
+      out = app->step(timing, false);
       if (log) log->append(tick, out, timing);
       ++n;
     }
@@ -189,8 +185,7 @@ int run(const FwArgs& a) {
         break;
       }
       app->drain();
-      out = app->step(request.next(), timing, overran);
-      request.saw(out.telemetry.mode);
+      out = app->step(timing, overran);
       if (log) log->append(app->counters().ticks - 1u, out, timing);
       armed_once = armed_once || app->drivers_closed_loop();
       // Until the drivers first answer in closed loop, arm again every 100 ms.

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "firmware/app/balance_request.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
@@ -19,8 +18,17 @@ namespace twip::qemu {
 inline constexpr float kPilSpeedMps = 0.3f;
 inline constexpr ControllerKind kPilController = ControllerKind::kSmcEpe;
 
+inline Command pil_command() {
+  Command c;
+  c.controller = kPilController;
+  c.reference = ReferenceMode::kVelocity;
+  c.target_speed_mps = kPilSpeedMps;
+  return c;
+}
+
 inline app::FirmwareAppParams pil_app_params() {
   app::FirmwareAppParams p;
+  p.drive = pil_command();
   p.loop = ControlLoop::Params::for_robot(RobotParams{});
   p.loop.allocator.max_torque_nm = 19.0f;
   p.motors.motor = {protocol::left_motor_defaults(), protocol::right_motor_defaults()};
@@ -30,14 +38,6 @@ inline app::FirmwareAppParams pil_app_params() {
   p.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
   p.telemetry.trace = true;  // the time master logs the firmware's side from the trace
   return p;
-}
-
-inline Command pil_command() {
-  Command c;
-  c.controller = kPilController;
-  c.reference = ReferenceMode::kVelocity;
-  c.target_speed_mps = kPilSpeedMps;
-  return c;
 }
 
 }  // namespace twip::qemu

@@ -77,7 +77,6 @@ int main() {
   pil.port.init();
   stm32f4::nvic_enable(stm32f4::nvic_regs(), stm32f4::Irq::kUsart1, 1);
 
-  app::BalanceRequest request(qemu::pil_command());
   hal::LoopTiming timing;
   ControlOutput out;
   uint32_t silent_us = 0;
@@ -106,10 +105,9 @@ int main() {
     // USART (QEMU holds it and the rest in the socket) and its interrupt runs afterwards.
     __asm volatile("cpsid i" ::: "memory");
     const uint32_t start = pil.clock.counts();
-    out = pil.app.step(request.next(), timing, false);
+    out = pil.app.step(timing, false);
     const uint32_t end = pil.clock.counts();
     __asm volatile("cpsie i" ::: "memory");
     pil.cost.add(qemu::SysTickClock::instructions(qemu::SysTickClock::span(start, end)));
-    request.saw(out.telemetry.mode);
   }
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "sim_host/sil/firmware_in_the_loop.hpp"
+#include "sim_host/sil/test_stand_arm.hpp"
 
 namespace twip::sim {
 
@@ -42,6 +43,8 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
   const double r = s.plant.robot.r;
   const bool lockstep = !opt.pace;
   bool released = false;
+  TestStandArm arm;  // twip-sim's test-stand operator, here as drive frames
+  bool arm_pressed = false;
   double offset_m = 0.0;
   uint32_t tick = 0;
   const TickController controller = [&](const SensorFrame& frame, double t_s, const PlantState& plant) {
@@ -52,6 +55,11 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
       opt.pace();
       node.drain();
     }
+    // The operator's press and its release, each as one frame before the tick's SYNC: the
+    // tick twip-sim's in-process loop sees them too.
+    const ModeRequest request = arm.next();
+    if (request == ModeRequest::kArm || arm_pressed) node.send_operator(request);
+    arm_pressed = request == ModeRequest::kArm;
     node.publish(tick, frame, lockstep);
     if (lockstep) {
       switch (node.wait_torques(opt.firmware_timeout_us)) {
@@ -69,6 +77,7 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
     }
     ++tick;
     const FirmwareTrace& tr = node.trace();
+    arm.saw(tr.command.mode);
     released = released || tr.command.mode == Mode::kBalance;
     const FirmwareReport report{tr.command.mode,          tr.position.pos_m,           tr.command.tau_cmd_nm,
                                 tr.reference.pos_ref_m,   tr.reference.vel_ref_mps,    tr.estimate.theta_b_ref_rad,

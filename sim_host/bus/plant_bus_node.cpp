@@ -5,6 +5,7 @@
 
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/sync_frame.hpp"
@@ -262,6 +263,16 @@ bool PlantBusNode::take_one(uint32_t timeout_us) {
   if (bus_.receive(frame, timeout_us) != hal::CanResult::kOk) return false;
   take(frame);
   return true;
+}
+
+void PlantBusNode::send_operator(ModeRequest request, float speed_mps, float yaw_rate_radps) {
+  protocol::DriveCommand c;
+  c.speed_mps = speed_mps;
+  c.yaw_rate_radps = yaw_rate_radps;
+  c.request = static_cast<protocol::OperatorRequest>(request);  // the same values (command.hpp)
+  c.counter = operator_counter_;
+  operator_counter_ = static_cast<uint8_t>((operator_counter_ + 1u) % protocol::kDriveCounterModulo);
+  send(protocol::encode_drive_command(c));
 }
 
 void PlantBusNode::send_stop() { send(protocol::encode_nmt(protocol::Nmt{protocol::NmtCommand::kStop, 0})); }

@@ -17,6 +17,7 @@
 #include <deque>
 #include <utility>
 
+#include "firmware/loop/command.hpp"
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -71,6 +72,9 @@ class PlantBusNode {
   bool take_one(uint32_t timeout_us);
   // NMT Stop to all nodes: the run is over.
   void send_stop();
+  // The operator's drive command with the request level held this tick; the rolling counter
+  // is the node's (+1 per frame). Send before publish() so it lands before the tick's SYNC.
+  void send_operator(ModeRequest request, float speed_mps = 0.0f, float yaw_rate_radps = 0.0f);
 
   // Both axes in closed-loop torque control, as the firmware commanded.
   bool armed() const;
@@ -113,6 +117,7 @@ class PlantBusNode {
   FirmwareTrace trace_{};
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
+  uint8_t operator_counter_ = 0;
 };
 
 }  // namespace twip::sim

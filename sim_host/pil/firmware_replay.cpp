@@ -65,7 +65,6 @@ TorqueComparison replay_on_host(const std::vector<RecordedFrame>& record) {
   if (const char* bad = params.validate()) throw std::runtime_error(std::string("PIL configuration rejected: ") + bad);
   ReplayBus bus(record);
   app::FirmwareApp firmware(bus, params);
-  app::BalanceRequest request(qemu::pil_command());
   const hal::LoopTiming timing;
   // pil_main.cpp's loop, less the waiting: the record holds every frame the target took.
   firmware.start();
@@ -77,7 +76,7 @@ TorqueComparison replay_on_host(const std::vector<RecordedFrame>& record) {
       break;
     }
     if (w != app::SyncWait::kSync) break;
-    request.saw(firmware.step(request.next(), timing, false).telemetry.mode);
+    firmware.step(timing, false);
   }
 
   std::vector<hal::CanFrame> target, host;

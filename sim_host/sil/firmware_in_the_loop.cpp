@@ -45,16 +45,17 @@ const char* FirmwareInTheLoop::Params::validate() const {
 }
 
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params), drivers_(params.motors), loop_(params.loop), request_(params.command) {}
+    : params_(params), drivers_(params.motors), loop_(params.loop), command_(params.command) {}
 
 FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
   Tick t;
-  t.out = loop_.step(frame, request_.next());
-  request_.saw(t.out.telemetry.mode);
-  t.released = request_.released();
+  command_.request = arm_.next();
+  t.out = loop_.step(frame, command_);
+  arm_.saw(t.out.telemetry.mode);
+  t.released = arm_.released();
   t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)
                                             : std::array<double, kWheelCount>{};
   return t;

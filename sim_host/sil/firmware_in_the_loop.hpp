@@ -4,8 +4,8 @@
 // and its torques handed back through them. Nothing on the firmware side knows it is
 // simulated; the only simulation-side knowledge here is the boot protocol of a test stand:
 //
-//   BOOT -> STANDBY (the supervisor has seen fresh sensors) -> request BALANCE once ->
-//   BALANCE: released. Until then the robot is held still (the caller does not step the
+//   BOOT -> STANDBY (the supervisor has seen fresh sensors) -> the operator presses arm
+//   (TestStandArm, a request edge) -> BALANCE: released. Until then the robot is held still (the caller does not step the
 //   plant), exactly as tests/closed_loop does and as a lockstep twip-plant must.
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
@@ -16,11 +16,11 @@
 
 #include <array>
 
-#include "firmware/app/balance_request.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/motor_drivers.hpp"
+#include "sim_host/sil/test_stand_arm.hpp"
 
 namespace twip::sim {
 
@@ -55,7 +55,8 @@ class FirmwareInTheLoop {
   Params params_;
   MotorDrivers drivers_;
   ControlLoop loop_;
-  app::BalanceRequest request_;  // the test stand's boot protocol
+  Command command_;      // params.command with the test stand's request
+  TestStandArm arm_;     // the test stand's operator
 };
 
 // The firmware's ControllerKind for a scenario's controller choice (false for kNone).

@@ -75,13 +75,12 @@ TEST_CASE("GIVEN the plant node and the firmware app on one loopback bus WHEN ti
   node.drain();
   REQUIRE(node.armed());
 
-  Command cmd;
   for (uint32_t k = 0; k < 20; ++k) {
     node.publish(k, upright_frame(static_cast<int32_t>(k)), true);
     uint32_t tick = 0;
     REQUIRE(fw.wait_sync(0, tick) == app::SyncWait::kSync);
     CHECK(tick == k);
-    fw.step(cmd, hal::LoopTiming{}, false);
+    fw.step(hal::LoopTiming{}, false);
     REQUIRE(node.wait_torques(0) == sim::PlantBusNode::Wait::kTorques);
     CHECK(node.trace().complete);
   }
@@ -132,7 +131,7 @@ TEST_CASE("GIVEN frames with unknown ids and truncated driver frames WHEN draine
   CHECK(fw.counters().unknown_frames == 1u);
   CHECK(fw.motors().malformed_frames() == 1u);
   CHECK(fw.counters().malformed_frames == 1u);
-  const ControlOutput out = fw.step(Command{}, hal::LoopTiming{}, false);
+  const ControlOutput out = fw.step(hal::LoopTiming{}, false);
   CHECK(out.telemetry.mode == Mode::kBoot);
   CHECK_FALSE(out.actuator.enable);
 }

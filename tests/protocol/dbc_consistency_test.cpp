@@ -98,6 +98,19 @@ std::vector<Sample> all_samples() {
   v.push_back({encode_nmt(Nmt{NmtCommand::kStop, 0}), {{"Nmt_Command", 2}, {"Nmt_Node", 0}}});
   v.push_back({encode_trace_command(out),
                {{"Tau_Cmd", -37.5}, {"Mode", 3}, {"Fault", 6}, {"Enable", 0}, {"Saturated", 1}}});
+  TelemetryStatus st;
+  st.heading_rad = -1.25f;
+  st.yaw_rate_radps = 0.5f;
+  st.yaw_rate_ref_radps = -2.75f;
+  st.arm_ready = true;
+  st.link_fresh = true;
+  st.config_error = 2;
+  v.push_back({encode_telemetry_status(st),
+               {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 1},
+                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Error", 2}}});
+  v.push_back({encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300}),
+               {{"Bad_Checksum", 65535}, {"Out_Of_Range", 3}, {"Bad_Format", 513}, {"Repeated_Counter", 7},
+                {"Skipped_Counter", 255}}});
   return v;
 }
 
@@ -152,6 +165,9 @@ TEST_CASE("the DBC scale factors are the codecs' LSBs, in the project's units") 
   CHECK(factor(kTelemetryStateId, "Theta_B") == doctest::Approx(kTelemetryAngleLsbRad).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Torque_Left") == doctest::Approx(kTelemetryWheelTorqueLsbNm).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Tau_Cmd") == doctest::Approx(kTelemetryPlanarTorqueLsbNm).epsilon(1e-7));
+  CHECK(factor(kTelemetryStatusId, "Heading") == doctest::Approx(kTelemetryAngleLsbRad).epsilon(1e-7));
+  CHECK(factor(kTelemetryStatusId, "Yaw_Rate") == doctest::Approx(kTelemetryYawRateLsbRadps).epsilon(1e-7));
+  CHECK(dbc.at(kTelemetryStatusId).find("Yaw_Rate")->unit == "rad/s");
   CHECK(factor(kDriveCommandId, "Speed_Target") == doctest::Approx(kDriveSpeedLsbMps).epsilon(1e-7));
   CHECK(factor(kDriveCommandId, "Yaw_Rate_Target") == doctest::Approx(kDriveYawRateLsbRadps).epsilon(1e-7));
   CHECK(dbc.at(kDriveCommandId).find("Speed_Target")->unit == "m/s");

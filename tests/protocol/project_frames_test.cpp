@@ -104,7 +104,50 @@ TEST_CASE("telemetry saturates out-of-range values and marks NaN as not availabl
 
 TEST_CASE("telemetry decoders reject undefined modes, stray flags and wrong lengths") {
   CHECK(decode_telemetry_state(frame(0x110, {4, 0, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);
-  CHECK(decode_telemetry_state(frame(0x110, {1, 8, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);
+  CHECK(decode_telemetry_state(frame(0x110, {1, 10, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);
   CHECK(decode_telemetry_torque(frame(0x111, {0, 0, 0, 0, 0, 0, 0x04, 0})).error == DecodeError::kBadValue);
   CHECK(decode_telemetry_timing(frame(0x112, {0, 0, 0, 0, 0, 0, 0})).error == DecodeError::kWrongLength);
+}
+
+TEST_CASE("the operator status and link frames match hand-built bytes; the heading is sent modulo one turn") {
+  TelemetryStatus st;
+  st.heading_rad = -1.25f;        // -12500 counts of 1e-4 rad
+  st.yaw_rate_radps = 0.5f;       // 500 counts of 1e-3 rad/s
+  st.yaw_rate_ref_radps = -2.75f; // -2750 counts
+  st.arm_ready = true;
+  st.link_fresh = true;
+  st.config_error = 2;            // motors
+  CHECK(hex(encode_telemetry_status(st)) == "2C CF F4 01 42 F5 0E 02");
+  CHECK(encode_telemetry_status(st).id == 0x120);
+  const auto d = decode_telemetry_status(encode_telemetry_status(st));
+  REQUIRE(d.ok());
+  CHECK(d.value.heading_rad == doctest::Approx(-1.25f).epsilon(1e-6));
+  CHECK(d.value.yaw_rate_ref_radps == doctest::Approx(-2.75f).epsilon(1e-6));
+  CHECK_FALSE(d.value.disarming);
+  CHECK(d.value.arm_ready);
+  CHECK(d.value.link_fresh);
+  CHECK(d.value.config_error == 2);
+
+  st = TelemetryStatus{};
+  st.heading_rad = 0.5f + 4.0f * 3.14159265f;  // two turns left, then 0.5 rad
+  st.disarming = true;
+  CHECK(hex(encode_telemetry_status(st)) == "88 13 00 00 00 00 01 00");
+
+  CHECK(hex(encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300})) == "FF FF 03 00 01 02 07 FF");
+  CHECK(encode_telemetry_link(TelemetryLink{}).id == 0x121);
+  const auto l = decode_telemetry_link(encode_telemetry_link(TelemetryLink{1, 2, 3, 4, 5}));
+  REQUIRE(l.ok());
+  CHECK(l.value.bad_format == 3u);
+  CHECK(l.value.skipped_counter == 5u);
+}
+
+TEST_CASE("the status decoder rejects stray flags and a config error without its flag") {
+  CanFrame f = encode_telemetry_status(TelemetryStatus{});
+  f.data[6] = 0x10;
+  CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
+  f.data[6] = 0x00;
+  f.data[7] = 3;
+  CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
+  f.dlc = 7;
+  CHECK(decode_telemetry_status(f).error == DecodeError::kWrongLength);
 }
