@@ -10,7 +10,8 @@ add_library(twip_sim_cli STATIC
 target_link_libraries(twip_sim_cli PUBLIC twip_sim Threads::Threads)
 target_compile_definitions(twip_sim_cli PUBLIC
   TWIP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios"
-  TWIP_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/plots.py")
+  TWIP_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/plots.py"
+  TWIP_ANIMATE_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/animate.py")
 twip_warnings(twip_sim_cli)
 
 add_executable(twip-sim main.cpp)

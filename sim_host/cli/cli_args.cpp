@@ -52,6 +52,10 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.plots = false;
     return true;
   }
+  if (args[i] == "--animate") {
+    s.animate = true;
+    return true;
+  }
   if (take_option(args, i, "--out", value)) {
     s.out_dir = value;
   } else if (take_option(args, i, "--seed", value)) {
@@ -107,6 +111,27 @@ CliArgs parse_run(const std::vector<std::string>& args) {
   return cli;
 }
 
+CliArgs parse_animate(const std::vector<std::string>& args) {
+  CliArgs cli;
+  cli.command = CliCommand::kAnimate;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string value;
+    if (take_option(args, i, "--out", value)) {
+      cli.animate.out = value;
+      continue;
+    }
+    if (take_option(args, i, "--fps", value)) {
+      cli.animate.fps = parse_positive("--fps", value, 60.0);
+      continue;
+    }
+    reject(args[i]);
+    if (!cli.animate.log.empty()) throw UsageError("unexpected argument '" + args[i] + "': 'animate' takes one run log");
+    cli.animate.log = args[i];
+  }
+  if (cli.animate.log.empty()) throw UsageError("'animate' needs a run log: twip-sim animate RUN.csv");
+  return cli;
+}
+
 }  // namespace
 
 CliArgs parse_cli(const std::vector<std::string>& args) {
@@ -118,6 +143,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
     return cli;
   }
   if (args[0] == "run") return parse_run(args);
+  if (args[0] == "animate") return parse_animate(args);
   if (args[0] == "demo") {
     if (args.size() > 1) throw UsageError("'demo' takes no arguments");
     cli.command = CliCommand::kDemo;
@@ -135,6 +161,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
 const char* usage_text() {
   return "usage: twip-sim [OPTIONS]          the default study (below)\n"
          "       twip-sim run FILE.toml [--controller NAME|all] [OPTIONS]\n"
+         "       twip-sim animate RUN.csv [--out FILE.gif] [--fps N]\n"
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
@@ -158,6 +185,10 @@ const char* usage_text() {
          "  --plant MODEL      overrides [plant] model: terrain, paper or mujoco (the MuJoCo\n"
          "                     plant, sim_host/mujoco/README.md)\n"
          "  --no-plots         skip the plots\n"
+         "  --animate          also a GIF per scenario of its smc-epe-plus run (or its\n"
+         "                     first controller's): OUT/<scenario>/<controller>.gif\n"
+         "animate  a run log (any twip-sim or twip-plant CSV) as a GIF: the wheel and body to\n"
+         "         scale on the ground, true and estimated slope; default RUN.gif, 10 fps\n"
          "\n"
          "Errors are measured after a 2 s start window (see out/report.md).\n"
          "exit status: 0 done, 2 bad input (one line on stderr says what), 1 internal error\n";

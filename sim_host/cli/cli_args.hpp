@@ -23,6 +23,7 @@ struct StudyArgs {
   std::string out_dir = "out";
   ScenarioOverrides overrides;
   bool plots = true;  // --no-plots: skip the matplotlib step
+  bool animate = false;  // --animate: a GIF per scenario of its best controller's run
 };
 
 struct RunArgs {
@@ -31,12 +32,20 @@ struct RunArgs {
   bool all_controllers = false;                // --controller all: lqr smc smc-epe smc-epe-plus
 };
 
-enum class CliCommand { kStudy, kDemo, kHelp, kRun };
+// `animate RUN.csv`: the run log as a GIF (sim_host/report/animate.py).
+struct AnimateArgs {
+  std::string log;
+  std::string out;     // empty: RUN.gif beside the log
+  double fps = 10.0;   // frames per simulated second
+};
+
+enum class CliCommand { kStudy, kDemo, kHelp, kRun, kAnimate };
 
 struct CliArgs {
   CliCommand command = CliCommand::kStudy;
   StudyArgs study;
   RunArgs run;
+  AnimateArgs animate;
 };
 
 CliArgs parse_cli(const std::vector<std::string>& args);  // args without argv[0]

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -86,6 +87,27 @@ int study_command(const CliArgs& cli, const std::string& command) {
   const Clock::time_point t1 = Clock::now();
   if (cli.study.plots) plots = make_plots(spec.out_dir);
   ctx.plots = plots.made;
+  if (cli.study.animate) {
+    // One per scenario: its smc-epe-plus run (the best mode), else its first controller's.
+    std::string last;
+    for (const RunMetrics& m : runs) {
+      if (m.scenario == last) continue;
+      last = m.scenario;
+      std::string controller = m.controller;
+      for (const RunMetrics& n : runs)
+        if (n.scenario == m.scenario && n.controller == "smc-epe-plus") controller = n.controller;
+      const std::string rel = m.scenario + "/" + controller + ".gif";
+      const std::filesystem::path dir(spec.out_dir);
+      const PlotOutcome a = make_animation((dir / (m.scenario + "/" + controller + ".csv")).string(),
+                                           (dir / rel).string(), 10.0);
+      if (a.made) {
+        ctx.animations.push_back(rel);
+      } else {
+        std::cout << a.note << "\n";
+        break;
+      }
+    }
+  }
   write_report(spec.out_dir, runs, ctx);
 
   char line[256];
@@ -113,6 +135,15 @@ int main(int argc, char** argv) {
       case CliCommand::kDemo:
         run_plant_demo(TWIP_SCENARIO_DIR, std::cout);
         return kExitOk;
+      case CliCommand::kAnimate: {
+        const AnimateArgs& a = cli.animate;
+        const std::string gif = a.out.empty() ? std::filesystem::path(a.log).replace_extension(".gif").string() : a.out;
+        if (!std::filesystem::is_regular_file(a.log)) return bad_input(a.log + ": no such run log");
+        const PlotOutcome o = make_animation(a.log, gif, a.fps);
+        if (!o.made) return bad_input(o.note);
+        std::cout << "wrote " << gif << "\n";
+        return kExitOk;
+      }
       case CliCommand::kRun:
       case CliCommand::kStudy:
         return study_command(cli, command_line(argc, argv));

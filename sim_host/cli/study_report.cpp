@@ -39,6 +39,23 @@ PlotOutcome make_plots(const std::string& out_dir) {
   return o;
 }
 
+PlotOutcome make_animation(const std::string& csv, const std::string& gif, double fps) {
+  PlotOutcome o;
+  const std::string probe = std::string(kPython) + " -c 'import matplotlib, PIL' >/dev/null 2>&1";
+  if (!std::filesystem::exists(kPython) || std::system(probe.c_str()) != 0) {
+    o.note = "no animation: /usr/bin/python3 cannot import matplotlib and PIL (apt-get install python3-matplotlib python3-pil)";
+    return o;
+  }
+  const std::string cmd = std::string(kPython) + " " + quoted(TWIP_ANIMATE_SCRIPT) + " " + quoted(csv) +
+                          " --out " + quoted(gif) + " --fps " + std::to_string(fps) + " >/dev/null";
+  if (std::system(cmd.c_str()) != 0) {
+    o.note = "no animation: " + std::string(TWIP_ANIMATE_SCRIPT) + " failed on " + csv + " (its message is above)";
+    return o;
+  }
+  o.made = true;
+  return o;
+}
+
 std::string report_markdown(const std::vector<RunMetrics>& runs, const ReportContext& ctx) {
   char line[512];
   std::string out = "# twip-sim study\n\n";
@@ -55,6 +72,11 @@ std::string report_markdown(const std::vector<RunMetrics>& runs, const ReportCon
   out += line;
   out += "## Comparison\n\n" + comparison_markdown(runs) + "\n";
   out += "## Reading\n\n" + study_reading(runs);
+  if (!ctx.animations.empty()) {
+    out += "## Animations\n\n`twip-sim animate RUN.csv` draws any run log the same way.\n\n";
+    for (const std::string& a : ctx.animations) out += "![" + a + "](" + a + ")\n";
+    out += "\n";
+  }
   out += "## Plots\n\n";
   if (!ctx.plots) {
     out += "None were made: `/usr/bin/python3` with `python3-matplotlib` is needed "
