@@ -120,7 +120,7 @@ TEST_CASE("malformed TOML, unknown names and missing files give one line naming 
   check_names("controller.toml", edited("kind = \"none\"", "kind = \"pid\""), 12, "controller.kind",
               "unknown controller 'pid'");
   check_names("model.toml", std::string(kGoodScenario) + "[plant]\nmodel = \"exact\"\n", 18, "plant.model",
-              "\"terrain\" or \"paper\"");
+              "\"terrain\", \"paper\" or \"mujoco\"");
   try {
     load_scenario("/nonexistent/dir/x.toml");
     FAIL("no error");

@@ -3,5 +3,6 @@
 if(TWIP_MUJOCO_INCLUDE AND TWIP_MUJOCO_LIB)
   add_executable(mujoco_crosscheck main.cpp)
   target_link_libraries(mujoco_crosscheck PRIVATE twip_sim)
+  target_compile_definitions(mujoco_crosscheck PRIVATE TWIP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios")
   twip_warnings(mujoco_crosscheck)
 endif()
