@@ -154,7 +154,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
     for (int i = 0; i < d->ncon; ++i) deepest = std::min(deepest, d->contact[i].dist);
     qr[qz] -= deepest;
   }
-  const double v = r_speed(initial);
+  const double v = config.robot.r * initial.dtheta_w;
   double* vr = d->qvel + mj.v_root;
   vr[0] = v * std::cos(k0.alpha_rad);
   if (mj.free) {
@@ -170,8 +170,6 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   read_state(velocities());
   kin_.ddtheta_w_radps2 = kin_.ddtheta_b_radps2 = kin_.axle_accel_x_mps2 = kin_.axle_accel_z_mps2 = 0.0;
 }
-
-double MujocoPlant::r_speed(const PlantState& s) const { return config_.robot.r * s.dtheta_w; }
 
 MujocoPlant::~MujocoPlant() = default;
 
@@ -196,15 +194,15 @@ ChassisMotion MujocoPlant::chassis() const {
   return c;
 }
 
-std::array<double, 5> MujocoPlant::velocities() const {
+std::array<double, 4> MujocoPlant::velocities() const {
   const mjData* d = mj_->d;
   const ChassisMotion c = chassis();
   const double dtb = c.omega[1];
   const double dphi = 0.5 * (d->qvel[mj_->v_left] + d->qvel[mj_->v_right]);
-  return {c.vel[0] * std::cos(pose_.yaw_rad) + c.vel[1] * std::sin(pose_.yaw_rad), c.vel[2], dtb, dtb + dphi, 0.0};
+  return {c.vel[0] * std::cos(pose_.yaw_rad) + c.vel[1] * std::sin(pose_.yaw_rad), c.vel[2], dtb, dtb + dphi};
 }
 
-void MujocoPlant::read_state(const std::array<double, 5>& v0) {
+void MujocoPlant::read_state(const std::array<double, 4>& v0) {
   const Mj& mj = *mj_;
   const mjData* d = mj.d;
   const ChassisMotion cm = chassis();
@@ -251,7 +249,7 @@ void MujocoPlant::read_state(const std::array<double, 5>& v0) {
     kin_.alpha_rad = std::atan2(-(nx * hx + ny * hy), nz);
     kin_.contact_x_m = cx / n;
   }
-  const std::array<double, 5> v1 = velocities();
+  const std::array<double, 4> v1 = velocities();
   const double dt = config_.tick_s;
   kin_.axle_accel_x_mps2 = (v1[0] - v0[0]) / dt;
   kin_.axle_accel_z_mps2 = (v1[1] - v0[1]) / dt;
@@ -269,7 +267,7 @@ void MujocoPlant::step(const std::array<double, 2>& tau_cmd_nm) {
   mjData* d = mj_->d;
   d->ctrl[0] = lagged_nm_[0];
   d->ctrl[1] = lagged_nm_[1];
-  const std::array<double, 5> v0 = velocities();
+  const std::array<double, 4> v0 = velocities();
   for (int i = 0; i < steps_per_tick_; ++i) mj_step(mj_->m, d);
   if (d->warning[mjWARN_BADQACC].number > 0)
     throw std::runtime_error("MuJoCo plant: simulation unstable (bad acceleration) at t = " +

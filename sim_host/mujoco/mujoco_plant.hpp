@@ -62,9 +62,8 @@ class MujocoPlant final : public SimPlant {
  private:
   struct Mj;
   ChassisMotion chassis() const;
-  void read_state(const std::array<double, 5>& v0);
-  std::array<double, 5> velocities() const;  // vx, vz (heading frame), dtheta_b, dtheta_w, 0
-  double r_speed(const PlantState& s) const;
+  void read_state(const std::array<double, 4>& v0);
+  std::array<double, 4> velocities() const;  // axle vx, vz (heading frame), dtheta_b, dtheta_w
 
   PlantConfig config_;
   std::unique_ptr<Mj> mj_;
