@@ -6,6 +6,8 @@
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
+#include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "platform/linux/loopback_can_bus.hpp"
@@ -134,4 +136,156 @@ TEST_CASE("GIVEN frames with unknown ids and truncated driver frames WHEN draine
   const ControlOutput out = fw.step(hal::LoopTiming{}, false);
   CHECK(out.telemetry.mode == Mode::kBoot);
   CHECK_FALSE(out.actuator.enable);
+}
+
+namespace {
+
+// The plant node, the firmware app and an operator's listener on one loopback bus, ticked
+// in lockstep the way twip-plant and twip-fw run.
+struct Stand {
+  platform::LoopbackHub hub;
+  std::unique_ptr<platform::LoopbackCanBus> plant_port = hub.connect("plant");
+  std::unique_ptr<platform::LoopbackCanBus> fw_port = hub.connect("fw");
+  std::unique_ptr<platform::LoopbackCanBus> listener = hub.connect("operator");
+  sim::PlantBusNode node{*plant_port, sim::PlantBusNode::Params{}, sim::BusFaults{}, 1};
+  app::FirmwareApp fw;
+  uint32_t k = 0;
+  protocol::TelemetryStatus status{};  // the latest status frame the listener saw
+  protocol::TelemetryLink link{};      // the latest link frame
+  bool status_seen = false;
+
+  explicit Stand(const app::FirmwareAppParams& params) : fw(*fw_port, params) {
+    fw.start();
+    node.drain();
+  }
+
+  // One tick; the operator's frame (if any) goes out before the SYNC.
+  ControlOutput tick(const hal::CanFrame* operator_frame = nullptr) {
+    if (operator_frame != nullptr) plant_port->send(*operator_frame);
+    node.publish(k, upright_frame(static_cast<int32_t>(k)), true);
+    uint32_t tick = 0;
+    REQUIRE(fw.wait_sync(0, tick) == app::SyncWait::kSync);
+    const ControlOutput out = fw.step(hal::LoopTiming{}, false);
+    REQUIRE(node.wait_torques(0) == sim::PlantBusNode::Wait::kTorques);
+    node.drain();  // an idle command follows its torque frame
+    hal::CanFrame f;
+    while (listener->receive(f, 0) == hal::CanResult::kOk) {
+      if (f.id == protocol::kTelemetryLinkId) {
+        const auto d = protocol::decode_telemetry_link(f);
+        REQUIRE(d.ok());
+        link = d.value;
+      }
+      if (f.id != protocol::kTelemetryStatusId) continue;
+      const auto d = protocol::decode_telemetry_status(f);
+      REQUIRE(d.ok());
+      status = d.value;
+      status_seen = true;
+    }
+    ++k;
+    return out;
+  }
+};
+
+hal::CanFrame operator_frame(uint8_t counter, protocol::OperatorRequest r) {
+  return protocol::encode_drive_command(protocol::DriveCommand{0.0f, 0.0f, r, counter});
+}
+
+}  // namespace
+
+TEST_CASE("GIVEN power-up with no operator WHEN 2 s of ticks run THEN the loop waits in STANDBY and every torque the drivers hold is zero") {
+  Stand st(app::FirmwareAppParams{});
+  ControlOutput out;
+  for (int i = 0; i < 2000; ++i) {
+    out = st.tick();
+    REQUIRE_FALSE(out.actuator.enable);
+    REQUIRE(st.node.motor_torque_nm()[0] == 0.0f);
+    REQUIRE(st.node.motor_torque_nm()[1] == 0.0f);
+  }
+  CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK(st.status.arm_ready);
+  CHECK_FALSE(st.status.link_fresh);
+}
+
+TEST_CASE("GIVEN STANDBY WHEN the operator presses arm in a drive frame THEN that tick balances; WHEN e-stop THEN that very tick has zero torque and both drivers go idle") {
+  Stand st(app::FirmwareAppParams{});
+  ControlOutput out;
+  for (int i = 0; i < 20; ++i) out = st.tick();
+  REQUIRE(out.telemetry.mode == Mode::kStandby);
+  const hal::CanFrame arm = operator_frame(0, protocol::OperatorRequest::kArm);
+  out = st.tick(&arm);
+  CHECK(out.telemetry.mode == Mode::kBalance);
+  CHECK(out.actuator.enable);
+  for (uint8_t c = 1; c < 10; ++c) {
+    const hal::CanFrame held = operator_frame(c, protocol::OperatorRequest::kArm);
+    out = st.tick(&held);
+    REQUIRE(out.actuator.enable);
+  }
+  CHECK(st.node.armed());
+  const hal::CanFrame estop = operator_frame(10, protocol::OperatorRequest::kEstop);
+  out = st.tick(&estop);
+  CHECK(out.telemetry.mode == Mode::kFault);
+  CHECK(out.telemetry.fault == FaultCode::kEstop);
+  CHECK_FALSE(out.actuator.enable);
+  CHECK(st.node.motor_torque_nm()[0] == 0.0f);
+  CHECK(st.node.motor_torque_nm()[1] == 0.0f);
+  CHECK(st.node.idled());
+  CHECK(st.fw.link().counters().applied == 11u);
+}
+
+TEST_CASE("GIVEN e-stop latched WHEN reset, released and arm pressed THEN the drivers are back in closed loop and the robot balances") {
+  Stand st(app::FirmwareAppParams{});
+  for (int i = 0; i < 20; ++i) st.tick();
+  uint8_t n = 0;
+  const auto send = [&](protocol::OperatorRequest r) {
+    const hal::CanFrame f = operator_frame(n, r);
+    n = static_cast<uint8_t>((n + 1) % 16);
+    return st.tick(&f);
+  };
+  send(protocol::OperatorRequest::kEstop);
+  REQUIRE(st.node.idled());
+  CHECK(send(protocol::OperatorRequest::kReset).telemetry.mode == Mode::kStandby);
+  st.node.drain();
+  CHECK(st.node.armed());
+  CHECK_FALSE(send(protocol::OperatorRequest::kArm).actuator.enable);  // reset -> arm is no press
+  send(protocol::OperatorRequest::kNone);
+  CHECK(send(protocol::OperatorRequest::kArm).telemetry.mode == Mode::kBalance);
+}
+
+TEST_CASE("GIVEN bad drive frames WHEN taken THEN they are counted by reason, shown in the link frame, and never arm") {
+  Stand st(app::FirmwareAppParams{});
+  for (int i = 0; i < 20; ++i) st.tick();
+  hal::CanFrame bad = operator_frame(0, protocol::OperatorRequest::kArm);
+  bad.data[7] ^= 0xFF;
+  CHECK_FALSE(st.tick(&bad).actuator.enable);
+  const hal::CanFrame fast = protocol::encode_drive_command(
+      protocol::DriveCommand{2.5f, 0.0f, protocol::OperatorRequest::kArm, 0});
+  CHECK_FALSE(st.tick(&fast).actuator.enable);
+  CHECK(st.fw.link().counters().bad_checksum == 1u);
+  CHECK(st.fw.link().counters().out_of_range == 1u);
+  CHECK(st.fw.counters().unknown_frames == 0u);
+  // THEN the next telemetry set (every 10 ticks) carries the counts
+  for (int i = 0; i < 10; ++i) st.tick();
+  CHECK(st.link.bad_checksum == 1u);
+  CHECK(st.link.out_of_range == 1u);
+  CHECK(st.link.skipped_counter == 0u);
+}
+
+TEST_CASE("GIVEN parameters that fail validation WHEN run and armed THEN the app never runs the loop, never arms the drivers, and names the bad part in its status") {
+  app::FirmwareAppParams bad;
+  bad.loop.dt_s = 0.0f;
+  REQUIRE(bad.validate() != nullptr);
+  Stand st(bad);
+  CHECK(std::string(st.fw.config_error()) == "loop");
+  CHECK_FALSE(st.node.armed());  // start() did not put the drivers in closed loop
+  for (int i = 0; i < 20; ++i) st.tick();
+  const hal::CanFrame none = operator_frame(0, protocol::OperatorRequest::kNone);
+  st.tick(&none);
+  const hal::CanFrame arm = operator_frame(1, protocol::OperatorRequest::kArm);
+  const ControlOutput out = st.tick(&arm);
+  CHECK(out.telemetry.mode == Mode::kFault);
+  CHECK(out.telemetry.fault == FaultCode::kConfigInvalid);
+  CHECK_FALSE(out.actuator.enable);
+  CHECK(st.node.motor_torque_nm()[0] == 0.0f);
+  REQUIRE(st.status_seen);
+  CHECK(st.status.config_error == 1);  // 1 = loop
 }

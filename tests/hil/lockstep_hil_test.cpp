@@ -94,6 +94,34 @@ TEST_CASE("GIVEN paper-piecewise for 10 s with smc-epe WHEN run in lockstep over
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("GIVEN power-up in lockstep WHEN the operator has not pressed arm THEN every torque frame is zero; the arm press is the drive frame that releases the robot") {
+  const std::string dir = scratch_dir("arm");
+  const std::string scenario = scenario_copy(dir, "paper-piecewise", 1.0);
+  HilPair p = start_lockstep(scenario, {"--candump", dir + "/plant.candump"}, {});
+  run_to_end(p, 60s);
+  int torques_before = 0, nonzero_before = 0, nonzero_after = 0, arm_frames = 0;
+  bool armed = false;
+  for (const DumpLine& d : candump_lines(read_file(dir + "/plant.candump"))) {
+    // 0x090 drive command: byte 4 is the request, 1 = arm
+    if (d.id == 0x090 && d.data.size() == 16 && d.data.substr(8, 2) == "01") {
+      armed = true;
+      ++arm_frames;
+    }
+    if (d.id != 0x02E && d.id != 0x04E) continue;
+    if (!armed) {
+      ++torques_before;
+      nonzero_before += zero_torque(d.data) ? 0 : 1;
+    } else {
+      nonzero_after += zero_torque(d.data) ? 0 : 1;
+    }
+  }
+  CHECK(torques_before >= 20);  // BOOT and STANDBY ticks, two motors each
+  CHECK(nonzero_before == 0);
+  CHECK(arm_frames == 1);       // one press: the firmware arms on it
+  CHECK(nonzero_after > 0);     // and then balances
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("GIVEN sensor frame loss below the staleness limit WHEN running THEN the robot keeps balancing") {
   const std::string dir = scratch_dir("loss_low");
   const std::string scenario = scenario_copy(dir, "paper-piecewise", 4.0);

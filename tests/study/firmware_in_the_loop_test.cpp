@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 
 #include "sim_host/plant/sensors/sensor_suite.hpp"
@@ -84,4 +85,31 @@ TEST_CASE("a scenario run logs from release: LQR balances 3 s on flat ground fro
   CHECK(rows == 3000);
   CHECK(r.held_ticks > 0);
   CHECK(std::fabs(last_tilt) < 0.02);
+}
+
+TEST_CASE("SIL power-up: with no operator press the firmware never produces torque, standing or falling") {
+  // GIVEN the scenario's firmware configuration and plant, the robot free from the first tick
+  const Scenario s = parse_scenario(kFlat, "flat.toml");
+  const FirmwareInTheLoop::Params p = FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr);
+  twip::ControlLoop loop(p.loop);
+  MotorDrivers drivers(p.motors);
+  TwipPlant plant(s.plant, s.initial.x_m, s.initial_state());
+  SensorSuite sensors(s.sensors, 1);
+  twip::Command command = p.command;
+  command.request = twip::ModeRequest::kNone;
+  bool standby_seen = false;
+  // WHEN 3 s run with the button never pressed
+  for (int k = 0; k < 3000; ++k) {
+    twip::SensorFrame frame = sensors.update(plant.state(), plant.kinematics());
+    frame.wheel = drivers.report(frame.wheel);
+    const twip::ControlOutput out = loop.step(frame, command);
+    standby_seen = standby_seen || out.telemetry.mode == twip::Mode::kStandby;
+    // THEN the drivers are never enabled and the plant never gets a torque
+    REQUIRE_FALSE(out.actuator.enable);
+    REQUIRE(out.actuator.torque_nm[0] == 0.0f);
+    REQUIRE(out.actuator.torque_nm[1] == 0.0f);
+    plant.step({0.0, 0.0});
+  }
+  CHECK(standby_seen);
+  CHECK(std::fabs(plant.state().theta_b) > 0.5);  // it fell over unpowered: the test ran the falling case too
 }
