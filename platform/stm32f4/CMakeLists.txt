@@ -8,7 +8,7 @@ twip_warnings(twip_stm32f4_startup)
 twip_firmware_flags(twip_stm32f4_startup)
 
 add_library(twip_stm32f4_drivers STATIC
-  bmi088.cpp bmi088_imu.cpp bxcan.cpp can_bit_timing.cpp can_bus_off_recovery.cpp
+  board.cpp bmi088.cpp bmi088_imu.cpp bxcan.cpp can_bit_timing.cpp can_bus_off_recovery.cpp
   can_filter_banks.cpp clock_tree.cpp control_timer.cpp iwdg.cpp spi.cpp
   usart.cpp)
 target_link_libraries(twip_stm32f4_drivers PUBLIC twip_firmware twip_hal)

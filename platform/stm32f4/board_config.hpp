@@ -32,12 +32,13 @@ inline constexpr uint32_t kSpiBrCode = 3;          // 84 MHz / 16 = 5.25 MHz
 inline constexpr uint32_t kWatchdogTimeoutMs = 20;  // 20 missed ticks at 1 kHz
 inline constexpr uint8_t kIrqPriority = 5;         // one level for all: handlers never nest
 
-// The frames the board listens to: both motor nodes (every CANSimple command of the node)
-// and SYNC (protocol/can_id_map.hpp).
-inline constexpr std::array<CanFilter, 3> kCanFilters{{
+// The frames the board listens to: both motor nodes (every CANSimple command of the node),
+// SYNC and the operator's drive command (protocol/can_id_map.hpp).
+inline constexpr std::array<CanFilter, 4> kCanFilters{{
     {uint32_t{protocol::kLeftMotorNodeId} << 5, 0x7E0},
     {uint32_t{protocol::kRightMotorNodeId} << 5, 0x7E0},
     {protocol::kSyncId, 0x7FF},
+    {protocol::kDriveCommandId, 0x7FF},
 }};
 
 }  // namespace twip::stm32f4::board

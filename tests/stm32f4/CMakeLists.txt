@@ -8,6 +8,10 @@ twip_add_test(stm32f4_driver_tests LABEL unit
     bmi088_test.cpp
     peripherals_test.cpp
     cansimple_motors_test.cpp
+    board_test.cpp
+    ${twip_stm32f4_dir}/board.cpp
+    ${twip_stm32f4_dir}/bmi088_imu.cpp
+    ${twip_stm32f4_dir}/spi.cpp
     ${twip_stm32f4_dir}/bmi088.cpp
     ${twip_stm32f4_dir}/bxcan.cpp
     ${twip_stm32f4_dir}/can_bit_timing.cpp

@@ -57,15 +57,17 @@ TEST_CASE("GIVEN a clock with no exact split WHEN timing THEN the result is inva
   CHECK(p.validate() == doctest::String("sjw_tq"));
 }
 
-TEST_CASE("GIVEN the board's filters WHEN built THEN both motor nodes and SYNC pass and nothing else") {
+TEST_CASE("GIVEN the board's filters WHEN built THEN both motor nodes, SYNC and the drive command pass and nothing else") {
   const CanFilterBanks b = build_can_filter_banks(board::kCanFilters.data(), board::kCanFilters.size());
   REQUIRE(b.valid);
-  CHECK(b.active_mask == 0b11u);                       // 3 filters in 2 banks
+  CHECK(b.active_mask == 0b11u);                       // 4 filters in 2 banks
   CHECK(b.bank[0].fr1 == ((((0x7E0u << 5) | 0x18u) << 16) | (0x020u << 5)));
-  CHECK(b.bank[1].fr2 == b.bank[1].fr1);               // odd slot repeats, never accepts-all
+  CHECK(b.bank[1].fr2 == ((((0x7FFu << 5) | 0x18u) << 16) | (0x090u << 5)));
   CHECK(board_accepts(b, 0x021));                      // node 1 heartbeat
   CHECK(board_accepts(b, 0x049));                      // node 2 encoder estimates
   CHECK(board_accepts(b, 0x080));                      // SYNC
+  CHECK(board_accepts(b, 0x090));                      // operator drive command
+  CHECK_FALSE(board_accepts(b, 0x091));
   CHECK_FALSE(board_accepts(b, 0x061));                // node 3
   CHECK_FALSE(board_accepts(b, 0x081));
   CHECK_FALSE(board_accepts(b, 0x100));                // IMU frames are ours, not for us

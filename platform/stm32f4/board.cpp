@@ -1,0 +1,105 @@
+#include "platform/stm32f4/board.hpp"
+
+#include <algorithm>
+
+#include "firmware/protocol/motor_mapping.hpp"
+#include "platform/stm32f4/board_config.hpp"
+#include "platform/stm32f4/text_line.hpp"
+
+namespace twip::stm32f4 {
+
+app::FirmwareAppParams board_app_params() {
+  app::FirmwareAppParams p;
+  p.loop = ControlLoop::Params::for_robot(RobotParams{});
+  p.loop.allocator.max_torque_nm = 19.0f;
+  p.motors.motor = {protocol::left_motor_defaults(), protocol::right_motor_defaults()};
+  p.loop.odometry.counts_per_rev = static_cast<int32_t>(protocol::wheel_counts_per_rev(p.motors.motor[0]));
+  const uint32_t rate_hz = static_cast<uint32_t>(TWIP_CONTROL_RATE_HZ);
+  p.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms: three ODrive beats
+  p.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
+  p.drive.controller = ControllerKind::kSmcEpe;
+  p.drive.reference = ReferenceMode::kRemote;
+  return p;
+}
+
+Board::Board(const BoardRegs& regs, const app::FirmwareAppParams& params)
+    : console(regs.console),
+      spi(regs.spi),
+      can(regs.can),
+      app(can, params, spi, ChipSelect{regs.accel_cs_port, board::kAccelCs.pin},
+          ChipSelect{regs.gyro_cs_port, board::kGyroCs.pin}, bmi088::MountingParams{}),
+      timer(regs.timer),
+      watchdog(regs.watchdog),
+      loop_error_(params.loop.validate()) {}
+
+void Board::report(const char* what, bool ok) {
+  console.write(TextLine{}.text(what).text(ok ? " ok\r\n" : " FAILED\r\n").c_str());
+}
+
+void Board::report_config() {
+  if (app.config_error() == nullptr) {
+    console.write("params ok\r\n");
+    return;
+  }
+  TextLine line;
+  line.text("params INVALID: ").text(app.config_error());
+  if (loop_error_ != nullptr) line.text(".").text(loop_error_);
+  console.write(line.text(": the robot will not arm\r\n").c_str());
+}
+
+bool Board::bring_up(const ClockTreeParams& clocks, const CycleDelay& delay, bool clock_ok) {
+  console.init(clocks.apb2_hz(), board::kConsoleBaud);
+  report("clock 168 MHz", clock_ok);
+  report_config();
+
+  spi.init(board::kSpiBrCode);
+  const bool imu_ok = app.imu().init(delay);
+  report("bmi088", imu_ok);
+
+  BxCanParams can_params;
+  can_params.timing.pclk_hz = clocks.apb1_hz();
+  can_params.filters = board::kCanFilters.data();
+  can_params.filter_count = board::kCanFilters.size();
+  const bool can_ok = can.init(can_params) == hal::CanResult::kOk;
+  report("can1 1 Mbit/s", can_ok);
+
+  const bool timer_ok =
+      timer.init(compute_timer_setup(clocks.apb1_timer_hz(), static_cast<uint32_t>(TWIP_CONTROL_RATE_HZ)));
+  report("tim2", timer_ok);
+  const bool watchdog_ok = watchdog.start(board::kWatchdogTimeoutMs);
+  report("iwdg", watchdog_ok);
+
+  app.start();  // closed loop at zero torque; an invalid configuration leaves them idle
+  timer.start();
+  return clock_ok && imu_ok && can_ok && timer_ok && watchdog_ok && app.config_error() == nullptr;
+}
+
+void Board::status_line(uint32_t updates, const ControlOutput& out) {
+  const Telemetry& t = out.telemetry;
+  console.write(TextLine{}
+                    .text("t ").u32(updates)
+                    .text(" mode ").u32(static_cast<uint32_t>(t.mode))
+                    .text(" fault ").u32(static_cast<uint32_t>(t.fault))
+                    .text(t.arm_ready ? " ready" : "")
+                    .text(t.disarming ? " disarming" : "")
+                    .text(app.link().fresh() ? " link" : " nolink")
+                    .text(" pitch_mrad ").milli(t.theta_b_rad)
+                    .text(" v_mmps ").milli(t.vel_mps)
+                    .text(" tau_mNm ").milli(t.tau_cmd_nm)
+                    .text("\r\n")
+                    .c_str());
+}
+
+ControlOutput Board::tick(uint32_t updates) {
+  const bool overrun = updates - seen_ > 1;
+  seen_ = updates;
+  app.drain();
+  const ControlOutput out = app.step(hal::LoopTiming{}, overrun);
+  can.poll_errors();
+  watchdog.kick();
+  if (ticks_ % 100 == 0) status_line(updates, out);  // 10 Hz at 1 kHz
+  ++ticks_;
+  return out;
+}
+
+}  // namespace twip::stm32f4

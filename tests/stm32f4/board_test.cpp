@@ -1,0 +1,132 @@
+// The board's composition (platform/stm32f4/board.hpp: the drivers main.cpp wires and the
+// tick it runs) on fake register blocks: CAN frames enter through bxCAN's FIFO0 registers
+// and its receive interrupt, the IMU is the BMI088 driver over a SPI block that always
+// reports TXE/RXNE (it echoes each byte, so the sensor reads zero: weightless and still).
+// Driven through power-up, an operator's arm, a drive command, and a driver fault.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
+#include "firmware/protocol/odrive_cansimple.hpp"
+#include "platform/stm32f4/board.hpp"
+
+using namespace twip;
+using namespace twip::stm32f4;
+namespace od = twip::protocol::odrive;
+
+namespace {
+
+struct FakeRegs {
+  UsartRegs console{};
+  SpiRegs spi{};
+  GpioRegs port_a{};
+  GpioRegs port_b{};
+  CanRegs can{};
+  TimRegs timer{};
+  IwdgRegs watchdog{};
+  FakeRegs() {
+    spi.SR = spi::kSrTxe | spi::kSrRxne;
+    can.TSR = can::kTsrTme0 | can::kTsrTme0 << 1 | can::kTsrTme0 << 2;  // every mailbox free
+  }
+  BoardRegs board() { return {console, spi, port_a, port_b, can, timer, watchdog}; }
+};
+
+// One frame into FIFO0, taken by the receive interrupt as on the board.
+void deliver(FakeRegs& r, Board& b, const hal::CanFrame& f) {
+  r.can.rx[0].RIR = f.id << 21;
+  r.can.rx[0].RDTR = f.dlc;
+  r.can.rx[0].RDLR = static_cast<uint32_t>(f.data[0] | f.data[1] << 8 | f.data[2] << 16 | f.data[3] << 24);
+  r.can.rx[0].RDHR = static_cast<uint32_t>(f.data[4] | f.data[5] << 8 | f.data[6] << 16 | f.data[7] << 24);
+  r.can.RF0R = 1;
+  b.can.on_rx_interrupt();
+}
+
+// The two drivers standing still, in closed loop; `error` sets the left axis' error bits.
+void drivers_report(FakeRegs& r, Board& b, uint32_t tick, uint32_t error = 0) {
+  for (uint8_t node : {protocol::kLeftMotorNodeId, protocol::kRightMotorNodeId}) {
+    if (tick % 100 == 0 || error != 0) {
+      const uint32_t e = node == protocol::kLeftMotorNodeId ? error : 0u;
+      deliver(r, b, od::encode(node, od::Heartbeat{e, od::AxisState::kClosedLoopControl, 0, false}));
+    }
+    deliver(r, b, od::encode(node, od::EncoderEstimates{0.0f, 0.0f}));
+    deliver(r, b, od::encode(node, od::EncoderCount{0, 0}));
+  }
+}
+
+hal::CanFrame drive_frame(uint8_t counter, protocol::OperatorRequest r, float speed_mps = 0.0f) {
+  return protocol::encode_drive_command(protocol::DriveCommand{speed_mps, 0.0f, r, counter});
+}
+
+}  // namespace
+
+TEST_CASE("GIVEN the board's composition on fake registers WHEN powered up, armed over CAN, driven and faulted THEN it runs the firmware app's tick through each step") {
+  FakeRegs regs;
+  Board board(regs.board());
+  REQUIRE(board.app.config_error() == nullptr);
+  uint32_t updates = 0;
+  ControlOutput out;
+  const auto tick = [&](const hal::CanFrame* op = nullptr, uint32_t error = 0) {
+    drivers_report(regs, board, updates, error);
+    if (op != nullptr) deliver(regs, board, *op);
+    out = board.tick(++updates);
+    return out;
+  };
+
+  // WHEN powered up with no operator: BOOT, then STANDBY, never torque
+  for (int i = 0; i < 500; ++i) REQUIRE_FALSE(tick().actuator.enable);
+  CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK(out.telemetry.arm_ready);  // zero readings: level and still
+
+  // WHEN the operator presses arm (release first, then press) THEN it balances on the press
+  uint8_t n = 0;
+  const hal::CanFrame released = drive_frame(n++, protocol::OperatorRequest::kNone);
+  CHECK_FALSE(tick(&released).actuator.enable);
+  const hal::CanFrame press = drive_frame(n++, protocol::OperatorRequest::kArm);
+  CHECK(tick(&press).telemetry.mode == Mode::kBalance);
+  CHECK(out.actuator.enable);
+
+  // WHEN it is driven at 0.3 m/s, a frame every 20 ticks THEN the reference ramps toward it
+  for (int i = 0; i < 400; ++i) {
+    const hal::CanFrame f = drive_frame(static_cast<uint8_t>(n % 16), protocol::OperatorRequest::kNone, 0.3f);
+    if (i % 20 == 0) ++n;
+    tick(i % 20 == 0 ? &f : nullptr);
+    REQUIRE(out.telemetry.mode == Mode::kBalance);
+  }
+  CHECK(out.telemetry.vel_ref_mps > 0.2f);
+  CHECK(board.app.link().fresh());
+  CHECK(board.app.link().counters().applied == 22u);
+
+  // WHEN the left driver reports an axis error THEN FAULT that tick, zero torque, drivers idle
+  tick(nullptr, 0x40);
+  CHECK(out.telemetry.mode == Mode::kFault);
+  CHECK(out.telemetry.fault == FaultCode::kMotorDriver);
+  CHECK_FALSE(out.actuator.enable);
+  // AND the tick's last frame (no telemetry on this tick) sent the right driver to IDLE
+  REQUIRE(board.app.counters().ticks % 10 != 1);
+  CHECK((regs.can.tx[0].TIR >> 21) == od::frame_id(protocol::kRightMotorNodeId, od::Cmd::kSetAxisState));
+  CHECK(regs.can.tx[0].TDLR == static_cast<uint32_t>(od::AxisState::kIdle));
+  // AND the board's status line went out on the console
+  CHECK(board.console.dropped() > 0u);  // the fake USART never empties: lines queue then drop
+  // AND the watchdog was fed by the tick
+  CHECK(regs.watchdog.KR == iwdg::kKeyReload);
+}
+
+TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed over CAN THEN it never balances and reports the bad part") {
+  FakeRegs regs;
+  app::FirmwareAppParams bad = board_app_params();
+  bad.loop.supervisor.disarm_hold_s = -1.0f;
+  Board board(regs.board(), bad);
+  CHECK(std::string(board.app.config_error()) == "loop");
+  uint32_t updates = 0;
+  for (uint8_t n = 0; n < 200; ++n) {
+    drivers_report(regs, board, updates);
+    const hal::CanFrame f = drive_frame(static_cast<uint8_t>(n % 16),
+                                        n % 2 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone);
+    deliver(regs, board, f);
+    const ControlOutput out = board.tick(++updates);
+    REQUIRE_FALSE(out.actuator.enable);
+    REQUIRE(out.telemetry.fault == FaultCode::kConfigInvalid);
+  }
+}
