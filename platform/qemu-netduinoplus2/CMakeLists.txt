@@ -35,9 +35,10 @@ twip_firmware_image(twip-pil-qemu
   # FirmwareApp calls its bus through hal::CanBus; the image's only CanBus is the SLCAN one.
   INDIRECT_CALLEES SlcanCanBus)
 
-# The PIL test: twip-pil (sim_host/pil, a host program, built in the host tree) boots the
-# image, plays the plant as lockstep time master over the SLCAN link for 3 s of
-# paper-piecewise and compares the image's torques with a host replay of the same frames.
+# The PIL tests: twip-pil (sim_host/pil, a host program, built in the host tree) boots the
+# image, plays the plant as lockstep time master and the operator (arm, drive frames, e-stop)
+# over the SLCAN link on paper-piecewise and compares the image's torques with a host replay
+# of the same frames.
 set(TWIP_HOST_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/host CACHE PATH
     "host build tree that holds twip-pil, the PIL test's plant side (configured if missing)")
 if(TWIP_QEMU_SYSTEM_ARM)
@@ -53,6 +54,14 @@ if(TWIP_QEMU_SYSTEM_ARM)
                    --image $<TARGET_FILE:twip-pil-qemu> --qemu ${TWIP_QEMU_SYSTEM_ARM}
                    --scenario ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-piecewise.toml --duration 3)
   set_tests_properties(pil_paper_piecewise_smc_epe PROPERTIES LABELS pil TIMEOUT 300
+                       FIXTURES_REQUIRED "pil_host;pil_image" PASS_REGULAR_EXPRESSION "twip-pil: PASS")
+  # The operator's e-stop over SLCAN 1 s after release: zero torque on that tick, axes idle.
+  add_test(NAME pil_paper_piecewise_estop
+           COMMAND ${TWIP_HOST_BUILD_DIR}/sim_host/pil/twip-pil
+                   --image $<TARGET_FILE:twip-pil-qemu> --qemu ${TWIP_QEMU_SYSTEM_ARM}
+                   --scenario ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-piecewise.toml --duration 2
+                   --estop-at 1)
+  set_tests_properties(pil_paper_piecewise_estop PROPERTIES LABELS pil TIMEOUT 300
                        FIXTURES_REQUIRED "pil_host;pil_image" PASS_REGULAR_EXPRESSION "twip-pil: PASS")
 endif()
 

@@ -4,7 +4,8 @@
 // same FirmwareApp with the same configuration and refuses a scenario the image was not
 // built for. It is what twip-fw --lockstep --scenario derives (platform/linux) for a
 // scenario with the paper's robot, 19 Nm motors and 8192-count encoders, such as
-// paper-piecewise: smc-epe at 0.3 m/s, telemetry at 100 Hz, trace frames every tick.
+// paper-piecewise: smc-epe following the operator's speed from drive frames (the harness
+// sends the scenario's [reference] speed over SLCAN), telemetry at 100 Hz, trace frames every tick.
 
 #include <algorithm>
 #include <cstdint>
@@ -15,14 +16,13 @@
 
 namespace twip::qemu {
 
-inline constexpr float kPilSpeedMps = 0.3f;
 inline constexpr ControllerKind kPilController = ControllerKind::kSmcEpe;
 
+// The image follows the operator's drive frames (the harness sends the scenario's speed).
 inline Command pil_command() {
   Command c;
   c.controller = kPilController;
-  c.reference = ReferenceMode::kVelocity;
-  c.target_speed_mps = kPilSpeedMps;
+  c.reference = ReferenceMode::kRemote;
   return c;
 }
 

@@ -41,6 +41,7 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
   wait_armed(node, opt.start_timeout_us);
 
   const double r = s.plant.robot.r;
+  const float speed_mps = static_cast<float>(s.reference.speed_mps);
   const bool lockstep = !opt.pace;
   bool released = false;
   TestStandArm arm;  // twip-sim's test-stand operator, here as drive frames
@@ -58,7 +59,13 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
     // The operator's press and its release, each as one frame before the tick's SYNC: the
     // tick twip-sim's in-process loop sees them too.
     const ModeRequest request = arm.next();
-    if (request == ModeRequest::kArm || arm_pressed) node.send_operator(request);
+    if (released && opt.estop_at_s >= 0.0 && t_s >= opt.estop_at_s) {
+      node.send_operator(ModeRequest::kEstop);
+    } else if (request == ModeRequest::kArm || arm_pressed) {
+      node.send_operator(request);
+    } else if (released && opt.drive_every_ticks > 0 && tick % opt.drive_every_ticks == 0) {
+      node.send_operator(ModeRequest::kNone, speed_mps);
+    }
     arm_pressed = request == ModeRequest::kArm;
     node.publish(tick, frame, lockstep);
     if (lockstep) {

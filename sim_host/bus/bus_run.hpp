@@ -37,6 +37,11 @@ struct BusRunOptions {
   uint32_t firmware_timeout_us = 1000000;  // silence after SYNC that means the firmware is lost
   uint32_t start_timeout_us = 10000000;    // wait for the firmware to arm both drivers
   std::function<void()> pace;              // free-running: wait for the next tick; empty = lockstep
+  // > 0: from release on, the operator sends the scenario's reference speed in a drive frame
+  // every this many ticks (for a firmware that follows the remote reference, the PIL image).
+  uint32_t drive_every_ticks = 0;
+  // >= 0: s of simulated time after release when the operator presses e-stop (held to the end).
+  double estop_at_s = -1.0;
   // Before each tick's frames (log clocks, transport-level faults such as garbage datagrams).
   std::function<void(uint32_t tick, bool faults_active)> on_tick;
 };

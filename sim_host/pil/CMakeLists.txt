@@ -5,6 +5,7 @@ add_library(twip_pil_host STATIC
   ${PROJECT_SOURCE_DIR}/platform/stm32f4/slcan_codec.cpp
   slcan_socket_bus.cpp
   firmware_replay.cpp
+  operator_checks.cpp
   pil_config_check.cpp
   qemu_process.cpp)
 target_link_libraries(twip_pil_host PUBLIC twip_sim)

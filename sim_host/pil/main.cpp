@@ -8,13 +8,20 @@
 //
 //   twip-pil --image twip-pil-qemu.elf --scenario paper-piecewise.toml --duration 3
 //            [--qemu qemu-system-arm] [--no-icount] [--log run.csv] [--tolerance 1e-4]
+//            [--estop-at S]
 //
-// Exit 0: the robot did not fall, the firmware balanced to the end and idled on NMT Stop,
-// and every torque pair agreed within the tolerance. 1: a check failed. 2: bad usage.
+// The operator is the plant's side too, in drive-command frames over SLCAN: arm once the
+// image reports STANDBY, then the scenario's speed at 50 Hz (the image follows the remote
+// reference), and with --estop-at an e-stop S seconds after release, held to the end.
+//
+// Exit 0: no torque before the arm press; the robot did not fall, the firmware balanced to
+// the end (with --estop-at: the e-stop tick's torques were zero and both axes idled) and
+// idled on NMT Stop, and every torque pair agreed within the tolerance. 1: a check failed. 2: bad usage.
 // 3: the firmware or QEMU was lost.
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +36,7 @@
 #include "sim_host/bus/bus_run.hpp"
 #include "sim_host/pil/firmware_replay.hpp"
 #include "sim_host/pil/frame_recorder.hpp"
+#include "sim_host/pil/operator_checks.hpp"
 #include "sim_host/pil/pil_config_check.hpp"
 #include "sim_host/pil/qemu_process.hpp"
 #include "sim_host/pil/slcan_socket_bus.hpp"
@@ -44,6 +52,7 @@ struct Args {
   std::string image, scenario, qemu = "qemu-system-arm", log;
   double duration_s = -1.0;  // < 0: the scenario's
   double tolerance_nm = 1e-4;
+  double estop_at_s = -1.0;  // < 0: no e-stop
   bool icount = true;
 };
 
@@ -71,6 +80,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--log") a.log = value();
     else if (k == "--duration") a.duration_s = number(value());
     else if (k == "--tolerance") a.tolerance_nm = number(value());
+    else if (k == "--estop-at") a.estop_at_s = number(value());
     else if (k == "--no-icount") a.icount = false;
     else throw UsageError("unknown option " + k);
   }
@@ -129,6 +139,8 @@ int run(const Args& a) {
     BusRunOptions opt;
     opt.firmware_timeout_us = 5000000;  // a loaded CI machine may stall QEMU for a while
     opt.start_timeout_us = 30000000;
+    opt.drive_every_ticks = std::max(1, static_cast<int>(std::lround(0.02 / s.plant.tick_s)));  // 50 Hz
+    opt.estop_at_s = a.estop_at_s;
     RunLog log(log_path);
     result = run_on_bus(s, recorder, opt, &log);
     log.close();
@@ -146,6 +158,11 @@ int run(const Args& a) {
   const TorqueComparison c = replay_on_host(record);
   const double tilt = max_tilt(log_path);
   const int mode = final_mode(qemu.output());
+  const OperatorChecks op = check_operator(record);
+  const bool estop = a.estop_at_s >= 0.0;
+  const bool powerup_ok = op.arm_sent && op.torques_before_arm >= 2 && op.nonzero_before_arm == 0;
+  const bool estop_ok = op.estop_sent && op.estop_next_tick_zero && op.nonzero_after_estop == 0 && op.idled_after_estop &&
+                        mode == static_cast<int>(Mode::kFault);
   const bool balanced = !result.run.fell && mode == static_cast<int>(Mode::kBalance);
   const size_t want_pairs = 2 * static_cast<size_t>(result.run.ticks);
   const bool torques_ok = c.compared >= want_pairs && c.max_abs_diff_nm <= a.tolerance_nm;
@@ -160,7 +177,13 @@ int run(const Args& a) {
               "(tolerance %.3g) at pair %zu, bit-identical %zu of %zu; other frames identical %zu of %zu\n",
               c.compared, c.target_frames, c.host_frames, c.max_abs_diff_nm, a.tolerance_nm, c.worst_index,
               c.bit_identical, c.compared, c.other_identical, c.other_frames);
-  const bool pass = balanced && result.firmware_idled && qemu_status == 0 && torques_ok;
+  std::printf("twip-pil: power-up: %zu torque frames before the arm press, %zu not zero: %s\n", op.torques_before_arm,
+              op.nonzero_before_arm, powerup_ok ? "ok" : "FAILED");
+  if (estop)
+    std::printf("twip-pil: e-stop at %.3f s: the next tick's torques zero %s, %zu nonzero after, both axes idle %s: %s\n",
+                a.estop_at_s, op.estop_next_tick_zero ? "yes" : "NO", op.nonzero_after_estop,
+                op.idled_after_estop ? "yes" : "NO", estop_ok ? "ok" : "FAILED");
+  const bool pass = powerup_ok && (estop ? estop_ok : balanced) && result.firmware_idled && qemu_status == 0 && torques_ok;
   std::printf("twip-pil: %s\n", pass ? "PASS" : "FAIL");
   if (a.log.empty()) std::filesystem::remove_all(dir);
   else std::filesystem::remove(q.socket_path);

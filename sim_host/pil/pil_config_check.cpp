@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/protocol/drive_command.hpp"
 #include "platform/qemu-netduinoplus2/pil_config.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
@@ -35,8 +36,9 @@ std::string pil_config_mismatch(const Scenario& s) {
   if (want.loop.odometry.counts_per_rev != have.loop.odometry.counts_per_rev) return "encoder counts per turn";
   if (!same_motor(want.motors.left, have.motors.motor[0]) || !same_motor(want.motors.right, have.motors.motor[1]))
     return "motor mounting";
-  if (want.command.reference != cmd.reference || want.command.target_speed_mps != cmd.target_speed_mps)
-    return "reference (the image drives at 0.3 m/s)";
+  if (cmd.reference != ReferenceMode::kRemote || want.command.reference != ReferenceMode::kVelocity ||
+      !(std::abs(s.reference.speed_mps) <= protocol::kMaxDriveSpeedMps))
+    return "reference (the image follows a speed from drive frames: a [reference] speed within 2 m/s)";
   return {};
 }
 

@@ -266,3 +266,37 @@ TEST_CASE("validate accepts the defaults and for_robot, and names a component wh
   p.dt_s = 0.0f;
   CHECK(std::string(p.validate()) == "dt_s");
 }
+
+TEST_CASE("a disarm while driving ramps the reference to rest at the acceleration limit, holds disarm_hold_s, then turns the torque off") {
+  ControlLoop::Params p;
+  p.supervisor.disarm_hold_s = 0.2f;  // 200 ticks at 1 kHz
+  ControlLoop loop{p};
+  start_balancing(loop, still_frame(0.0f), ControllerKind::kLqr);
+  Command drive = request(ModeRequest::kNone, ControllerKind::kLqr);
+  drive.target_speed_mps = 0.3f;
+  ControlOutput out;
+  for (int i = 0; i < 400; ++i) out = loop.step(still_frame(0.0f), drive);
+  REQUIRE(out.telemetry.vel_ref_mps == doctest::Approx(0.3f));
+  // WHEN disarm is pressed (one tick) while the operator still asks for 0.3 m/s
+  Command disarm = drive;
+  disarm.request = ModeRequest::kDisarm;
+  out = loop.step(still_frame(0.0f), disarm);
+  CHECK(out.telemetry.disarming);
+  // THEN the reference slows at max_accel (1 m/s^2: 0.3 s to rest) with the torque on
+  int ticks_to_rest = 1;
+  while (out.telemetry.vel_ref_mps > 0.0f && ticks_to_rest < 1000) {
+    out = loop.step(still_frame(0.0f), drive);
+    REQUIRE(out.actuator.enable);
+    ++ticks_to_rest;
+  }
+  CHECK(ticks_to_rest == doctest::Approx(300).epsilon(0.01));
+  // AND it is held at rest for 200 ticks, then the torque goes off in STANDBY
+  int held = 0;
+  while (out.actuator.enable && held < 1000) {
+    out = loop.step(still_frame(0.0f), drive);
+    ++held;
+  }
+  CHECK(held == doctest::Approx(200).epsilon(0.01));
+  CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK_FALSE(out.telemetry.disarming);
+}
