@@ -289,3 +289,44 @@ TEST_CASE("GIVEN parameters that fail validation WHEN run and armed THEN the app
   REQUIRE(st.status_seen);
   CHECK(st.status.config_error == 1);  // 1 = loop
 }
+
+TEST_CASE("GIVEN the robot driven by drive frames WHEN the frames stop THEN the speed reference ramps to zero, it keeps balancing, and a returning held arm does not matter") {
+  app::FirmwareAppParams params;
+  params.drive.reference = ReferenceMode::kRemote;
+  Stand st(params);
+  for (int i = 0; i < 20; ++i) st.tick();
+  uint8_t n = 0;
+  const auto frame = [&](protocol::OperatorRequest r, float speed) {
+    const hal::CanFrame f = protocol::encode_drive_command(protocol::DriveCommand{speed, 0.0f, r, n});
+    n = static_cast<uint8_t>((n + 1) % 16);
+    return f;
+  };
+  hal::CanFrame f = frame(protocol::OperatorRequest::kArm, 0.0f);
+  REQUIRE(st.tick(&f).telemetry.mode == Mode::kBalance);
+  ControlOutput out;
+  // WHEN driven at 0.4 m/s, a frame every 20 ticks (50 Hz), for 1 s
+  for (int i = 0; i < 1000; ++i) {
+    if (i % 20 == 0) {
+      f = frame(protocol::OperatorRequest::kArm, 0.4f);
+      out = st.tick(&f);
+    } else {
+      out = st.tick();
+    }
+  }
+  CHECK(out.telemetry.vel_ref_mps == doctest::Approx(0.4f).epsilon(1e-3));
+  CHECK(st.fw.link().counters().skipped_counter == 0u);
+  // WHEN the frames stop (the last one 19 ticks ago): 0.3 s after it at speed, then a ramp
+  // to 0 at 1 m/s^2 (0.4 s)
+  int ticks = 0;
+  while (out.telemetry.vel_ref_mps > 0.0f && ticks < 2000) {
+    out = st.tick();
+    REQUIRE(out.telemetry.mode == Mode::kBalance);
+    ++ticks;
+  }
+  CHECK(ticks >= 300 + 400 - 19 - 2);
+  CHECK(ticks <= 300 + 400 - 19 + 2);
+  CHECK_FALSE(st.fw.link().fresh());
+  // AND frames coming back with the arm still held change nothing but the speed
+  f = frame(protocol::OperatorRequest::kArm, 0.0f);
+  CHECK(st.tick(&f).telemetry.mode == Mode::kBalance);
+}
