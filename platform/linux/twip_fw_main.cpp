@@ -89,11 +89,14 @@ struct Outcome {
 void report(const app::FirmwareApp& app, const hal::CanBus& bus, const Outcome& o, Mode mode, FaultCode fault) {
   const auto& c = app.counters();
   std::printf("twip-fw: %s after %u ticks; mode %s fault %u; frames dropped: malformed %u (motors %u, imu %u) "
-              "unknown %u, bus rx dropped %u; lost sync ticks %u\n",
+              "unknown %u, bus rx dropped %u; lost sync ticks %u; drive frames applied %u, rejected: checksum %u "
+              "range %u format %u repeated %u skipped %u\n",
               o.why.c_str(), c.ticks, twip::sim::mode_name(mode), static_cast<unsigned>(fault),
               c.malformed_frames + app.motors().malformed_frames() + app.imu().malformed_frames(),
               app.motors().malformed_frames(), app.imu().malformed_frames(), c.unknown_frames,
-              bus.error_status().rx_dropped, c.lost_sync_ticks);
+              bus.error_status().rx_dropped, c.lost_sync_ticks, app.link().counters().applied,
+              app.link().counters().bad_checksum, app.link().counters().out_of_range, app.link().counters().bad_format,
+              app.link().counters().repeated_counter, app.link().counters().skipped_counter);
 }
 
 int run(const FwArgs& a) {
