@@ -1,7 +1,14 @@
 #pragma once
 // The two ODrive CANSimple wheel drivers behind hal::WheelMotors, shared by the board and
 // the Linux firmware. A driver whose heartbeat is older than heartbeat_timeout_ticks, or
-// that reports an axis error, is a driver_fault. Templated on the bus so that the board's
+// that reports an axis error, is a driver_fault. The drivers' firmware generation is a
+// setting (Params::generation): it picks the heartbeat layout and the wheel's position
+// message (0.5: Get_Encoder_Count 0x0A, configured cyclic on the driver; 0.6: the position
+// of Get_Encoder_Estimates 0x09, the only cyclic encoder message 0.6 has). arm() also asks
+// each driver for Get_Version (0x00, which only 0.6 answers). A heartbeat that does not fit
+// the configured layout, or a version reply that is not 0.6.x (or any reply on a 0.5
+// setting), refuses the driver for good (layout_refused(): a driver_fault no later frame
+// clears), so a device of another generation is never driven on a guess. Templated on the bus so that the board's
 // calls into its (final) BxCan are direct: no virtual call on the tick's path, and the
 // stack analysis (image_report.py) sees every callee. Any hal::CanBus works as Bus.
 //
@@ -25,6 +32,7 @@ struct CanSimpleMotorsParams {
                                                        protocol::right_motor_defaults()};
   uint32_t heartbeat_timeout_ticks = 300;  // ticks (300 ms at 1 kHz; ODrive beats every 100 ms)
   uint32_t max_frames_per_read = 32;       // bound on frames drained per tick by read()
+  protocol::odrive::Generation generation = protocol::odrive::Generation::k06;  // drivers' firmware (default 0.6)
 
   const char* validate() const;
 };
@@ -47,6 +55,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
   void arm() override {
     namespace od = protocol::odrive;
     for (const auto& m : params_.motor) {
+      bus_.send(od::encode_request(m.node_id, od::Cmd::kGetVersion));
       bus_.send(od::encode(m.node_id, od::SetControllerMode{od::ControlMode::kTorque,
                                                             od::InputMode::kPassthrough}));
       bus_.send(od::encode(m.node_id, od::SetAxisState{od::AxisState::kClosedLoopControl}));
@@ -79,18 +88,19 @@ class CanSimpleMotors final : public hal::WheelMotors {
     for (size_t w = 0; w < kWheelCount; ++w) {
       const auto& m = params_.motor[w];
       if (frame.extended || od::node_of(frame.id) != m.node_id) continue;
-      switch (static_cast<od::Cmd>(od::cmd_of(frame.id))) {
+      const auto cmd = static_cast<od::Cmd>(od::cmd_of(frame.id));
+      if (cmd == od::Cmd::kGetVersion) return take_version(w, frame);
+      if (!od::has_message(params_.generation, cmd)) return FrameUse::kNotOurs;
+      switch (cmd) {
         case od::Cmd::kHeartbeat:
-          if (const auto hb = od::decode_heartbeat(frame, m.node_id); hb.ok()) {
-            ticks_since_heartbeat_[w] = 0;
-            axis_error_[w] = hb.value.axis_error != 0;
-            axis_state_[w] = hb.value.axis_state;
-            return FrameUse::kTaken;
-          }
-          return malformed();
+          return take_heartbeat(w, frame);
         case od::Cmd::kGetEncoderEstimates:
           if (const auto est = od::decode_encoder_estimates(frame, m.node_id); est.ok()) {
             motor_vel_turns_per_s_[w] = est.value.vel_turns_per_s;
+            if (params_.generation == od::Generation::k06) {
+              shadow_count_[w] = protocol::motor_count_from_pos_turns(m, est.value.pos_turns);
+              count_fresh_[w] = true;
+            }
             return FrameUse::kTaken;
           }
           return malformed();
@@ -109,8 +119,8 @@ class CanSimpleMotors final : public hal::WheelMotors {
   }
 
   // The tick's samples from what accept() took since the previous call: a wheel is fresh
-  // when its count arrived (the count is what odometry integrates; the velocity is the
-  // latest estimate the driver sent).
+  // when its position arrived (the count odometry integrates: 0x0A on 0.5, 0x09's position
+  // on 0.6; the velocity is the latest estimate the driver sent).
   std::array<WheelSample, kWheelCount> collect() {
     std::array<WheelSample, kWheelCount> out{};
     for (size_t w = 0; w < kWheelCount; ++w) {
@@ -120,7 +130,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
       }
       out[w] = latest_[w];
       out[w].fresh = count_fresh_[w];
-      out[w].driver_fault = axis_error_[w] || heartbeat_missing(w);
+      out[w].driver_fault = axis_error_[w] || heartbeat_missing(w) || refused_[w].refused;
       count_fresh_[w] = false;
       // A beat taken this tick is age 0 here; the age counts the ticks collected since.
       if (!heartbeat_missing(w)) ++ticks_since_heartbeat_[w];
@@ -131,13 +141,23 @@ class CanSimpleMotors final : public hal::WheelMotors {
   // Both drivers beat recently, without error, in closed-loop control (armed).
   bool closed_loop() const {
     for (size_t w = 0; w < kWheelCount; ++w) {
-      if (axis_error_[w] || heartbeat_missing(w) ||
+      if (axis_error_[w] || heartbeat_missing(w) || refused_[w].refused ||
           axis_state_[w] != protocol::odrive::AxisState::kClosedLoopControl) {
         return false;
       }
     }
     return true;
   }
+
+  // The first heartbeat of a wheel's driver that did not fit the configured generation's
+  // layout (refused is false while none came): what a start-up message names.
+  struct LayoutRefusal {
+    bool refused = false;
+    bool by_version = false;  // a Get_Version reply (else a heartbeat) was the reason
+    hal::CanFrame frame{};    // the frame refused
+  };
+  const LayoutRefusal& layout_refused(size_t wheel) const { return refused_[wheel]; }
+  protocol::odrive::Generation generation() const { return params_.generation; }
 
   uint32_t unexpected_frames() const { return unexpected_frames_; }
   uint32_t malformed_frames() const { return malformed_frames_; }
@@ -146,6 +166,29 @@ class CanSimpleMotors final : public hal::WheelMotors {
   FrameUse malformed() {
     ++malformed_frames_;
     return FrameUse::kMalformed;
+  }
+  FrameUse take_heartbeat(size_t w, const hal::CanFrame& frame) {
+    namespace od = protocol::odrive;
+    const auto hb = od::decode_heartbeat(frame, params_.motor[w].node_id, params_.generation);
+    if (hb.error == protocol::DecodeError::kBadValue) refuse(w, false, frame);
+    if (!hb.ok()) return malformed();
+    ticks_since_heartbeat_[w] = 0;
+    const auto& v = hb.value;
+    axis_error_[w] = v.axis_error != 0 || v.motor_error || v.encoder_error || v.controller_error;
+    axis_state_[w] = v.axis_state;
+    return FrameUse::kTaken;
+  }
+  FrameUse take_version(size_t w, const hal::CanFrame& frame) {
+    namespace od = protocol::odrive;
+    if (frame.remote) return FrameUse::kNotOurs;  // another master's request
+    const auto v = od::decode_version(frame, params_.motor[w].node_id);
+    if (!v.ok()) return malformed();
+    const bool is06 = v.value.fw_major == 0 && v.value.fw_minor == 6;
+    if (params_.generation != od::Generation::k06 || !is06) refuse(w, true, frame);
+    return FrameUse::kTaken;
+  }
+  void refuse(size_t w, bool by_version, const hal::CanFrame& frame) {
+    if (!refused_[w].refused) refused_[w] = {true, by_version, frame};
   }
   bool heartbeat_missing(size_t w) const {
     return ticks_since_heartbeat_[w] >= params_.heartbeat_timeout_ticks;
@@ -165,6 +208,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
   std::array<uint32_t, kWheelCount> ticks_since_heartbeat_{};
   std::array<bool, kWheelCount> axis_error_{};
   std::array<protocol::odrive::AxisState, kWheelCount> axis_state_{};
+  std::array<LayoutRefusal, kWheelCount> refused_{};
   uint32_t unexpected_frames_ = 0;
   uint32_t malformed_frames_ = 0;
 };

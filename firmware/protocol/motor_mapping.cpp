@@ -53,6 +53,21 @@ float wheel_counts_per_rev(const MotorParams& p) {
   return static_cast<float>(p.encoder_cpr) * p.gear_ratio;
 }
 
+float motor_pos_turns_from_count(const MotorParams& p, int32_t shadow_count) {
+  return static_cast<float>(shadow_count) / static_cast<float>(p.encoder_cpr);
+}
+
+int32_t motor_count_from_pos_turns(const MotorParams& p, float pos_turns) {
+  constexpr float kWrap = 4294967296.0f;  // 2^32
+  const float counts = std::nearbyint(pos_turns * static_cast<float>(p.encoder_cpr));
+  if (!std::isfinite(counts)) return 0;
+  if (counts >= -2147483648.0f && counts < 2147483648.0f) return static_cast<int32_t>(counts);
+  // Beyond int32 the float is a multiple of 256 counts, so the wrap below is exact.
+  float wrapped = std::fmod(counts, kWrap);
+  if (wrapped < 0.0f) wrapped += kWrap;
+  return static_cast<int32_t>(static_cast<uint32_t>(static_cast<int64_t>(wrapped)));
+}
+
 WheelSample wheel_sample_from_motor(const MotorParams& p, int32_t shadow_count, float motor_vel_turns_per_s) {
   WheelSample w;
   w.count = wheel_count_from_motor(p, shadow_count);

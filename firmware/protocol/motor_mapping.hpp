@@ -45,6 +45,13 @@ int32_t wheel_count_from_motor(const MotorParams& p, int32_t shadow_count);
 int32_t motor_count_from_wheel(const MotorParams& p, int32_t wheel_count);
 float wheel_counts_per_rev(const MotorParams& p);
 
+// ODrive 0.6 sends no count, only Get_Encoder_Estimates' position in motor turns (float32).
+// The count it stands for is the nearest whole count of pos * encoder_cpr, modulo 2^32 like
+// a counter. The round trip count -> turns -> count is exact while |count| < 2^22 (float32's
+// 24-bit mantissa; 512 motor turns at 8192 counts), coarser beyond.
+float motor_pos_turns_from_count(const MotorParams& p, int32_t shadow_count);
+int32_t motor_count_from_pos_turns(const MotorParams& p, float pos_turns);
+
 // What a driver's Get_Encoder_Count and Get_Encoder_Estimates amount to for the loop
 // (fresh, no fault): the one conversion both the CAN path and the in-process path use.
 WheelSample wheel_sample_from_motor(const MotorParams& p, int32_t shadow_count, float motor_vel_turns_per_s);

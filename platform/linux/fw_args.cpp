@@ -1,6 +1,7 @@
 #include "platform/linux/fw_args.hpp"
 
 #include "platform/linux/flag_number.hpp"
+#include "platform/linux/flag_odrive.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
@@ -26,7 +27,9 @@ const char* fw_usage() {
   return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|smc-epe-plus]\n"
          "               [--lockstep] [--log FILE] [--candump FILE] [--duration S]\n"
          "               [--scenario FILE.toml] [--speed MPS] [--priority N] [--no-trace]\n"
+         "               [--odrive 0.5|0.6]\n"
          "  --bus        socketcan:IFNAME | udp:HOST:PORT[,peer=HOST:PORT] (default udp:127.0.0.1:0,peer=127.0.0.1:11898)\n"
+         "  --odrive     the wheel drivers' ODrive firmware generation (default 0.6; 0.5 = ODrive v3.x)\n"
          "  --lockstep   tick on the time master's SYNC (twip-plant); default: real time on CLOCK_MONOTONIC\n"
          "  --scenario   take robot, encoder, torque limit, controller and reference from a scenario file\n"
          "  --log        per-tick telemetry CSV; --candump every frame in candump -L format\n"
@@ -63,6 +66,8 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       a.speed_mps = number(f, value());
     } else if (f == "--priority") {
       a.priority = static_cast<int>(flag_whole<FwUsageError>(f, value(), 1, 99));
+    } else if (f == "--odrive") {
+      a.odrive = flag_odrive<FwUsageError>(f, value());
     } else if (f == "--no-trace") {
       a.trace = false;
     } else {

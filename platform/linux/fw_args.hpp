@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "firmware/loop/command.hpp"
+#include "firmware/protocol/odrive_cansimple.hpp"
 
 namespace twip::platform {
 
@@ -29,6 +30,7 @@ struct FwArgs {
   std::optional<double> speed_mps;            // --speed: reference path speed
   int priority = 80;                          // --priority: SCHED_FIFO priority (real time)
   bool trace = true;                          // --no-trace: no full-resolution trace frames
+  protocol::odrive::Generation odrive = protocol::odrive::Generation::k06;  // --odrive 0.5|0.6: drivers' firmware
   bool help = false;
 };
 

@@ -1,6 +1,7 @@
 #include "platform/linux/plant_args.hpp"
 
 #include "platform/linux/flag_number.hpp"
+#include "platform/linux/flag_odrive.hpp"
 
 namespace twip::platform {
 
@@ -25,7 +26,9 @@ const char* plant_usage() {
          "                  [--seed N] [--duration S] [--timeout-ms MS] [--start-timeout-ms MS]\n"
          "                  [--drop-sensor PCT] [--drop-torque PCT] [--latency TICKS] [--heartbeat-error]\n"
          "                  [--heartbeat-missing] [--garbage-every TICKS] [--fault-at S] [--priority N]\n"
+         "                  [--odrive 0.5|0.6]\n"
          "  emulates the two ODrive drivers and the IMU of the scenario's robot on the bus;\n"
+         "  --odrive: the emulated drivers' ODrive firmware generation (default 0.6)\n"
          "  --lockstep makes it the time master (SYNC each tick, waits for the torques)\n"
          "  faults start --fault-at seconds after the firmware released the robot (default 0)\n"
          "exit: 0 run complete, 2 bad input, 3 lost the firmware\n";
@@ -74,6 +77,8 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
     } else if (f == "--fault-at") {
       a.fault_at_s = number(f, value());
       if (a.fault_at_s < 0.0) throw PlantUsageError("--fault-at: expected seconds >= 0");
+    } else if (f == "--odrive") {
+      a.odrive = flag_odrive<PlantUsageError>(f, value());
     } else if (f == "--priority") {
       a.priority = static_cast<int>(whole(f, value(), 1, 99));
     } else if (!f.empty() && f[0] != '-' && a.scenario_file.empty()) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/protocol/odrive_cansimple.hpp"
 #include "sim_host/bus/bus_faults.hpp"
 
 namespace twip::platform {
@@ -29,6 +30,7 @@ struct PlantArgs {
   uint32_t start_timeout_ms = 10000;           // --start-timeout-ms: wait for the firmware to arm
   sim::BusFaults faults{};                     // --drop-sensor PCT --drop-torque PCT --latency TICKS
                                                // --heartbeat-error --heartbeat-missing --garbage-every TICKS
+  protocol::odrive::Generation odrive = protocol::odrive::Generation::k06;  // --odrive 0.5|0.6: emulated drivers
   double fault_at_s = 0.0;                     // --fault-at S: faults start S after release
   int priority = 80;                           // --priority: SCHED_FIFO (real time)
   bool help = false;

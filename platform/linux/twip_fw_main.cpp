@@ -76,6 +76,7 @@ Config configure(const FwArgs& a) {
   }
   if (a.speed_mps) c.command.target_speed_mps = static_cast<float>(*a.speed_mps);
   c.command.controller = kind;
+  c.app.motors.generation = a.odrive;
   c.app.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, a.rate_hz * 3 / 10);  // 300 ms
   c.app.telemetry.every_ticks = std::max<uint32_t>(1, a.rate_hz / 100);               // 100 Hz
   c.app.telemetry.trace = a.trace;
@@ -96,6 +97,31 @@ void report(const app::FirmwareApp& app, const hal::CanBus& bus, const Outcome& 
               c.malformed_frames + app.motors().malformed_frames() + app.imu().malformed_frames(),
               app.motors().malformed_frames(), app.imu().malformed_frames(), c.unknown_frames,
               bus.error_status().rx_dropped, c.lost_sync_ticks);
+}
+
+// A driver whose heartbeat does not fit the configured ODrive generation is never driven:
+// the run ends at start-up with one line naming the driver and the bytes it sent.
+std::string driver_refusal(const app::FirmwareApp& app) {
+  namespace od = protocol::odrive;
+  const auto& motors = app.motors();
+  for (size_t w = 0; w < kWheelCount; ++w) {
+    const auto& r = motors.layout_refused(w);
+    if (!r.refused) continue;
+    const hal::CanFrame& f = r.frame;
+    const od::Generation other = motors.generation() == od::Generation::k05 ? od::Generation::k06 : od::Generation::k05;
+    char what[96];
+    if (r.by_version) {
+      std::snprintf(what, sizeof what, "answered Get_Version with firmware %u.%u.%u", f.data[4], f.data[5], f.data[6]);
+    } else {
+      std::snprintf(what, sizeof what, "sent a heartbeat that is not ODrive %s's layout (bytes 4-7: %02X %02X %02X %02X)",
+                    od::generation_name(motors.generation()), f.data[4], f.data[5], f.data[6], f.data[7]);
+    }
+    return std::string("refusing to drive: the ") + (w == kLeftWheel ? "left" : "right") + " driver (node " +
+           std::to_string(od::node_of(f.id)) + ") " + what + ", but --odrive is " +
+           od::generation_name(motors.generation()) + "; if it runs firmware " + od::generation_name(other) +
+           ".x pass --odrive " + od::generation_name(other);
+  }
+  return {};
 }
 
 int run(const FwArgs& a) {
@@ -173,6 +199,11 @@ int run(const FwArgs& a) {
       request.saw(out.telemetry.mode);
       if (log) log->append(tick, out, timing);
       ++n;
+      if (const std::string why = driver_refusal(*app); !why.empty()) {
+        outcome = {kExitBadInput, "refused the drivers"};
+        std::cerr << "twip-fw: " << why << "\n";
+        break;
+      }
     }
   } else {
     const RealtimeProcess realtime(a.priority);
@@ -196,6 +227,11 @@ int run(const FwArgs& a) {
       // Until the drivers first answer in closed loop, arm again every 100 ms.
       if (!armed_once && n % (a.rate_hz / 10) == 0) app->start();
       ticker.end_of_work();
+      if (const std::string why = driver_refusal(*app); !why.empty()) {
+        outcome = {kExitBadInput, "refused the drivers"};
+        std::cerr << "twip-fw: " << why << "\n";
+        break;
+      }
       if (app->stop_requested()) {
         outcome.why = "stopped by NMT Stop";
         break;

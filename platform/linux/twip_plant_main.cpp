@@ -64,6 +64,7 @@ int run(const PlantArgs& a) {
 
   sim::BusRunOptions opt;
   opt.faults = a.faults;
+  opt.odrive = a.odrive;
   opt.fault_at_s = a.fault_at_s;
   opt.firmware_timeout_us = a.timeout_ms * 1000u;
   opt.start_timeout_us = a.start_timeout_ms * 1000u;

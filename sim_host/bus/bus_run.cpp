@@ -11,9 +11,10 @@ namespace {
 
 constexpr uint32_t kStartPollUs = 50000;
 
-PlantBusNode::Params node_params(const Scenario& s) {
+PlantBusNode::Params node_params(const Scenario& s, protocol::odrive::Generation odrive) {
   PlantBusNode::Params p;
   p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
+  p.motors.generation = odrive;
   const double beats_per_s = 10.0;  // ODrive's default heartbeat rate
   p.heartbeat_every_ticks = static_cast<uint32_t>(std::max(1.0, 1.0 / (beats_per_s * s.plant.tick_s)));
   return p;
@@ -32,7 +33,7 @@ void wait_armed(PlantBusNode& node, uint32_t timeout_us) {
 }  // namespace
 
 BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions& opt, RunLog* log) {
-  const PlantBusNode::Params params = node_params(s);
+  const PlantBusNode::Params params = node_params(s, opt.odrive);
   if (const char* bad = params.validate()) throw std::invalid_argument(std::string("bus node: bad ") + bad);
   if (const char* bad = opt.faults.validate()) throw std::invalid_argument(std::string("faults: bad ") + bad);
   PlantBusNode node(bus, params, opt.faults, s.run.seed);

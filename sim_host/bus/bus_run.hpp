@@ -33,6 +33,7 @@ class FirmwareLost : public std::runtime_error {
 
 struct BusRunOptions {
   BusFaults faults{};
+  protocol::odrive::Generation odrive = protocol::odrive::Generation::k06;  // the emulated drivers' firmware
   double fault_at_s = 0.0;                 // s of simulated time after release when faults start
   uint32_t firmware_timeout_us = 1000000;  // silence after SYNC that means the firmware is lost
   uint32_t start_timeout_us = 10000000;    // wait for the firmware to arm both drivers

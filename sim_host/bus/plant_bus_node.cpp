@@ -21,6 +21,9 @@ constexpr uint32_t kInjectedAxisError = 0x00000001u;
 // An id no device on this bus uses (below the 29-bit range, above the project's frames).
 constexpr uint32_t kUnusedId = 0x7F0;
 constexpr uint8_t kFaultDiceStream = 0x5A;
+// What an emulated 0.6 driver answers to Get_Version: firmware 0.6.10 (hardware 0.0.0 marks
+// the simulation; the firmware checks only the firmware's major.minor).
+constexpr od::Version kEmulatedVersion{.fw_major = 0, .fw_minor = 6, .fw_revision = 10};
 
 // The raw count the sensor model's value came from: value = float(raw) * lsb exactly, so
 // the nearest integer of value / lsb is raw (|raw| <= 32768, the quotient is within 1e-3).
@@ -31,6 +34,12 @@ int16_t raw_from_value(float value, float lsb) {
 
 const protocol::MotorParams& motor_of(const MotorDrivers& d, int wheel) {
   return wheel == kLeftWheel ? d.params().left : d.params().right;
+}
+
+// Get_Encoder_Count as a 0.5 driver fills it: the count within one turn is the remainder.
+od::EncoderCount count_message(const MotorFeedback& fb, int32_t cpr) {
+  const auto in_cpr = static_cast<int32_t>(((static_cast<int64_t>(fb.shadow_count) % cpr) + cpr) % cpr);
+  return od::EncoderCount{fb.shadow_count, in_cpr};
 }
 
 }  // namespace
@@ -72,12 +81,16 @@ void PlantBusNode::send_heartbeats(uint32_t tick) {
       d.error = kInjectedAxisError;
       d.state = od::AxisState::kIdle;
     }
-    send(od::encode(motor_of(drivers_, w).node_id, od::Heartbeat{d.error, d.state, 0, false}));
+    od::Heartbeat hb;
+    hb.axis_error = d.error;
+    hb.axis_state = d.state;
+    hb.trajectory_done = true;  // no trajectory running: both generations report it done
+    send(od::encode(motor_of(drivers_, w).node_id, hb, generation()));
   }
 }
 
 void PlantBusNode::send_garbage() {
-  hal::CanFrame bad = od::encode(motor_of(drivers_, kLeftWheel).node_id, od::EncoderCount{});
+  hal::CanFrame bad = od::encode(motor_of(drivers_, kLeftWheel).node_id, od::EncoderEstimates{});
   bad.dlc = 3;  // a truncated driver message: the firmware must count and drop it
   send(bad);
   hal::CanFrame unknown;
@@ -95,12 +108,11 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
     if (!frame.wheel[w].fresh) continue;
     const MotorFeedback fb = drivers_.feedback(w, frame.wheel[w]);
     feedback_[w] = fb;
-    const int32_t cpr = motor_of(drivers_, w).encoder_cpr;
     const uint8_t node = motor_of(drivers_, w).node_id;
-    const int32_t in_cpr = static_cast<int32_t>(((static_cast<int64_t>(fb.shadow_count) % cpr) + cpr) % cpr);
-    send_sensor(tick, od::encode(node, od::EncoderCount{fb.shadow_count, in_cpr}));
-    const float pos_turns = static_cast<float>(static_cast<double>(fb.shadow_count) / cpr);
-    send_sensor(tick, od::encode(node, od::EncoderEstimates{pos_turns, fb.velocity_turns_per_s}));
+    // 0.5: Get_Encoder_Count configured cyclic (encoder_count_rate_ms) before the estimates.
+    if (generation() == od::Generation::k05)
+      send_sensor(tick, od::encode(node, count_message(fb, motor_of(drivers_, w).encoder_cpr)));
+    send_sensor(tick, od::encode(node, od::EncoderEstimates{fb.pos_turns, fb.velocity_turns_per_s}));
   }
   if (frame.imu.fresh) {
     protocol::ImuRaw raw;
@@ -127,7 +139,11 @@ bool PlantBusNode::take_driver(const hal::CanFrame& frame) {
     const uint8_t node = motor_of(drivers_, w).node_id;
     if (frame.extended || od::node_of(frame.id) != node) continue;
     Driver& d = driver_[w];
-    switch (static_cast<od::Cmd>(od::cmd_of(frame.id))) {
+    const auto cmd = static_cast<od::Cmd>(od::cmd_of(frame.id));
+    // 0.5 reserves cmd 0x00 for CANopen NMT and ignores it silently, as the real driver does.
+    if (cmd == od::Cmd::kGetVersion && generation() == od::Generation::k05) return true;
+    if (!od::has_message(generation(), cmd)) return false;
+    switch (cmd) {
       case od::Cmd::kSetInputTorque:
         if (const auto m = od::decode_set_input_torque(frame, node); m.ok()) {
           d.torque_seen = true;
@@ -156,19 +172,27 @@ bool PlantBusNode::take_driver(const hal::CanFrame& frame) {
         break;
       case od::Cmd::kEstop:
         if (od::decode_estop(frame, node).ok()) {
+          // ODrive latches ESTOP_REQUESTED, and the error drops the axis to idle.
+          d.error |= od::estop_error(generation());
           d.state = od::AxisState::kIdle;
           return true;
         }
         break;
+      case od::Cmd::kGetVersion:
+        if (od::is_request(frame, node, cmd, generation())) {
+          send(od::encode(node, kEmulatedVersion));
+          return true;
+        }
+        break;
       case od::Cmd::kGetEncoderCount:
-        if (od::is_request(frame, node, od::Cmd::kGetEncoderCount)) {
-          send(od::encode(node, od::EncoderCount{feedback_[w].shadow_count, 0}));
+        if (od::is_request(frame, node, cmd, generation())) {
+          send(od::encode(node, count_message(feedback_[w], motor_of(drivers_, w).encoder_cpr)));
           return true;
         }
         break;
       case od::Cmd::kGetEncoderEstimates:
-        if (od::is_request(frame, node, od::Cmd::kGetEncoderEstimates)) {
-          send(od::encode(node, od::EncoderEstimates{0.0f, feedback_[w].velocity_turns_per_s}));
+        if (od::is_request(frame, node, cmd, generation())) {
+          send(od::encode(node, od::EncoderEstimates{feedback_[w].pos_turns, feedback_[w].velocity_turns_per_s}));
           return true;
         }
         break;

@@ -1,6 +1,9 @@
 #pragma once
-// The plant's side of the CAN bus: the two ODrive CANSimple drivers (heartbeat, axis state,
-// controller mode, input torque, encoder count and estimates), the IMU and the lockstep
+// The plant's side of the CAN bus: the two ODrive CANSimple drivers of the configured
+// firmware generation (heartbeat layout; encoder count and estimates on 0.5, estimates only
+// on 0.6; axis state, controller mode, input torque; Estop latching ESTOP_REQUESTED;
+// requests as remote frames, and on 0.6 as zero-length frames too, answered with the
+// values of the cyclic frames), the IMU and the lockstep
 // SYNC, on any hal::CanBus (UDP tunnel, SocketCAN, loopback, or a QEMU board's SLCAN).
 // Values go through the same conversions as the in-process loop (sim_host/sil/
 // motor_drivers.hpp, IMU int16 at the LSBs of firmware/loop/sensor_scaling.hpp), so the
@@ -81,6 +84,9 @@ class PlantBusNode {
   const FirmwareTrace& trace() const { return trace_; }
   const PlantBusCounters& counters() const { return counters_; }
   const MotorDrivers& drivers() const { return drivers_; }
+  protocol::odrive::Generation generation() const { return drivers_.params().generation; }
+  // A driver's latched axis error (ESTOP_REQUESTED after Estop, the injected fault).
+  uint32_t axis_error(int wheel) const { return driver_[wheel].error; }
 
  private:
   struct Driver {

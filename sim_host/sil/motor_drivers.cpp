@@ -29,14 +29,20 @@ MotorFeedback MotorDrivers::feedback(int wheel, const WheelSample& plant_sample)
   const protocol::MotorParams& m = motor(wheel);
   MotorFeedback fb;
   fb.shadow_count = protocol::motor_count_from_wheel(m, plant_sample.count);
+  fb.pos_turns = protocol::motor_pos_turns_from_count(m, fb.shadow_count);
   fb.velocity_turns_per_s = protocol::motor_rate_from_wheel(m, plant_sample.velocity_radps);
   return fb;
 }
 
 std::array<WheelSample, kWheelCount> MotorDrivers::decode(const std::array<MotorFeedback, kWheelCount>& fb) const {
   std::array<WheelSample, kWheelCount> out{};
-  for (int i = 0; i < kWheelCount; ++i)
-    out[i] = protocol::wheel_sample_from_motor(motor(i), fb[i].shadow_count, fb[i].velocity_turns_per_s);
+  for (int i = 0; i < kWheelCount; ++i) {
+    // The count the firmware gets: 0.5 sends it, 0.6 only the position it stands for.
+    const int32_t count = p_.generation == protocol::odrive::Generation::k05
+                              ? fb[i].shadow_count
+                              : protocol::motor_count_from_pos_turns(motor(i), fb[i].pos_turns);
+    out[i] = protocol::wheel_sample_from_motor(motor(i), count, fb[i].velocity_turns_per_s);
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 // Every value that crosses between plant and firmware takes the exact path it takes on the
 // bus (firmware/protocol/motor_mapping.hpp, ODrive CANSimple payloads are float32/int32):
 //   encoder  plant wheel count  -> motor shadow count (int32, direction applied)
+//            [0.6: -> position in motor turns (float32, Get_Encoder_Estimates) -> count]
 //            plant wheel dphi/dt -> motor turns/s (float32) -> wheel_sample_from_motor
 //   torque   firmware wheel N m -> motor N m (float32, Set_Input_Torque) -> wheel N m
 //            (wheel_torque_from_motor) -> the plant, as double
@@ -13,12 +14,14 @@
 
 #include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
+#include "firmware/protocol/odrive_cansimple.hpp"
 
 namespace twip::sim {
 
 // What a driver puts on the bus for one wheel (Get_Encoder_Count, Get_Encoder_Estimates).
 struct MotorFeedback {
-  int32_t shadow_count = 0;          // encoder counts, motor sense
+  int32_t shadow_count = 0;          // encoder counts, motor sense (Get_Encoder_Count, 0.5)
+  float pos_turns = 0.0f;            // position estimate, motor turns (Get_Encoder_Estimates)
   float velocity_turns_per_s = 0.0f; // driver velocity estimate, motor sense
 };
 
@@ -27,6 +30,7 @@ class MotorDrivers {
   struct Params {
     protocol::MotorParams left = protocol::left_motor_defaults();
     protocol::MotorParams right = protocol::right_motor_defaults();
+    protocol::odrive::Generation generation = protocol::odrive::Generation::k06;  // the drivers' firmware
 
     // Both motors with `encoder_cpr` counts per motor turn (gear 1: per wheel turn).
     static Params with_encoder_cpr(int32_t encoder_cpr);

@@ -1,4 +1,4 @@
 if(TARGET twip_platform_linux)
-  twip_add_test(app_firmware_app_test LABEL unit SOURCES firmware_app_test.cpp
+  twip_add_test(app_firmware_app_test LABEL unit SOURCES firmware_app_test.cpp emulated_odrive_test.cpp
                 LIBS twip_firmware twip_sim twip_platform_linux)
 endif()

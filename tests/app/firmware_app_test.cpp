@@ -121,7 +121,7 @@ TEST_CASE("GIVEN frames with unknown ids and truncated driver frames WHEN draine
   hal::CanFrame unknown;
   unknown.id = 0x7F0;
   plant_port->send(unknown);
-  hal::CanFrame truncated = od::encode(protocol::kLeftMotorNodeId, od::EncoderCount{5, 5});
+  hal::CanFrame truncated = od::encode(protocol::kLeftMotorNodeId, od::EncoderEstimates{5.0f, 5.0f});
   truncated.dlc = 3;
   plant_port->send(truncated);
   hal::CanFrame bad_sync;

@@ -113,15 +113,15 @@ inline std::vector<DumpLine> candump_lines(const std::string& text) {
 }
 
 // An ODrive Set_Input_Torque payload of +0 or -0 Nm.
-inline bool zero_torque(const std::string& hex) { return hex == "00000000" || hex == "00000080"; }
+inline bool zero_torque(const std::string& hex) { return hex == "0000000000000000" || hex == "0000008000000000"; }
 
 // The last four frames are the firmware's stop: zero torque then IDLE, left (node 1) then
 // right (node 2).
 inline bool ends_with_zero_torque_and_idle(const std::vector<DumpLine>& lines) {
   if (lines.size() < 4) return false;
   const DumpLine* t = &lines[lines.size() - 4];
-  return t[0].id == 0x02E && zero_torque(t[0].data) && t[1].id == 0x027 && t[1].data == "01000000" &&
-         t[2].id == 0x04E && zero_torque(t[2].data) && t[3].id == 0x047 && t[3].data == "01000000";
+  return t[0].id == 0x02E && zero_torque(t[0].data) && t[1].id == 0x027 && t[1].data == "0100000000000000" &&
+         t[2].id == 0x04E && zero_torque(t[2].data) && t[3].id == 0x047 && t[3].data == "0100000000000000";
 }
 
 }  // namespace twip::test

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include "tests/hil/hil_fixture.hpp"
 
@@ -59,8 +60,8 @@ void check_fault_stops_the_motors(const std::string& dir, const HilPair& p) {
       ++torques_after;
       if (!zero_torque(d.data)) ++nonzero_after;
     }
-    if (d.id == 0x027 && d.data == "01000000") left_idle = true;
-    if (d.id == 0x047 && d.data == "01000000") right_idle = true;
+    if (d.id == 0x027 && d.data == "0100000000000000") left_idle = true;
+    if (d.id == 0x047 && d.data == "0100000000000000") right_idle = true;
   }
   CHECK(torques_after > 0);
   CHECK(nonzero_after == 0);
@@ -91,6 +92,52 @@ TEST_CASE("GIVEN paper-piecewise for 10 s with smc-epe WHEN run in lockstep over
   // AND both candump logs hold the same frames (lockstep stamps simulated time)
   CHECK(read_file(dir + "/plant.candump").size() > 0);
   CHECK(p.plant->out().find("firmware idled the drivers") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("GIVEN the drivers emulated as ODrive 0.5 and as 0.6 WHEN paper-piecewise runs in lockstep THEN both balance the whole study and log twip-sim's run byte for byte") {
+  const std::string dir = scratch_dir("odrive");
+  const std::string scenario = scenario_copy(dir, "paper-piecewise", 48.0);
+  {
+    ChildProcess sim({TWIP_SIM_BIN, "run", scenario, "--controller", "smc-epe", "--out", dir + "/sim"});
+    const auto rc = sim.wait(120s);
+    REQUIRE(rc.has_value());
+    REQUIRE(*rc == 0);
+  }
+  const std::string in_process = read_file(dir + "/sim/paper-piecewise/smc-epe.csv");
+  for (const std::string generation : {"0.5", "0.6"}) {
+    CAPTURE(generation);
+    const std::string log = dir + "/run" + generation + ".csv";
+    HilPair p = start_lockstep(scenario, {"--log", log, "--odrive", generation}, {"--odrive", generation});
+    run_to_end(p, 300s);
+    CHECK(p.plant->out().find("no fall") != std::string::npos);
+    const std::string hil = read_file(log);
+    CHECK(csv_rows(hil).size() == 48000);
+    CHECK(hil == in_process);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("GIVEN drivers of one ODrive generation WHEN twip-fw is set to the other THEN it refuses them at start-up with one line and exit 2") {
+  const std::string dir = scratch_dir("odrive_mismatch");
+  const std::string scenario = scenario_copy(dir, "paper-piecewise", 2.0);
+  for (const auto& [plant_gen, fw_gen, why] :
+       {std::tuple{"0.5", "0.6", "sent a heartbeat that is not ODrive 0.6's layout"},
+        std::tuple{"0.6", "0.5", "answered Get_Version with firmware 0.6.10"}}) {
+    CAPTURE(plant_gen);
+    HilPair p = start_lockstep(scenario, {"--odrive", plant_gen, "--timeout-ms", "300", "--start-timeout-ms", "3000"},
+                               {"--odrive", fw_gen});
+    const auto fw_rc = p.fw->wait(30s);
+    const auto plant_rc = p.plant->wait(30s);
+    INFO("fw stderr: " << p.fw->err());
+    REQUIRE(fw_rc.has_value());
+    REQUIRE(plant_rc.has_value());
+    CHECK(*fw_rc == 2);
+    CHECK(p.fw->err().find(std::string("twip-fw: refusing to drive: the left driver (node 1) ") + why) !=
+          std::string::npos);
+    CHECK(p.fw->err().find(std::string("pass --odrive ") + plant_gen) != std::string::npos);
+    CHECK(*plant_rc != 0);  // the plant lost its firmware
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -38,7 +38,10 @@ std::map<uint32_t, DbcMessage> load_dbc() {
 std::vector<Sample> odrive_samples(uint8_t node) {
   using namespace odrive;
   std::vector<Sample> v;
-  v.push_back({encode(node, Heartbeat{0x00000100u, AxisState::kClosedLoopControl, 3, true}),
+  v.push_back({encode(node,
+                      Heartbeat{.axis_error = 0x00000100u, .axis_state = AxisState::kClosedLoopControl,
+                                .procedure_result = 3, .trajectory_done = true},
+                      Generation::k06),
                {{"Axis_Error", 256}, {"Axis_State", 8}, {"Procedure_Result", 3}, {"Trajectory_Done", 1}}});
   v.push_back({encode(node, Estop{}), {}});
   v.push_back({encode(node, SetAxisState{AxisState::kIdle}), {{"Axis_Requested_State", 1}}});

@@ -83,3 +83,25 @@ TEST_CASE("every valid motor node stays below the project ids") {
   CHECK(odrive::frame_id(kMaxMotorNodeId, static_cast<odrive::Cmd>(0x1F)) < kSyncId);
   CHECK(kLeftMotorNodeId != kRightMotorNodeId);
 }
+
+TEST_CASE("an ODrive 0.6 position (float32 turns) gives back the count it stands for while |count| < 2^22") {
+  MotorParams p;
+  for (int32_t cpr : {8192, 4000, 1000}) {
+    p.encoder_cpr = cpr;
+    CAPTURE(cpr);
+    for (int32_t count : {0, 1, -1, 4095, -4097, 123457, -987653, (1 << 22) - 1, -(1 << 22) + 1}) {
+      CAPTURE(count);
+      CHECK(motor_count_from_pos_turns(p, motor_pos_turns_from_count(p, count)) == count);
+    }
+  }
+}
+
+TEST_CASE("an ODrive 0.6 position beyond the int32 count range wraps like a counter, and NaN gives 0") {
+  MotorParams p;  // 8192 counts per turn
+  // 2^31 counts = 262144 turns wraps to INT32_MIN; -1 turn is -8192
+  CHECK(motor_count_from_pos_turns(p, 262144.0f) == INT32_MIN);
+  CHECK(motor_count_from_pos_turns(p, -1.0f) == -8192);
+  CHECK(motor_count_from_pos_turns(p, 524288.0f) == 0);
+  CHECK(motor_count_from_pos_turns(p, NAN) == 0);
+  CHECK(motor_count_from_pos_turns(p, INFINITY) == 0);
+}

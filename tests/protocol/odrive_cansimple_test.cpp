@@ -19,12 +19,12 @@ TEST_CASE("CANSimple ids are node_id << 5 | cmd_id") {
   CHECK(cmd_of(0x04E) == 0x0E);
 }
 
-TEST_CASE("Set_Input_Torque 2.5 Nm to node 1 is id 0x02E, bytes 00 00 20 40") {
+TEST_CASE("Set_Input_Torque 2.5 Nm to node 1 is id 0x02E, bytes 00 00 20 40 padded to ODrive's 8") {
   const CanFrame f = encode(1, SetInputTorque{2.5f});
   CHECK(f.id == 0x02E);
   CHECK_FALSE(f.extended);
   CHECK_FALSE(f.remote);
-  CHECK(hex(f) == "00 00 20 40");
+  CHECK(hex(f) == "00 00 20 40 00 00 00 00");
   const auto d = decode_set_input_torque(f, 1);
   REQUIRE(d.ok());
   CHECK(d.value.torque_nm == 2.5f);
@@ -32,7 +32,7 @@ TEST_CASE("Set_Input_Torque 2.5 Nm to node 1 is id 0x02E, bytes 00 00 20 40") {
 
 TEST_CASE("the master -> driver commands match hand-built frames") {
   // Set_Axis_State CLOSED_LOOP_CONTROL (8) to node 1
-  CHECK(encode(1, SetAxisState{AxisState::kClosedLoopControl}) == frame(0x027, {0x08, 0, 0, 0}));
+  CHECK(encode(1, SetAxisState{AxisState::kClosedLoopControl}) == frame(0x027, {0x08, 0, 0, 0, 0, 0, 0, 0}));
   // Set_Controller_Mode TORQUE_CONTROL (1), PASSTHROUGH (1) to node 2
   CHECK(encode(2, SetControllerMode{ControlMode::kTorque, InputMode::kPassthrough}) ==
         frame(0x04B, {0x01, 0, 0, 0, 0x01, 0, 0, 0}));
@@ -43,20 +43,31 @@ TEST_CASE("the master -> driver commands match hand-built frames") {
   CHECK(rtr.id == 0x029);
   CHECK(rtr.remote);
   CHECK(rtr.dlc == 8);
-  CHECK(is_request(rtr, 1, Cmd::kGetEncoderEstimates));
-  CHECK_FALSE(is_request(rtr, 2, Cmd::kGetEncoderEstimates));
+  CHECK(is_request(rtr, 1, Cmd::kGetEncoderEstimates, Generation::k06));
+  CHECK_FALSE(is_request(rtr, 2, Cmd::kGetEncoderEstimates, Generation::k06));
 }
 
 TEST_CASE("the driver -> master messages decode from hand-built frames") {
-  SUBCASE("heartbeat: axis error 0x100, CLOSED_LOOP_CONTROL, procedure busy, trajectory done") {
+  SUBCASE("0.6 heartbeat: axis error 0x100, CLOSED_LOOP_CONTROL, procedure busy, trajectory done") {
     const CanFrame f = frame(0x041, {0x00, 0x01, 0x00, 0x00, 0x08, 0x01, 0x01, 0x00});
-    const auto d = decode_heartbeat(f, 2);
+    const auto d = decode_heartbeat(f, 2, Generation::k06);
     REQUIRE(d.ok());
     CHECK(d.value.axis_error == 0x100u);
     CHECK(d.value.axis_state == AxisState::kClosedLoopControl);
     CHECK(d.value.procedure_result == 1);
     CHECK(d.value.trajectory_done);
-    CHECK(encode(2, d.value) == f);
+    CHECK(encode(2, d.value, Generation::k06) == f);
+  }
+  SUBCASE("0.5 heartbeat: IDLE, encoder error flag, trajectory done (bit 63)") {
+    const CanFrame f = frame(0x041, {0x00, 0x00, 0x00, 0x00, 0x01, 0x00, 0x01, 0x80});
+    const auto d = decode_heartbeat(f, 2, Generation::k05);
+    REQUIRE(d.ok());
+    CHECK(d.value.axis_state == AxisState::kIdle);
+    CHECK_FALSE(d.value.motor_error);
+    CHECK(d.value.encoder_error);
+    CHECK_FALSE(d.value.controller_error);
+    CHECK(d.value.trajectory_done);
+    CHECK(encode(2, d.value, Generation::k05) == f);
   }
   SUBCASE("encoder estimates: 1.5 turns, -2 turns/s") {
     const CanFrame f = frame(0x029, {0x00, 0x00, 0xC0, 0x3F, 0x00, 0x00, 0x00, 0xC0});
@@ -77,17 +88,18 @@ TEST_CASE("the driver -> master messages decode from hand-built frames") {
 }
 
 TEST_CASE("decoders reject frames that are not the expected message") {
-  const CanFrame hb = encode(1, Heartbeat{0, AxisState::kIdle, 0, false});
-  SUBCASE("another node's id") { CHECK(decode_heartbeat(hb, 2).error == DecodeError::kWrongId); }
+  constexpr Generation g = Generation::k06;
+  const CanFrame hb = encode(1, Heartbeat{.axis_state = AxisState::kIdle}, g);
+  SUBCASE("another node's id") { CHECK(decode_heartbeat(hb, 2, g).error == DecodeError::kWrongId); }
   SUBCASE("the same id in the extended format") {
     CanFrame f = hb;
     f.extended = true;
-    CHECK(decode_heartbeat(f, 1).error == DecodeError::kWrongId);
+    CHECK(decode_heartbeat(f, 1, g).error == DecodeError::kWrongId);
   }
   SUBCASE("a heartbeat one byte short") {
     CanFrame f = hb;
     f.dlc = 7;
-    CHECK(decode_heartbeat(f, 1).error == DecodeError::kWrongLength);
+    CHECK(decode_heartbeat(f, 1, g).error == DecodeError::kWrongLength);
   }
   SUBCASE("a dlc beyond 8 is rejected, never read") {
     CanFrame f = encode(1, SetInputTorque{1.0f});
@@ -104,7 +116,7 @@ TEST_CASE("decoders reject frames that are not the expected message") {
           DecodeError::kRemoteFrame);
   }
   SUBCASE("an axis state the protocol does not define") {
-    CHECK(decode_heartbeat(frame(0x021, {0, 0, 0, 0, 15, 0, 0, 0}), 1).error == DecodeError::kBadValue);
+    CHECK(decode_heartbeat(frame(0x021, {0, 0, 0, 0, 15, 0, 0, 0}), 1, g).error == DecodeError::kBadValue);
     CHECK(decode_set_axis_state(frame(0x027, {0x00, 0x01, 0, 0}), 1).error == DecodeError::kBadValue);
     CHECK(decode_set_controller_mode(frame(0x02B, {4, 0, 0, 0, 1, 0, 0, 0}), 1).error ==
           DecodeError::kBadValue);
@@ -117,9 +129,9 @@ TEST_CASE("decoders reject frames that are not the expected message") {
   }
 }
 
-TEST_CASE("commands longer than their payload are accepted, as the driver reads only its fields") {
-  // GIVEN a tool that sends Set_Input_Torque padded to 8 bytes (cantools does, from a DBC)
-  const CanFrame f = frame(0x02E, {0x00, 0x00, 0x20, 0x40, 0xAA, 0xBB, 0xCC, 0xDD});
+TEST_CASE("commands are accepted at any length that holds their fields, as the driver reads only those") {
+  // GIVEN a tool that sends Set_Input_Torque as its bare float (4 bytes)
+  const CanFrame f = frame(0x02E, {0x00, 0x00, 0x20, 0x40});
   const auto d = decode_set_input_torque(f, 1);
   REQUIRE(d.ok());
   CHECK(d.value.torque_nm == 2.5f);

@@ -37,28 +37,89 @@ TEST_CASE("GIVEN no heartbeat yet WHEN read THEN both drivers are faulted; a hea
   auto s = m.read();
   CHECK(s[0].driver_fault);
   CHECK(s[1].driver_fault);
-  bus.inbox.push_back(od::encode(1, od::Heartbeat{0, od::AxisState::kClosedLoopControl, 0, false}));
+  bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_state = od::AxisState::kClosedLoopControl}, od::Generation::k06));
   s = m.read();
   CHECK_FALSE(s[0].driver_fault);
   CHECK(s[1].driver_fault);
   m.read();
   m.read();
   CHECK(m.read()[0].driver_fault);  // 3 ticks without a beat
-  bus.inbox.push_back(od::encode(1, od::Heartbeat{0x40, od::AxisState::kIdle, 0, false}));
+  bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_error = 0x40, .axis_state = od::AxisState::kIdle}, od::Generation::k06));
   CHECK(m.read()[0].driver_fault);  // axis error reported
 }
 
-TEST_CASE("GIVEN encoder frames WHEN read THEN counts arrive in the wheel's forward sense and are fresh once") {
+TEST_CASE("GIVEN ODrive 0.5 encoder counts WHEN read THEN counts arrive in the wheel's forward sense and are fresh once") {
   FakeBus bus;
-  CanSimpleMotors<FakeBus> m(bus, CanSimpleMotorsParams{});
+  CanSimpleMotorsParams p;
+  p.generation = od::Generation::k05;
+  CanSimpleMotors<FakeBus> m(bus, p);
   bus.inbox.push_back(od::encode(2, od::EncoderCount{1000, 0}));  // right motor is mirrored
   bus.inbox.push_back(od::encode(3, od::EncoderCount{5, 0}));     // not ours
+  bus.inbox.push_back(od::encode(1, od::EncoderEstimates{0.5f, 2.0f}));  // 0.5: velocity only, not fresh
   auto s = m.read();
   CHECK(s[1].fresh);
   CHECK(s[1].count == -1000);
   CHECK_FALSE(s[0].fresh);
   CHECK(m.unexpected_frames() == 1u);
   CHECK_FALSE(m.read()[1].fresh);
+}
+
+TEST_CASE("GIVEN ODrive 0.6 (no Get_Encoder_Count) WHEN the estimates arrive THEN their position is the count, fresh once") {
+  FakeBus bus;
+  CanSimpleMotors<FakeBus> m(bus, CanSimpleMotorsParams{});  // 0.6 is the default
+  // 1000 counts of an 8192-count encoder, mirrored right motor: the wheel sees -1000
+  bus.inbox.push_back(od::encode(2, od::EncoderEstimates{1000.0f / 8192.0f, 1.0f}));
+  bus.inbox.push_back(od::encode(1, od::EncoderCount{77, 0}));  // a message 0.6 does not have
+  auto s = m.read();
+  CHECK(s[1].fresh);
+  CHECK(s[1].count == -1000);
+  CHECK(s[1].velocity_radps == doctest::Approx(-6.283185307).epsilon(1e-6));
+  CHECK_FALSE(s[0].fresh);
+  CHECK(m.unexpected_frames() == 1u);
+  CHECK_FALSE(m.read()[1].fresh);
+}
+
+TEST_CASE("GIVEN a heartbeat in the other generation's layout WHEN read THEN that driver is refused for good") {
+  FakeBus bus;
+  CanSimpleMotorsParams p;
+  p.heartbeat_timeout_ticks = 100;
+  SUBCASE("a 0.5 beat (trajectory done at bit 63) on a 0.6 setting") {
+    CanSimpleMotors<FakeBus> m(bus, p);
+    const od::Heartbeat hb{.axis_state = od::AxisState::kClosedLoopControl, .trajectory_done = true};
+    bus.inbox.push_back(od::encode(1, hb, od::Generation::k05));
+    bus.inbox.push_back(od::encode(2, hb, od::Generation::k06));
+    auto s = m.read();
+    CHECK(s[0].driver_fault);
+    CHECK_FALSE(s[1].driver_fault);
+    CHECK(m.layout_refused(0).refused);
+    CHECK(m.layout_refused(0).frame.data[7] == 0x80);
+    CHECK_FALSE(m.layout_refused(1).refused);
+    // a later beat that fits does not clear the refusal
+    bus.inbox.push_back(od::encode(1, hb, od::Generation::k06));
+    CHECK(m.read()[0].driver_fault);
+    CHECK_FALSE(m.closed_loop());
+  }
+  SUBCASE("a 0.6 beat with a procedure result on a 0.5 setting") {
+    p.generation = od::Generation::k05;
+    CanSimpleMotors<FakeBus> m(bus, p);
+    bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_state = od::AxisState::kIdle, .procedure_result = 13},
+                                   od::Generation::k06));
+    CHECK(m.read()[0].driver_fault);
+    CHECK(m.layout_refused(0).refused);
+  }
+}
+
+TEST_CASE("GIVEN ODrive 0.5 WHEN a heartbeat raises the motor, encoder or controller error flag THEN the driver is faulted") {
+  FakeBus bus;
+  CanSimpleMotorsParams p;
+  p.generation = od::Generation::k05;
+  CanSimpleMotors<FakeBus> m(bus, p);
+  bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_state = od::AxisState::kClosedLoopControl}, p.generation));
+  CHECK_FALSE(m.read()[0].driver_fault);
+  bus.inbox.push_back(
+      od::encode(1, od::Heartbeat{.axis_state = od::AxisState::kClosedLoopControl, .encoder_error = true}, p.generation));
+  CHECK(m.read()[0].driver_fault);
+  CHECK_FALSE(m.layout_refused(0).refused);
 }
 
 TEST_CASE("GIVEN a torque command WHEN written THEN each node gets SetInputTorque, zero when disabled") {
