@@ -5,7 +5,7 @@
 set -euo pipefail
 
 host_pkgs=(cmake g++ make pkg-config libeigen3-dev doctest-dev libtomlplusplus-dev
-           libbenchmark-dev python3-matplotlib python3-numpy)
+           libbenchmark-dev python3-matplotlib python3-numpy can-utils nodejs npm)
 cross_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm binutils-arm-none-eabi)
 
@@ -18,6 +18,8 @@ esac
 
 missing=()
 for p in "${want[@]}"; do
+  # A nodejs build that bundles npm (e.g. NodeSource's) conflicts with Debian's npm package.
+  if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi

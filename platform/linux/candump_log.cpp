@@ -66,6 +66,8 @@ uint64_t wall_clock_us() {
   return static_cast<uint64_t>(ts.tv_sec) * 1000000u + static_cast<uint64_t>(ts.tv_nsec) / 1000u;
 }
 
+uint64_t lockstep_epoch_base_us() { return wall_clock_us() / 1000000u * 1000000u; }
+
 CandumpTap::CandumpTap(std::unique_ptr<CanBackend> inner, std::unique_ptr<CandumpWriter> writer, TimeSource now_us)
     : inner_(std::move(inner)), writer_(std::move(writer)), now_us_(std::move(now_us)) {}
 

@@ -40,6 +40,13 @@ class CandumpWriter {
 // Microseconds since the Unix epoch (CLOCK_REALTIME), what candump itself stamps.
 uint64_t wall_clock_us();
 
+// The epoch base of a lockstep log: the wall clock at the start of the run, rounded down to
+// a whole second. A lockstep line is stamped base + simulated time, so its microseconds are
+// the simulated time's and the run log's t_s keeps the simulated time itself. can-utils'
+// log2asc (Debian 12) misreads a log that starts near time 0 (it repeats its header and
+// shifts the times), which is why the simulated time is not written bare.
+uint64_t lockstep_epoch_base_us();
+
 // A backend that logs every frame it sends and receives, then passes it on.
 class CandumpTap : public CanBackend {
  public:

@@ -49,7 +49,7 @@ int run(const PlantArgs& a) {
   CandumpTap* tap = nullptr;
   if (!a.candump_file.empty()) {
     CandumpTap::TimeSource clock = wall_clock_us;
-    if (a.lockstep) clock = [&sim_time_us] { return sim_time_us; };
+    if (a.lockstep) clock = [base = lockstep_epoch_base_us(), &sim_time_us] { return base + sim_time_us; };
     auto t = std::make_unique<CandumpTap>(std::move(bus), std::make_unique<CandumpWriter>(a.candump_file, "twip"), clock);
     tap = t.get();
     bus = std::move(t);

@@ -90,11 +90,13 @@ inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 
 // One candump -L line: time in us, id, data hex.
 struct DumpLine {
-  uint64_t time_us = 0;
+  uint64_t time_us = 0;  // simulated time: the line's stamp less the log's epoch base
   uint32_t id = 0;
   std::string data;
 };
 
+// A lockstep log is stamped epoch base + simulated time, the base a whole second
+// (candump_log.hpp); the first line is at simulated time 0, so the base is its second.
 inline std::vector<DumpLine> candump_lines(const std::string& text) {
   std::vector<DumpLine> out;
   std::istringstream in(text);
@@ -108,6 +110,10 @@ inline std::vector<DumpLine> candump_lines(const std::string& text) {
     d.id = static_cast<uint32_t>(std::stoul(m[3].str(), nullptr, 16));
     d.data = m[4].str();
     out.push_back(d);
+  }
+  if (!out.empty()) {
+    const uint64_t base = out.front().time_us / 1000000u * 1000000u;
+    for (DumpLine& d : out) d.time_us -= base;
   }
   return out;
 }

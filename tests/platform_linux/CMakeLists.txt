@@ -18,3 +18,11 @@ set_tests_properties(platform_linux_socketcan_test PROPERTIES LABELS "unit" TIME
 twip_add_test(platform_linux_rt_ticker_test LABEL unit SOURCES rt_ticker_test.cpp LIBS twip_platform_linux_rt)
 twip_add_test(platform_linux_async_sink_test LABEL unit SOURCES async_file_sink_test.cpp LIBS ${twip_linux_libs})
 target_include_directories(platform_linux_async_sink_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# can-utils' log2asc / log2long convert a lockstep candump log: exits 77 (skipped) without them.
+add_executable(platform_linux_can_utils_test can_utils_test.cpp)
+target_link_libraries(platform_linux_can_utils_test PRIVATE doctest::doctest ${twip_linux_libs})
+twip_warnings(platform_linux_can_utils_test)
+add_test(NAME platform_linux_can_utils_test COMMAND platform_linux_can_utils_test)
+set_tests_properties(platform_linux_can_utils_test PROPERTIES LABELS "unit" TIMEOUT 60 SKIP_RETURN_CODE 77
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
