@@ -12,4 +12,17 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
     TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>")
   target_include_directories(hil_realtime_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hil_realtime_test twip-fw twip-plant)
+  # candied (npm) decodes a lockstep log with twip.dbc; installs itself into build/<preset>/npm
+  # and exits 77 (skipped) without node or a reachable npm registry.
+  add_executable(hil_candied_test candied_hil_test.cpp)
+  target_link_libraries(hil_candied_test PRIVATE doctest::doctest twip_firmware)
+  twip_warnings(hil_candied_test)
+  target_compile_definitions(hil_candied_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>"
+    TWIP_NPM_DIR="${CMAKE_BINARY_DIR}/npm")
+  target_include_directories(hil_candied_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_candied_test twip-fw twip-plant)
+  add_test(NAME hil_candied_test COMMAND hil_candied_test)
+  set_tests_properties(hil_candied_test PROPERTIES LABELS "hil" TIMEOUT 600 SKIP_RETURN_CODE 77
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

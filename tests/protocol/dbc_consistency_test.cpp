@@ -44,6 +44,10 @@ std::vector<Sample> odrive_samples(uint8_t node) {
                       Generation::k06),
                {{"Axis_Error", 256}, {"Axis_State", 8}, {"Procedure_Result", 3}, {"Trajectory_Done", 1}}});
   v.push_back({encode(node, Estop{}), {}});
+  v.push_back({encode(node, Version{2, 4, 4, 58, 0, 6, 10, 1}),
+               {{"Protocol_Version", 2}, {"Hw_Version_Major", 4}, {"Hw_Version_Minor", 4}, {"Hw_Version_Variant", 58},
+                {"Fw_Version_Major", 0}, {"Fw_Version_Minor", 6}, {"Fw_Version_Revision", 10},
+                {"Fw_Version_Unreleased", 1}}});
   v.push_back({encode(node, SetAxisState{AxisState::kIdle}), {{"Axis_Requested_State", 1}}});
   v.push_back({encode(node, EncoderEstimates{-12.25f, 3.5f}), {{"Pos_Estimate", -12.25}, {"Vel_Estimate", 3.5}}});
   v.push_back({encode(node, EncoderCount{-123456, 4000}), {{"Shadow_Count", -123456}, {"Count_In_Cpr", 4000}}});
