@@ -7,8 +7,10 @@
 //   Port::read_byte(uint8_t& byte) -> bool               one received byte, if any
 //   Port::idle()                                         nothing to read: wait a little for a
 //                                                        byte (may return at once; bounded)
-// Lines that do not decode are counted in rx_dropped; "accepted"/"queued" replies are
-// skipped; an adapter's error reply (BEL) counts as an error frame.
+// Lines that do not decode are counted in rx_dropped; "accepted"/"queued" replies and status
+// lines are skipped; an adapter's error reply (BEL) counts as an error frame. A USB-CAN
+// adapter needs open() before frames and close() at the end (the PIL link, which has no
+// adapter, needs neither).
 
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +26,22 @@ template <typename Port>
 class SlcanCanBus final : public hal::CanBus {
  public:
   SlcanCanBus(Port& port, const hal::Clock& clock) : port_(port), clock_(clock) {}
+
+  // The adapter's channel at `bitrate` (bit/s), as Linux's slcan opens it: C, S<n>, O.
+  // kError for a rate with no S code; kTxFull if the port refused the bytes.
+  hal::CanResult open(uint32_t bitrate) {
+    const slcan::Line rate = slcan::encode_bitrate(bitrate);
+    if (rate.size == 0) return hal::CanResult::kError;
+    for (const slcan::Line& line : {slcan::encode_close(), rate, slcan::encode_open()}) {
+      if (port_.write(line.bytes.data(), line.size) != line.size) return hal::CanResult::kTxFull;
+    }
+    return hal::CanResult::kOk;
+  }
+  // Closes the channel (C).
+  hal::CanResult close() {
+    const slcan::Line line = slcan::encode_close();
+    return port_.write(line.bytes.data(), line.size) == line.size ? hal::CanResult::kOk : hal::CanResult::kTxFull;
+  }
 
   hal::CanResult send(const hal::CanFrame& frame) override {
     const slcan::Line line = slcan::encode_frame(frame);

@@ -5,6 +5,15 @@ namespace twip::slcan {
 namespace {
 
 constexpr char kHexDigits[] = "0123456789ABCDEF";
+constexpr size_t kTimestampDigits = 4;
+constexpr uint32_t kTimestampWrapMs = 60000;  // the LAWICEL timestamp counts ms within a minute
+
+Line command(char c) {
+  Line line;
+  line.bytes[line.size++] = c;
+  line.bytes[line.size++] = kEndOfLine;
+  return line;
+}
 
 // The value of one hex digit, or -1.
 int hex_value(char c) {
@@ -51,7 +60,15 @@ DecodedLine decode_frame(const char* line, size_t size, bool extended, bool remo
     return failure(LineError::kIdOutOfRange);
   }
   const size_t data_digits = remote ? 0 : 2 * dlc;
-  if (size != 1 + id_digits + 1 + data_digits) return failure(LineError::kWrongLength);
+  const size_t frame_chars = 1 + id_digits + 1 + data_digits;
+  if (size != frame_chars && size != frame_chars + kTimestampDigits) return failure(LineError::kWrongLength);
+  if (size == frame_chars + kTimestampDigits) {
+    uint32_t ms = 0;
+    if (!parse_hex(line + frame_chars, kTimestampDigits, ms)) return failure(LineError::kBadHex);
+    if (ms >= kTimestampWrapMs) return failure(LineError::kBadHex);
+    d.has_timestamp = true;
+    d.timestamp_ms = static_cast<uint16_t>(ms);
+  }
   d.frame.id = id;
   d.frame.dlc = static_cast<uint8_t>(dlc);
   const char* data = line + 1 + id_digits + 1;
@@ -110,8 +127,35 @@ DecodedLine decode_line(const char* line, size_t size) {
       if (size != 1) return failure(LineError::kWrongLength);
       d.kind = LineKind::kError;
       return d;
+    case 'V':
+    case 'v':
+    case 'N':
+    case 'F':
+      d.kind = LineKind::kStatus;
+      return d;
     default: return failure(LineError::kUnknownCommand);
   }
+}
+
+char bitrate_code(uint32_t bitrate) {
+  constexpr uint32_t kRates[] = {10000, 20000, 50000, 100000, 125000, 250000, 500000, 800000, 1000000};
+  for (size_t i = 0; i < sizeof kRates / sizeof kRates[0]; ++i) {
+    if (kRates[i] == bitrate) return static_cast<char>('0' + i);
+  }
+  return 0;
+}
+
+Line encode_close() { return command('C'); }
+Line encode_open() { return command('O'); }
+
+Line encode_bitrate(uint32_t bitrate) {
+  const char code = bitrate_code(bitrate);
+  if (code == 0) return Line{};
+  Line line = command('S');
+  line.bytes[1] = code;
+  line.bytes[2] = kEndOfLine;
+  line.size = 3;
+  return line;
 }
 
 }  // namespace twip::slcan

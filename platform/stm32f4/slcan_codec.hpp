@@ -1,11 +1,16 @@
 #pragma once
 // SLCAN, the LAWICEL CAN232/CANUSB ASCII protocol, as used by slcand and most USB-CAN
 // adapters: one frame per line, hex digits, ended by CR.
-//   tIIILDD..\r         standard data frame (3 hex id, 1 digit dlc, 2 hex per byte)
-//   TIIIIIIIILDD..\r    extended data frame (8 hex id)
-//   rIIIL\r / RIIIIIIIIL\r  remote frames (no data)
+//   tIIILDD..[SSSS]\r   standard data frame (3 hex id, 1 digit dlc, 2 hex per byte), then
+//                       the 4-hex-digit millisecond timestamp an adapter adds after Z1
+//   TIIIIIIIILDD..[SSSS]\r  extended data frame (8 hex id)
+//   rIIIL[SSSS]\r / RIIIIIIIIL[SSSS]\r  remote frames (no data)
 //   \r                  "command accepted"; z\r / Z\r "frame queued" (t / T acknowledged)
-//   \a (BEL)            "error": the adapter refused the last command; no CR follows it
+//   \a (BEL)            "error": the adapter refused the last command; no CR follows it.
+//                       Like Linux's slcan driver, a BEL also ends a line as CR does.
+//   V.., v.., N.., F..  an adapter's version, serial number and status-flag replies
+// The host opens an adapter's channel as Linux's slcan does: C (close), S<n> (bit rate),
+// O (open) before frames, C at the end.
 // Encoding writes upper-case hex, as the LAWICEL manual does; decoding accepts either case.
 // Pure functions: no heap, no I/O, usable on the board and on the host.
 
@@ -19,8 +24,8 @@ namespace twip::slcan {
 
 inline constexpr char kEndOfLine = '\r';
 inline constexpr char kErrorReply = '\a';
-// The longest line: 'T', 8 id digits, dlc, 16 data digits, CR.
-inline constexpr size_t kMaxLineBytes = 27;
+// The longest line: 'T', 8 id digits, dlc, 16 data digits, 4 timestamp digits, CR.
+inline constexpr size_t kMaxLineBytes = 31;
 
 struct Line {
   std::array<char, kMaxLineBytes> bytes{};
@@ -35,6 +40,7 @@ enum class LineKind : uint8_t {
   kAccepted = 1,  // an empty line: the adapter accepted a command
   kQueued = 2,    // z or Z: the adapter queued a transmitted frame
   kError = 3,     // BEL: the adapter refused a command
+  kStatus = 4,    // V, v, N or F: a version, serial number or status-flag reply (skipped)
 };
 
 enum class LineError : uint8_t {
@@ -50,6 +56,8 @@ const char* to_string(LineError error);
 struct DecodedLine {
   LineKind kind = LineKind::kFrame;
   hal::CanFrame frame{};
+  bool has_timestamp = false;  // the frame carried the adapter's timestamp (Z1)
+  uint16_t timestamp_ms = 0;   // 0..59999, wraps each minute
   LineError error = LineError::kNone;
 
   constexpr bool ok() const { return error == LineError::kNone; }
@@ -57,5 +65,14 @@ struct DecodedLine {
 
 // One line without its CR (a BEL is passed as the one-character line "\a").
 DecodedLine decode_line(const char* line, size_t size);
+
+// The S<n> command of a bit rate (S0 10 kbit/s .. S8 1 Mbit/s, the LAWICEL set); 0 when the
+// rate has no code.
+char bitrate_code(uint32_t bitrate);
+
+// The channel commands, CR included: "C\r", "S<n>\r" (size 0 for a rate with no code), "O\r".
+Line encode_close();
+Line encode_bitrate(uint32_t bitrate);
+Line encode_open();
 
 }  // namespace twip::slcan

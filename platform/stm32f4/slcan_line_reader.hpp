@@ -1,7 +1,8 @@
 #pragma once
-// Cuts an SLCAN byte stream into lines for slcan::decode_line. A CR ends a line; a BEL is
-// a line of its own (the adapter's error reply has no CR) and abandons any partial line; an
-// LF straight after a line end is skipped (tools that send CR LF). A line longer than any
+// Cuts an SLCAN byte stream into lines for slcan::decode_line. A CR ends a line; a BEL ends
+// one too, as in Linux's slcan driver: after a partial line it completes that line, on its
+// own it is the line "\a" (the adapter's error reply, which has no CR); an LF straight after
+// a line end is skipped (tools that send CR LF). A line longer than any
 // SLCAN line is dropped up to its CR and counted, so a stream that lost a CR resynchronises
 // on the next one.
 
@@ -22,14 +23,12 @@ class LineReader {
       size_ = 0;
       complete_ = false;
     }
-    if (c == kErrorReply) {
-      if (size_ > 0 || discarding_) ++dropped_;
-      discarding_ = false;
+    if (c == kErrorReply && size_ == 0 && !discarding_) {
       buf_[0] = kErrorReply;
       size_ = 1;
       return complete_ = true;
     }
-    if (c == kEndOfLine) {
+    if (c == kEndOfLine || c == kErrorReply) {
       if (discarding_) {
         discarding_ = false;
         size_ = 0;
@@ -51,7 +50,7 @@ class LineReader {
 
   const char* line() const { return buf_.data(); }
   size_t size() const { return size_; }
-  // Lines dropped as too long or cut short by a BEL.
+  // Lines dropped as too long.
   uint32_t dropped() const { return dropped_; }
 
  private:

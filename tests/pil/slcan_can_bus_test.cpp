@@ -90,3 +90,31 @@ TEST_CASE("an SLCAN bus assembles a line that arrives across several receive cal
   CHECK(f.id == 0x123);
   CHECK(f.dlc == 0);
 }
+
+TEST_CASE("an SLCAN bus opens an adapter's channel as Linux's slcan does and closes it at the end") {
+  FakePort port;
+  StepClock clock;
+  stm32f4::SlcanCanBus<FakePort> bus(port, clock);
+  CHECK(bus.open(1000000) == hal::CanResult::kOk);
+  CHECK(port.written == "C\rS8\rO\r");
+  CHECK(bus.close() == hal::CanResult::kOk);
+  CHECK(port.written == "C\rS8\rO\rC\r");
+  CHECK(bus.open(123456) == hal::CanResult::kError);  // no S code: nothing sent
+  CHECK(port.written == "C\rS8\rO\rC\r");
+}
+
+TEST_CASE("an SLCAN bus takes timestamped frames and skips an adapter's replies and status lines") {
+  FakePort port;
+  StepClock clock;
+  stm32f4::SlcanCanBus<FakePort> bus(port, clock);
+  port.feed("\r\rV1013\rF00\rt02E40000803F1234\rz\r\aT1FFFFFFF8AABBCCDDEEFF0011EA5F\r");
+  hal::CanFrame f;
+  REQUIRE(bus.receive(f, 100) == hal::CanResult::kOk);
+  CHECK(f.id == 0x02E);
+  CHECK(f.data[3] == 0x3F);
+  REQUIRE(bus.receive(f, 100) == hal::CanResult::kOk);
+  CHECK(f.extended);
+  CHECK(f.data[7] == 0x11);
+  CHECK(bus.error_status().rx_dropped == 0);
+  CHECK(bus.error_status().error_frames == 1);  // the BEL
+}

@@ -112,3 +112,47 @@ TEST_CASE("SLCAN rejects malformed lines with an error code") {
   CHECK(decode("zz").error == LineError::kWrongLength);
   CHECK(std::strcmp(to_string(LineError::kBadHex), "bad hex digit") == 0);
 }
+
+TEST_CASE("SLCAN decodes frames with the 4-digit timestamp an adapter adds after Z1") {
+  const auto std_frame = decode("t02E40000204003E8");
+  REQUIRE(std_frame.ok());
+  CHECK(std_frame.frame.id == 0x02E);
+  CHECK(std_frame.frame.dlc == 4);
+  CHECK(std_frame.frame.data[3] == 0x40);
+  CHECK(std_frame.has_timestamp);
+  CHECK(std_frame.timestamp_ms == 1000);
+  const auto ext = decode("T1FFFFFFF8AABBCCDDEEFF0011EA5F");
+  REQUIRE(ext.ok());
+  CHECK(ext.frame.extended);
+  CHECK(ext.frame.data[7] == 0x11);
+  CHECK(ext.timestamp_ms == 59999);
+  const auto rtr = decode("r02980123");
+  REQUIRE(rtr.ok());
+  CHECK(rtr.frame.remote);
+  CHECK(rtr.frame.dlc == 8);
+  CHECK(rtr.timestamp_ms == 0x123);
+  CHECK_FALSE(decode("t02E400002040").has_timestamp);
+  // a timestamp is 4 hex digits below 60000 ms; other lengths stay wrong
+  CHECK(decode("t02E400002040EA60").error == LineError::kBadHex);
+  CHECK(decode("t02E400002040G000").error == LineError::kBadHex);
+  CHECK(decode("t02E40000204003E").error == LineError::kWrongLength);
+}
+
+TEST_CASE("SLCAN skips the status lines adapters send: version, serial number, status flags") {
+  for (const char* line : {"V1013", "v0100", "NA123", "F00"}) {
+    CAPTURE(line);
+    const auto d = decode(line);
+    REQUIRE(d.ok());
+    CHECK(d.kind == LineKind::kStatus);
+  }
+}
+
+TEST_CASE("SLCAN channel commands are the LAWICEL ones Linux's slcan sends: C, S<n>, O") {
+  const auto text = [](const Line& l) { return std::string(l.bytes.data(), l.size); };
+  CHECK(text(encode_close()) == "C\r");
+  CHECK(text(encode_open()) == "O\r");
+  CHECK(text(encode_bitrate(1000000)) == "S8\r");
+  CHECK(text(encode_bitrate(500000)) == "S6\r");
+  CHECK(text(encode_bitrate(10000)) == "S0\r");
+  CHECK(encode_bitrate(333333).size == 0);
+}

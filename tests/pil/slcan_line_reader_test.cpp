@@ -42,14 +42,23 @@ TEST_CASE("the SLCAN line reader cuts a byte stream at CR") {
   }
 }
 
-TEST_CASE("the SLCAN line reader treats BEL as a line of its own") {
+TEST_CASE("the SLCAN line reader ends a line on BEL as on CR, as Linux's slcan driver does") {
   LineReader reader;
-  const auto lines = lines_of(reader, "\at12\at1230\r");
+  // a BEL alone is the adapter's error reply; after a partial line it ends that line
+  const auto lines = lines_of(reader, "\at1230\at4561AA\r");
   REQUIRE(lines.size() == 3);
   CHECK(lines[0] == "\a");
-  CHECK(lines[1] == "\a");
-  CHECK(lines[2] == "t1230");
-  CHECK(reader.dropped() == 1);  // the "t12" a BEL cut short
+  CHECK(lines[1] == "t1230");
+  CHECK(lines[2] == "t4561AA");
+  CHECK(reader.dropped() == 0);
+}
+
+TEST_CASE("the SLCAN line reader holds the longest line: a timestamped 8-byte extended frame") {
+  LineReader reader;
+  const auto lines = lines_of(reader, "T1FFFFFFF8AABBCCDDEEFF0011EA5F\r");
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].size() == 30);
+  CHECK(reader.dropped() == 0);
 }
 
 TEST_CASE("the SLCAN line reader drops an overlong line and resynchronises on the next CR") {
