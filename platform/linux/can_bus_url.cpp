@@ -10,7 +10,7 @@ namespace {
 
 [[noreturn]] void fail(std::string_view url, const std::string& why) {
   throw std::invalid_argument("bad CAN bus '" + std::string(url) + "': " + why +
-                              " (expected socketcan:IFNAME, udp:HOST:PORT[,peer=HOST:PORT] or loopback[:NAME])");
+                              " (expected socketcan:IFNAME, udp:HOST:PORT[,peer=HOST:PORT], slcan:DEVICE[,bitrate=BPS] or loopback[:NAME])");
 }
 
 UdpEndpoint parse_endpoint(std::string_view url, std::string_view text, const char* role) {
@@ -39,6 +39,27 @@ CanBusUrl parse_can_bus_url(std::string_view url) {
     out.ifname = std::string(rest);
     return out;
   }
+  if (scheme == "slcan") {
+    out.kind = CanBusUrl::Kind::kSlcan;
+    const size_t comma = rest.find(',');
+    out.slcan.device = std::string(rest.substr(0, comma));
+    if (out.slcan.device.empty()) fail(url, "missing serial device");
+    if (comma != std::string_view::npos) {
+      const std::string_view option = rest.substr(comma + 1);
+      constexpr std::string_view kKey = "bitrate=";
+      if (option.substr(0, kKey.size()) != kKey) fail(url, "unknown option '" + std::string(option) + "'");
+      const std::string_view text = option.substr(kKey.size());
+      uint32_t bitrate = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), bitrate);
+      if (text.empty() || ec != std::errc{} || end != text.data() + text.size())
+        fail(url, "bitrate '" + std::string(text) + "' is not a number");
+      if (slcan::bitrate_code(bitrate) == 0)
+        fail(url, "bitrate " + std::string(text) + " has no SLCAN code (10000, 20000, 50000, 100000, 125000, "
+                  "250000, 500000, 800000 or 1000000)");
+      out.slcan.bitrate = bitrate;
+    }
+    return out;
+  }
   if (scheme == "loopback") {
     out.kind = CanBusUrl::Kind::kLoopback;
     out.loopback_name = rest.empty() ? "loopback" : std::string(rest);
@@ -65,6 +86,7 @@ std::unique_ptr<CanBackend> open_can_bus(std::string_view url, LoopbackHub* hub)
   switch (parsed.kind) {
     case CanBusUrl::Kind::kSocketCan: return std::make_unique<SocketCanBus>(parsed.ifname);
     case CanBusUrl::Kind::kUdp: return std::make_unique<UdpCanBus>(parsed.udp);
+    case CanBusUrl::Kind::kSlcan: return std::make_unique<SlcanSerialBus>(parsed.slcan);
     case CanBusUrl::Kind::kLoopback:
       if (hub == nullptr) fail(url, "loopback works only inside one process (no hub given)");
       return hub->connect(parsed.loopback_name);

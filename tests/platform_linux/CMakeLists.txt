@@ -26,3 +26,4 @@ twip_warnings(platform_linux_can_utils_test)
 add_test(NAME platform_linux_can_utils_test COMMAND platform_linux_can_utils_test)
 set_tests_properties(platform_linux_can_utils_test PROPERTIES LABELS "unit" TIMEOUT 60 SKIP_RETURN_CODE 77
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+twip_add_test(platform_linux_slcan_serial_test LABEL unit SOURCES slcan_serial_bus_test.cpp LIBS ${twip_linux_libs})

@@ -26,6 +26,13 @@ TEST_CASE("the bus flag names the backend and its endpoints") {
     CHECK(u.kind == CanBusUrl::Kind::kSocketCan);
     CHECK(u.ifname == "vcan0");
   }
+  SUBCASE("slcan, with and without a bit rate") {
+    const CanBusUrl u = parse_can_bus_url("slcan:/dev/ttyACM0");
+    CHECK(u.kind == CanBusUrl::Kind::kSlcan);
+    CHECK(u.slcan.device == "/dev/ttyACM0");
+    CHECK(u.slcan.bitrate == 1000000u);
+    CHECK(parse_can_bus_url("slcan:/dev/ttyUSB1,bitrate=250000").slcan.bitrate == 250000u);
+  }
   SUBCASE("loopback") {
     CHECK(parse_can_bus_url("loopback").kind == CanBusUrl::Kind::kLoopback);
     CHECK(parse_can_bus_url("loopback:plant").loopback_name == "plant");
@@ -42,7 +49,9 @@ TEST_CASE("a bad bus flag is one line that quotes it and says what is wrong") {
     return std::string("accepted");
   };
   for (const char* bad : {"", "tcp:host:1", "udp:127.0.0.1", "udp:127.0.0.1:99999", "udp:h:12a",
-                          "udp:h:1,foo=bar", "udp:h:1,peer=h:0", "udp::5", "socketcan:"}) {
+                          "udp:h:1,foo=bar", "udp:h:1,peer=h:0", "udp::5", "socketcan:", "slcan:",
+                          "slcan:/dev/ttyACM0,bitrate=", "slcan:/dev/ttyACM0,bitrate=12x",
+                          "slcan:/dev/ttyACM0,bitrate=300000", "slcan:/dev/ttyACM0,speed=1"}) {
     CAPTURE(bad);
     const std::string m = message(bad);
     CHECK(m != "accepted");
@@ -51,6 +60,7 @@ TEST_CASE("a bad bus flag is one line that quotes it and says what is wrong") {
   }
   CHECK(message("udp:127.0.0.1:99999").find("out of range") != std::string::npos);
   CHECK(message("tcp:host:1").find("unknown backend 'tcp'") != std::string::npos);
+  CHECK(message("slcan:/dev/ttyACM0,bitrate=300000").find("has no SLCAN code") != std::string::npos);
 }
 
 TEST_CASE("open_can_bus makes a loopback port only when given a hub") {
