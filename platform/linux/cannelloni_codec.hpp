@@ -6,6 +6,10 @@
 //           len (1; bit 7 set = CAN FD, then a flags byte follows), data (len bytes;
 //           none for remote frames).
 // Pure functions: a datagram that is not exactly this is rejected whole, with a reason.
+// Upstream's parser (cannelloni parser.cpp) is looser in three places, where it ignores
+// bytes after the counted frames, passes a classic frame longer than 8 bytes on (SocketCAN
+// then refuses it), and delivers the frames before a bad one; here each rejects the whole
+// datagram (tests/platform_linux/cannelloni_codec_test.cpp, "stricter than upstream").
 
 #include <cstdint>
 #include <span>

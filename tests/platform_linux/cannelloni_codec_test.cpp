@@ -86,6 +86,37 @@ TEST_CASE("malformed datagrams are rejected whole, with the reason") {
   CHECK(err(std::vector<uint8_t>(text.begin(), text.end())) == E::kBadVersion);
 }
 
+// Where upstream cannelloni's parser (mguentner/cannelloni parser.cpp, parseFrames) is
+// looser, ours rejects the whole datagram: a lockstep tick must not run on part of what its
+// sender meant, and a datagram that breaks the format is corruption or a sender bug.
+TEST_CASE("stricter than upstream: bytes after the counted frames reject the datagram (upstream ignores them)") {
+  // GIVEN one valid Estop frame (id 0x022, len 0) followed by two stray bytes
+  const std::vector<uint8_t> d{0x02, 0x00, 0x07, 0x00, 0x01, 0x00, 0x00, 0x00, 0x22, 0x00, 0xAB, 0xCD};
+  const auto r = decode_cannelloni(d);
+  CHECK(r.error == CannelloniError::kTrailingBytes);
+  CHECK(r.packet.frames.empty());  // upstream would have delivered the Estop
+}
+
+TEST_CASE("stricter than upstream: a classic frame longer than 8 bytes rejects the datagram (upstream copies it on)") {
+  // GIVEN a non-FD frame whose len byte says 12 (upstream copies 12 bytes and hands the
+  // frame to SocketCAN, whose write then fails)
+  std::vector<uint8_t> d{0x02, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x2E, 0x0C};
+  for (uint8_t i = 0; i < 12; ++i) d.push_back(i);
+  const auto r = decode_cannelloni(d);
+  CHECK(r.error == CannelloniError::kBadLength);
+  CHECK(r.packet.frames.empty());
+}
+
+TEST_CASE("stricter than upstream: a bad frame mid-datagram rejects the frames before it too (upstream delivers them)") {
+  // GIVEN a count of 3: a good torque frame, then a frame whose data runs past the end
+  const std::vector<uint8_t> d{0x02, 0x00, 0x01, 0x00, 0x03,                    // header, 3 frames
+                               0x00, 0x00, 0x00, 0x2E, 0x04, 0x00, 0x00, 0x20, 0x40,  // 0x02E, 4 bytes
+                               0x00, 0x00, 0x00, 0x4E, 0x08, 0x00, 0x00};            // 0x04E, 8 promised, 2 there
+  const auto r = decode_cannelloni(d);
+  CHECK(r.error == CannelloniError::kTruncated);
+  CHECK(r.packet.frames.empty());  // upstream would have delivered the 0x02E frame, then thrown
+}
+
 TEST_CASE("random frames survive a round trip and random bytes never crash the decoder") {
   std::mt19937 rng(42);
   std::vector<hal::CanFrame> frames;
