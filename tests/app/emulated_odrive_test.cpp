@@ -104,10 +104,10 @@ TEST_CASE("GIVEN an armed driver WHEN Estop arrives THEN it latches ESTOP_REQUES
     auto plant_port = hub.connect("plant");
     auto fw_port = hub.connect("fw");
     sim::PlantBusNode node(*plant_port, node_params(g), sim::BusFaults{}, 1);
-    app::FirmwareAppParams params;
-    params.motors.generation = g;
-    app::FirmwareApp fw(*fw_port, params);
-    fw.start();
+    app::CanSimpleMotorsParams params;
+    params.generation = g;
+    app::CanSimpleMotors<hal::CanBus> motors(*fw_port, params);
+    motors.arm();
     node.drain();
     REQUIRE(node.armed());
     fw_port->send(od::encode(1, od::Estop{}));
@@ -116,11 +116,10 @@ TEST_CASE("GIVEN an armed driver WHEN Estop arrives THEN it latches ESTOP_REQUES
     CHECK(node.axis_error(kRightWheel) == 0u);
     CHECK_FALSE(node.armed());
     node.publish(0, moving_frame(0), false);
-    fw.drain();
-    const auto samples = const_cast<app::CanSimpleMotors<hal::CanBus>&>(fw.motors()).collect();
+    const auto samples = motors.read();
     CHECK(samples[kLeftWheel].driver_fault);
     CHECK_FALSE(samples[kRightWheel].driver_fault);
-    CHECK_FALSE(fw.motors().layout_refused(kLeftWheel).refused);
+    CHECK_FALSE(motors.layout_refused(kLeftWheel).refused);
   }
 }
 
@@ -141,7 +140,7 @@ TEST_CASE("GIVEN drivers of one generation WHEN the firmware is set to the other
       node.publish(k, moving_frame(static_cast<int32_t>(k)), true);
       uint32_t tick = 0;
       REQUIRE(fw.wait_sync(0, tick) == app::SyncWait::kSync);
-      fw.step(Command{}, hal::LoopTiming{}, false);
+      fw.step(hal::LoopTiming{}, false);
       node.drain();
     }
     CHECK(fw.motors().layout_refused(kLeftWheel).refused);

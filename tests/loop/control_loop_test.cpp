@@ -44,7 +44,7 @@ Command request(ModeRequest r, ControllerKind kind = ControllerKind::kSmcEpe) {
 // Boots on still frames and asks for BALANCE; returns once balancing.
 void start_balancing(ControlLoop& loop, const SensorFrame& f, ControllerKind kind) {
   for (int i = 0; i < 50; ++i) loop.step(f, request(ModeRequest::kNone, kind));
-  REQUIRE(loop.step(f, request(ModeRequest::kBalance, kind)).telemetry.mode == Mode::kBalance);
+  REQUIRE(loop.step(f, request(ModeRequest::kArm, kind)).telemetry.mode == Mode::kBalance);
 }
 
 uint32_t bits(float v) { return std::bit_cast<uint32_t>(v); }
@@ -85,7 +85,7 @@ struct Stream {
     return f;
   }
   Command command(int k) const {
-    Command c = request(k == 100 ? ModeRequest::kBalance : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
+    Command c = request(k == 100 ? ModeRequest::kArm : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
     c.target_speed_mps = 0.2f;
     return c;
   }
@@ -185,8 +185,9 @@ TEST_CASE("a NaN sample puts the loop in FAULT with zero torque in the same tick
   CHECK(out.actuator.torque_nm[1] == 0.0f);
   // AND the NaN never reached the estimators: the fault resets and balancing resumes cleanly
   CHECK(std::isfinite(out.telemetry.theta_b_rad));
-  REQUIRE(loop.step(still_frame(0.0f), request(ModeRequest::kResetFault)).telemetry.mode == Mode::kStandby);
-  ControlOutput again = loop.step(still_frame(0.0f), request(ModeRequest::kBalance, ControllerKind::kLqr));
+  REQUIRE(loop.step(still_frame(0.0f), request(ModeRequest::kReset)).telemetry.mode == Mode::kStandby);
+  loop.step(still_frame(0.0f), request(ModeRequest::kNone));  // the operator releases reset, then presses arm
+  ControlOutput again = loop.step(still_frame(0.0f), request(ModeRequest::kArm, ControllerKind::kLqr));
   for (int i = 0; i < 30; ++i) again = loop.step(still_frame(0.05f), request(ModeRequest::kNone, ControllerKind::kLqr));
   CHECK(again.actuator.enable);
   CHECK(std::isfinite(again.actuator.torque_nm[0]));
@@ -264,4 +265,38 @@ TEST_CASE("validate accepts the defaults and for_robot, and names a component wh
   p = ControlLoop::Params{};
   p.dt_s = 0.0f;
   CHECK(std::string(p.validate()) == "dt_s");
+}
+
+TEST_CASE("a disarm while driving ramps the reference to rest at the acceleration limit, holds disarm_hold_s, then turns the torque off") {
+  ControlLoop::Params p;
+  p.supervisor.disarm_hold_s = 0.2f;  // 200 ticks at 1 kHz
+  ControlLoop loop{p};
+  start_balancing(loop, still_frame(0.0f), ControllerKind::kLqr);
+  Command drive = request(ModeRequest::kNone, ControllerKind::kLqr);
+  drive.target_speed_mps = 0.3f;
+  ControlOutput out;
+  for (int i = 0; i < 400; ++i) out = loop.step(still_frame(0.0f), drive);
+  REQUIRE(out.telemetry.vel_ref_mps == doctest::Approx(0.3f));
+  // WHEN disarm is pressed (one tick) while the operator still asks for 0.3 m/s
+  Command disarm = drive;
+  disarm.request = ModeRequest::kDisarm;
+  out = loop.step(still_frame(0.0f), disarm);
+  CHECK(out.telemetry.disarming);
+  // THEN the reference slows at max_accel (1 m/s^2: 0.3 s to rest) with the torque on
+  int ticks_to_rest = 1;
+  while (out.telemetry.vel_ref_mps > 0.0f && ticks_to_rest < 1000) {
+    out = loop.step(still_frame(0.0f), drive);
+    REQUIRE(out.actuator.enable);
+    ++ticks_to_rest;
+  }
+  CHECK(ticks_to_rest == doctest::Approx(300).epsilon(0.01));
+  // AND it is held at rest for 200 ticks, then the torque goes off in STANDBY
+  int held = 0;
+  while (out.actuator.enable && held < 1000) {
+    out = loop.step(still_frame(0.0f), drive);
+    ++held;
+  }
+  CHECK(held == doctest::Approx(200).epsilon(0.01));
+  CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK_FALSE(out.telemetry.disarming);
 }
