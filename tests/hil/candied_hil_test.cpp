@@ -20,6 +20,7 @@
 
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -143,6 +144,27 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
         return Signals{{"Tau_Cmd", d(t.tau_cmd_nm)}, {"Mode", static_cast<double>(t.mode)},
                        {"Fault", static_cast<double>(t.fault)}, {"Enable", b(t.enable)}, {"Saturated", b(t.saturated)}};
       });
+    case p::kTelemetryStatusId:
+      return take(p::decode_telemetry_status(f), [](const p::TelemetryStatus& t) {
+        return Signals{{"Heading", d(t.heading_rad)},       {"Yaw_Rate", d(t.yaw_rate_radps)},
+                       {"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Disarming", b(t.disarming)},
+                       {"Arm_Ready", b(t.arm_ready)},       {"Link_Fresh", b(t.link_fresh)},
+                       {"Config_Invalid", b(t.config_error != 0)}, {"Config_Error", t.config_error}};
+      });
+    case p::kTelemetryLinkId:
+      return take(p::decode_telemetry_link(f), [](const p::TelemetryLink& t) {
+        return Signals{{"Bad_Checksum", static_cast<double>(t.bad_checksum)},
+                       {"Out_Of_Range", static_cast<double>(t.out_of_range)},
+                       {"Bad_Format", static_cast<double>(t.bad_format)},
+                       {"Repeated_Counter", static_cast<double>(t.repeated_counter)},
+                       {"Skipped_Counter", static_cast<double>(t.skipped_counter)}};
+      });
+    case p::kDriveCommandId:
+      // the decoder checks the CRC and keeps no copy of it: every other signal is compared
+      return take(p::decode_drive_command(f), [](const p::DriveCommand& c) {
+        return Signals{{"Speed_Target", d(c.speed_mps)}, {"Yaw_Rate_Target", d(c.yaw_rate_radps)},
+                       {"Request", static_cast<double>(c.request)}, {"Counter", c.counter}};
+      });
     case p::kNmtId:
       return take(p::decode_nmt(f), [](const p::Nmt& n) {
         return Signals{{"Nmt_Command", static_cast<double>(n.command)}, {"Nmt_Node", n.node_id}};
@@ -238,7 +260,8 @@ TEST_CASE("GIVEN lockstep candump logs at ODrive 0.6 and 0.5 WHEN candied decode
         if (!same && mismatched++ == 0)
           MESSAGE("first mismatch: " << line << " " << signal << " ours " << value << " candied " << answer);
       }
-      if (g == od::Generation::k06 && theirs.size() != ours->size() && mismatched++ == 0)
+      const size_t checksum = frame->id == twip::protocol::kDriveCommandId ? 1u : 0u;
+      if (g == od::Generation::k06 && theirs.size() != ours->size() + checksum && mismatched++ == 0)
         MESSAGE("signal sets differ: " << line << " -> " << answer);
     }
     CHECK(frames > 10000);  // 2 s of 1 kHz ticks, a dozen frames each
