@@ -52,6 +52,10 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.plots = false;
     return true;
   }
+  if (args[i] == "--animate") {
+    s.animate = true;
+    return true;
+  }
   if (take_option(args, i, "--out", value)) {
     s.out_dir = value;
   } else if (take_option(args, i, "--seed", value)) {
@@ -60,6 +64,16 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.overrides.planar_torque_limit_nm = parse_positive("--torque-limit", value, 1000.0);
   } else if (take_option(args, i, "--duration", value)) {
     s.overrides.duration_s = parse_positive("--duration", value, 3600.0);
+  } else if (take_option(args, i, "--plant", value)) {
+    if (value == "mujoco") {
+      s.overrides.plant_model = DynamicsModel::kMujoco;
+    } else if (value == "terrain") {
+      s.overrides.plant_model = DynamicsModel::kTerrain;
+    } else if (value == "paper") {
+      s.overrides.plant_model = DynamicsModel::kPaper;
+    } else {
+      throw UsageError("option '--plant' needs terrain, paper or mujoco, got '" + value + "'");
+    }
   } else {
     return false;
   }
@@ -97,6 +111,27 @@ CliArgs parse_run(const std::vector<std::string>& args) {
   return cli;
 }
 
+CliArgs parse_animate(const std::vector<std::string>& args) {
+  CliArgs cli;
+  cli.command = CliCommand::kAnimate;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string value;
+    if (take_option(args, i, "--out", value)) {
+      cli.animate.out = value;
+      continue;
+    }
+    if (take_option(args, i, "--fps", value)) {
+      cli.animate.fps = parse_positive("--fps", value, 60.0);
+      continue;
+    }
+    reject(args[i]);
+    if (!cli.animate.log.empty()) throw UsageError("unexpected argument '" + args[i] + "': 'animate' takes one run log");
+    cli.animate.log = args[i];
+  }
+  if (cli.animate.log.empty()) throw UsageError("'animate' needs a run log: twip-sim animate RUN.csv");
+  return cli;
+}
+
 }  // namespace
 
 CliArgs parse_cli(const std::vector<std::string>& args) {
@@ -108,6 +143,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
     return cli;
   }
   if (args[0] == "run") return parse_run(args);
+  if (args[0] == "animate") return parse_animate(args);
   if (args[0] == "demo") {
     if (args.size() > 1) throw UsageError("'demo' takes no arguments");
     cli.command = CliCommand::kDemo;
@@ -125,6 +161,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
 const char* usage_text() {
   return "usage: twip-sim [OPTIONS]          the default study (below)\n"
          "       twip-sim run FILE.toml [--controller NAME|all] [OPTIONS]\n"
+         "       twip-sim animate RUN.csv [--out FILE.gif] [--fps N]\n"
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
@@ -145,7 +182,13 @@ const char* usage_text() {
          "                     is limited to NM/2 (default 38 = 2 x 19 N m). --torque-limit 19\n"
          "                     is the paper's 19 N m read as the whole robot's budget.\n"
          "  --duration S       overrides [run] duration (simulated seconds)\n"
+         "  --plant MODEL      overrides [plant] model: terrain, paper or mujoco (the MuJoCo\n"
+         "                     plant, sim_host/mujoco/README.md)\n"
          "  --no-plots         skip the plots\n"
+         "  --animate          also a GIF per scenario of its smc-epe-plus run (or its\n"
+         "                     first controller's): OUT/<scenario>/<controller>.gif\n"
+         "animate  a run log (any twip-sim or twip-plant CSV) as a GIF: the wheel and body to\n"
+         "         scale on the ground, true and estimated slope; default RUN.gif, 10 fps\n"
          "\n"
          "Errors are measured after a 2 s start window (see out/report.md).\n"
          "exit status: 0 done, 2 bad input (one line on stderr says what), 1 internal error\n";
