@@ -43,15 +43,15 @@ void deliver(FakeRegs& r, Board& b, const hal::CanFrame& f) {
   b.can.on_rx_interrupt();
 }
 
-// The two drivers standing still, in closed loop; `error` sets the left axis' error bits.
+// The two drivers (ODrive 0.6) standing still, in closed loop; `error` sets the left axis' error bits.
 void drivers_report(FakeRegs& r, Board& b, uint32_t tick, uint32_t error = 0) {
   for (uint8_t node : {protocol::kLeftMotorNodeId, protocol::kRightMotorNodeId}) {
     if (tick % 100 == 0 || error != 0) {
       const uint32_t e = node == protocol::kLeftMotorNodeId ? error : 0u;
-      deliver(r, b, od::encode(node, od::Heartbeat{e, od::AxisState::kClosedLoopControl, 0, false}));
+      deliver(r, b, od::encode(node, od::Heartbeat{.axis_error = e, .axis_state = od::AxisState::kClosedLoopControl},
+                               od::Generation::k06));
     }
-    deliver(r, b, od::encode(node, od::EncoderEstimates{0.0f, 0.0f}));
-    deliver(r, b, od::encode(node, od::EncoderCount{0, 0}));
+    deliver(r, b, od::encode(node, od::EncoderEstimates{0.0f, 0.0f}));  // ODrive 0.6, the board's default
   }
 }
 
