@@ -5,5 +5,6 @@ namespace twip {
 // The firmware's instantiations live here once, so the float model is compiled in one place.
 template struct RobotParamsT<float>;
 template struct InertiaTermsT<float>;
+template struct YawTermsT<float>;
 
 }  // namespace twip

@@ -18,6 +18,10 @@ struct RobotParamsT {
   T g = T(9.8);         // m/s^2, the paper's constants (m11.. n22) need 9.8
   T c_w = T(0.1);       // N m s/rad, viscous damping of wheel-vs-body rotation; the paper
                         // gives no value: 0.1 costs 0.28 Nm at 0.3 m/s, a geared hub's order
+  // Yaw (the paper gives neither; sim_host/plant/README.md, "Yaw", justifies both).
+  T track_m = T(0.5);   // m, distance between the two wheels' contact points
+  T I_bz = T(0.65);     // kg m^2, body inertia about its long (up) axis through the centre
+                        // of mass: a 0.42 m wide, 0.35 m deep box of m_b
 
   // The same robot in another scalar (the plant's double <-> the firmware's float).
   template <typename U>
@@ -31,6 +35,8 @@ struct RobotParamsT {
     o.l_c = static_cast<U>(l_c);
     o.g = static_cast<U>(g);
     o.c_w = static_cast<U>(c_w);
+    o.track_m = static_cast<U>(track_m);
+    o.I_bz = static_cast<U>(I_bz);
     return o;
   }
 
@@ -44,6 +50,8 @@ struct RobotParamsT {
     if (!(l_c > T(0))) return "l_c";
     if (!(g > T(0))) return "g";
     if (!(c_w >= T(0)) || !std::isfinite(c_w)) return "c_w";
+    if (!(track_m > T(0)) || !std::isfinite(track_m)) return "track_m";
+    if (!(I_bz > T(0)) || !std::isfinite(I_bz)) return "I_bz";
     if (!std::isfinite(m_w + m_b + I_b + I_w + r + l_c + g)) return "non-finite";
     return nullptr;
   }
@@ -62,6 +70,25 @@ struct InertiaTermsT {
     return InertiaTermsT{p.I_b + p.m_b * p.l_c * p.l_c, p.m_b * p.r * p.l_c,
                          p.I_w + (p.m_b + p.m_w) * p.r * p.r, p.m_b * p.g * p.l_c,
                          (p.m_w + p.m_b) * p.g * p.r};
+  }
+};
+
+// Yaw about the vertical through the axle centre, J(th_b) = j0 + j_pitch sin^2 th_b
+// (sim_host/plant/README.md, "Yaw"): the body's I_bz upright, I_b + m_b l_c^2 = m11 when it
+// lies flat (its roll inertia taken equal to its pitch inertia I_b), the wheels' masses at
+// +-track/2, their spin (track / 2r per rad of yaw) and their diametral inertia I_w / 2.
+template <typename T>
+struct YawTermsT {
+  T k_track;  // track / (2 r): each wheel's rotation per rad of yaw (left -, right +)
+  T j0;       // kg m^2, yaw inertia upright
+  T j_pitch;  // kg m^2, m11 - I_bz: J grows by this times sin^2 th_b
+
+  static YawTermsT from(const RobotParamsT<T>& p) {
+    const T k = p.track_m / (T(2) * p.r);
+    const T half_track = T(0.5) * p.track_m;
+    return YawTermsT{k,
+                     p.I_bz + p.m_w * half_track * half_track + p.I_w * k * k + T(0.5) * p.I_w,
+                     p.I_b + p.m_b * p.l_c * p.l_c - p.I_bz};
   }
 };
 

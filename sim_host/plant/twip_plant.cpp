@@ -22,7 +22,7 @@ void require(bool ok, const std::string& what) {
 
 bool finite_state(const PlantState& s) {
   return std::isfinite(s.theta_w) && std::isfinite(s.theta_b) && std::isfinite(s.dtheta_w) &&
-         std::isfinite(s.dtheta_b);
+         std::isfinite(s.dtheta_b) && std::isfinite(s.psi) && std::isfinite(s.dpsi);
 }
 
 }  // namespace
@@ -48,9 +48,10 @@ TwipPlant::TwipPlant(const PlantConfig& config, double initial_contact_x_m,
   require(violation.empty(), "terrain: " + violation);
 
   coef_ = PlantCoefficients{twip::InertiaTermsT<double>::from(p), p.r, p.c_w, 2.0 * m.coulomb_nm,
-                            1.0 / m.coulomb_width_radps};
+                            1.0 / m.coulomb_width_radps, twip::YawTermsT<double>::from(p)};
   lag_factor_ = m.lag_tau_s > 0.0 ? -std::expm1(-config.tick_s / m.lag_tau_s) : 1.0;
-  y_ = Y{initial.theta_w, initial.theta_b, initial.dtheta_w, initial.dtheta_b, initial_contact_x_m};
+  y_ = Y{initial.theta_w, initial.theta_b, initial.dtheta_w, initial.dtheta_b, initial_contact_x_m,
+         initial.psi,     initial.dpsi};
   const bool paper = config.model == DynamicsModel::kPaper;
   if (config.terrain.kind == TerrainKind::kHarmonic) {
     require(
@@ -111,48 +112,57 @@ PathGeometry TwipPlant::path_geometry(int piece, double theta_w) const {
 }
 
 template <typename F>
-TwipPlant::Y TwipPlant::rk4(const Y& y, double h, F&& f, double* fi) {
+TwipPlant::Y TwipPlant::rk4(const Y& y, double h, F&& f, Friction* fi) {
   auto add = [](const Y& s, const Y& d, double c) {
-    return Y{s.tw + c * d.tw, s.tb + c * d.tb, s.dtw + c * d.dtw, s.dtb + c * d.dtb, s.x + c * d.x};
+    return Y{s.tw + c * d.tw, s.tb + c * d.tb, s.dtw + c * d.dtw, s.dtb + c * d.dtb,
+             s.x + c * d.x,   s.ps + c * d.ps, s.dps + c * d.dps};
   };
-  double f1, f2, f3, f4;
+  Friction f1, f2, f3, f4;
   const Y k1 = f(y, &f1);
   const Y k2 = f(add(y, k1, 0.5 * h), &f2);
   const Y k3 = f(add(y, k2, 0.5 * h), &f3);
   const Y k4 = f(add(y, k3, h), &f4);
-  *fi = h / 6.0 * (f1 + 2.0 * (f2 + f3) + f4);
+  fi->planar = h / 6.0 * (f1.planar + 2.0 * (f2.planar + f3.planar) + f4.planar);
+  fi->yaw = h / 6.0 * (f1.yaw + 2.0 * (f2.yaw + f3.yaw) + f4.yaw);
   const double c = h / 6.0;
   return Y{y.tw + c * (k1.tw + 2.0 * (k2.tw + k3.tw) + k4.tw),
            y.tb + c * (k1.tb + 2.0 * (k2.tb + k3.tb) + k4.tb),
            y.dtw + c * (k1.dtw + 2.0 * (k2.dtw + k3.dtw) + k4.dtw),
            y.dtb + c * (k1.dtb + 2.0 * (k2.dtb + k3.dtb) + k4.dtb),
-           y.x + c * (k1.x + 2.0 * (k2.x + k3.x) + k4.x)};
+           y.x + c * (k1.x + 2.0 * (k2.x + k3.x) + k4.x),
+           y.ps + c * (k1.ps + 2.0 * (k2.ps + k3.ps) + k4.ps),
+           y.dps + c * (k1.dps + 2.0 * (k2.dps + k3.dps) + k4.dps)};
 }
 
-TwipPlant::Y TwipPlant::rk4_harmonic(const Y& y, double h, double tau, double* fi) {
+void TwipPlant::add_friction(const Friction& f) {
+  friction_impulse_.planar += f.planar;
+  friction_impulse_.yaw += f.yaw;
+}
+
+TwipPlant::Y TwipPlant::rk4_harmonic(const Y& y, double h, MotorTorques tau, Friction* fi) {
   // Ground and theta_b trig are anchored at the substep start; stages rotate from there.
   ground_at(y.x);
   const SinCos tb0 = exact_sincos(y.tb);
-  auto f = [&](const Y& s, double* fric) {
+  auto f = [&](const Y& s, Friction* fric) {
     const PathGeometry g = harmonic_geometry(ground_->near(s.x, y.x, anchors_.data()));
     const SinCos b = near_sincos(tb0, y.tb, s.tb - y.tb);
-    const Accelerations a = generalised_accelerations(coef_, g, b.s, b.c, s.dtw, s.dtb, tau);
-    *fric = a.friction_nm;
-    return Y{s.dtw, s.dtb, a.ddtheta_w, a.ddtheta_b,
-             contact_x_rate(coef_.r_m, g, a.inv_kappa_den, s.dtw)};
+    const Accelerations a = generalised_accelerations(coef_, g, b.s, b.c, s.dtw, s.dtb, s.dps, tau);
+    *fric = Friction{a.friction_nm, a.friction_yaw_nm};
+    return Y{s.dtw,   s.dtb, a.ddtheta_w, a.ddtheta_b, contact_x_rate(coef_.r_m, g, a.inv_kappa_den, s.dtw),
+             s.dps, a.ddpsi};
   };
   return rk4(y, h, f, fi);
 }
 
-TwipPlant::Y TwipPlant::rk4_path(const Y& y, int piece, double h, double tau, double* fi) {
+TwipPlant::Y TwipPlant::rk4_path(const Y& y, int piece, double h, MotorTorques tau, Friction* fi) {
   // The piece's own formulas are used even past its end, so a crossing can be root-found.
   const SinCos tb0 = exact_sincos(y.tb);
-  auto f = [&](const Y& s, double* fric) {
+  auto f = [&](const Y& s, Friction* fric) {
     const SinCos b = near_sincos(tb0, y.tb, s.tb - y.tb);
-    const Accelerations a =
-        generalised_accelerations(coef_, path_geometry(piece, s.tw), b.s, b.c, s.dtw, s.dtb, tau);
-    *fric = a.friction_nm;
-    return Y{s.dtw, s.dtb, a.ddtheta_w, a.ddtheta_b, 0.0};
+    const Accelerations a = generalised_accelerations(coef_, path_geometry(piece, s.tw), b.s, b.c,
+                                                      s.dtw, s.dtb, s.dps, tau);
+    *fric = Friction{a.friction_nm, a.friction_yaw_nm};
+    return Y{s.dtw, s.dtb, a.ddtheta_w, a.ddtheta_b, 0.0, s.dps, a.ddpsi};
   };
   return rk4(y, h, f, fi);
 }
@@ -164,11 +174,12 @@ void TwipPlant::step(const std::array<double, 2>& tau_cmd_nm) {
     const double sat = std::clamp(tau_cmd_nm[i], -limit, limit);
     lagged_nm_[i] += lag_factor_ * (sat - lagged_nm_[i]);
   }
-  const double tau = lagged_nm_[0] + lagged_nm_[1];
+  const MotorTorques tau{lagged_nm_[0] + lagged_nm_[1], lagged_nm_[1] - lagged_nm_[0]};
   const int n = config_.substeps;
   const double h = config_.tick_s / n;
   const double t0 = static_cast<double>(ticks_) * config_.tick_s;
-  friction_impulse_ = 0.0;
+  const Y tick_start = y_;
+  friction_impulse_ = Friction{};
   Y start = y_;
   std::array<double, 2> v0{};
   for (int i = 0; i < n; ++i) {
@@ -176,17 +187,26 @@ void TwipPlant::step(const std::array<double, 2>& tau_cmd_nm) {
     if (i == n - 1) v0 = centre_velocity();
     event_t_s_ = t0 + i * h;
     if (ground_) {
-      double fi = 0.0;
+      Friction fi;
       y_ = rk4_harmonic(y_, h, tau, &fi);
-      friction_impulse_ += fi;
+      add_friction(fi);
     } else {
       substep_path(h, tau);
     }
   }
   ++ticks_;
-  const double friction_avg = friction_impulse_ / config_.tick_s;
-  for (std::size_t i = 0; i < 2; ++i) applied_nm_[i] = lagged_nm_[i] - 0.5 * friction_avg;
-  state_ = PlantState{y_.tw, y_.tb, y_.dtw, y_.dtb};
+  // Per wheel F_L,R = planar / 2 -+ yaw / (2 k): the inverse of planar = F_L + F_R,
+  // yaw = k (F_R - F_L).
+  const double planar_half = 0.5 * (friction_impulse_.planar / config_.tick_s);
+  const double yaw_half = 0.5 * (friction_impulse_.yaw / config_.tick_s) / coef_.yaw.k_track;
+  applied_nm_[0] = lagged_nm_[0] - (planar_half - yaw_half);
+  applied_nm_[1] = lagged_nm_[1] - (planar_half + yaw_half);
+  state_ = PlantState{y_.tw, y_.tb, y_.dtw, y_.dtb, y_.ps, y_.dps};
+  // The plane track is for plots only: trapezoid of the path speed along the heading.
+  const double r = coef_.r_m;
+  const double half_tick = 0.5 * config_.tick_s;
+  kin_.plane_x_m += half_tick * r * (tick_start.dtw * std::cos(tick_start.ps) + y_.dtw * std::cos(y_.ps));
+  kin_.plane_y_m += half_tick * r * (tick_start.dtw * std::sin(tick_start.ps) + y_.dtw * std::sin(y_.ps));
   update_kinematics(start, v0, h);
 }
 
@@ -197,7 +217,7 @@ std::array<double, 2> TwipPlant::centre_velocity() {
   return {v * g.cos_a, v * g.sin_a};
 }
 
-void TwipPlant::substep_path(double h, double tau) {
+void TwipPlant::substep_path(double h, MotorTorques tau) {
   const std::vector<PathPiece>& pieces = path_->pieces();
   // After kMaxEventsPerSubstep crossings in one substep the rest is taken on one piece;
   // put the wheel back on the piece that holds it.
@@ -213,13 +233,13 @@ void TwipPlant::substep_path(double h, double tau) {
       substep_wedged(remaining, tau);
       if (wedged_) return;
     }
-    double fi = 0.0;
+    Friction fi;
     const Y y1 = rk4_path(y_, piece_, remaining, tau, &fi);
     const PathPiece& p = pieces[static_cast<std::size_t>(piece_)];
     const double s1 = path_s(y1.tw);
     if ((s1 <= p.s_end && s1 >= p.s_begin) || events >= kMaxEventsPerSubstep) {
       y_ = y1;
-      friction_impulse_ += fi;
+      add_friction(fi);
       return;
     }
     // Locate the boundary crossing in time (Illinois regula falsi on the RK4 step length).
@@ -247,7 +267,7 @@ void TwipPlant::substep_path(double h, double tau) {
         side = 1;
       }
     }
-    if (hm > 0.0) friction_impulse_ += fi;
+    if (hm > 0.0) add_friction(fi);
     y_ = ym;
     y_.tw = (b - s0_) / coef_.r_m;  // exactly on the boundary
     remaining -= hm;
@@ -258,8 +278,8 @@ void TwipPlant::substep_path(double h, double tau) {
 
 void TwipPlant::log_event(ContactEvent::Kind kind, double corner_x, double loss, const Y& before) {
   events_.push_back(ContactEvent{kind, event_t_s_, corner_x, loss,
-                                 PlantState{before.tw, before.tb, before.dtw, before.dtb},
-                                 PlantState{y_.tw, y_.tb, y_.dtw, y_.dtb}});
+                                 PlantState{before.tw, before.tb, before.dtw, before.dtb, before.ps, before.dps},
+                                 PlantState{y_.tw, y_.tb, y_.dtw, y_.dtb, y_.ps, y_.dps}});
 }
 
 void TwipPlant::cross_boundary(bool forward) {
@@ -298,7 +318,7 @@ void TwipPlant::cross_boundary(bool forward) {
             ke1 - kinetic_energy_j(t, y_.tb, pt.alpha_rad, 0.0, y_.dtb), impacted);
 }
 
-void TwipPlant::substep_wedged(double h, double tau) {
+void TwipPlant::substep_wedged(double h, MotorTorques tau) {
   // Leave the corner when the wheel, free on one side, would accelerate out of it.
   const std::vector<PathPiece>& pieces = path_->pieces();
   const PathPiece& fwd = pieces[static_cast<std::size_t>(piece_)];
@@ -306,9 +326,9 @@ void TwipPlant::substep_wedged(double h, double tau) {
   const PathGeometry gf{fwd.sin_a, fwd.cos_a, 0.0, 1.0}, gb{back.sin_a, back.cos_a, 0.0, 1.0};
   const Y before = y_;
   const double sb = std::sin(y_.tb), cb = std::cos(y_.tb);
-  if (generalised_accelerations(coef_, gf, sb, cb, 0.0, y_.dtb, tau).ddtheta_w > 0.0) {
+  if (generalised_accelerations(coef_, gf, sb, cb, 0.0, y_.dtb, y_.dps, tau).ddtheta_w > 0.0) {
     wedged_ = false;
-  } else if (generalised_accelerations(coef_, gb, sb, cb, 0.0, y_.dtb, tau).ddtheta_w < 0.0) {
+  } else if (generalised_accelerations(coef_, gb, sb, cb, 0.0, y_.dtb, y_.dps, tau).ddtheta_w < 0.0) {
     wedged_ = false;
     piece_ -= 1;
   }
@@ -316,26 +336,49 @@ void TwipPlant::substep_wedged(double h, double tau) {
     log_event(ContactEvent::Kind::kWedgeEnd, back.end_corner_x_m, 0.0, before);
     return;
   }
-  // Wheel held: the body swings about a fixed axle, m11 ddth_b - n12 sin th_b = -u.
+  // Wheel held (theta_w fixed; the wheels may still roll apart and turn the robot in place):
+  // the body swings about a fixed axle, m11 ddth_b - n12 sin th_b - j_pitch s c dpsi^2 = -u.
   const auto& t = coef_.terms;
-  auto f = [&](double tb, double dtb, double* fric) {
-    const double fr = coef_.coulomb_total_nm != 0.0
-                          ? coef_.coulomb_total_nm * std::tanh(-dtb * coef_.inv_coulomb_width)
-                          : 0.0;
-    *fric = fr;
-    const double u = tau + coef_.c_w * dtb - fr;
-    return (t.n12 * std::sin(tb) - u) / t.m11;
+  const auto& yw = coef_.yaw;
+  struct Rates {
+    double ddtb, ddps;
+    Friction fric;
   };
-  double f1, f2, f3, f4;
-  const double a1 = f(y_.tb, y_.dtb, &f1);
-  const double a2 = f(y_.tb + 0.5 * h * y_.dtb, y_.dtb + 0.5 * h * a1, &f2);
-  const double a3 = f(y_.tb + 0.5 * h * (y_.dtb + 0.5 * h * a1), y_.dtb + 0.5 * h * a2, &f3);
-  const double a4 = f(y_.tb + h * (y_.dtb + 0.5 * h * a2), y_.dtb + h * a3, &f4);
-  const double d1 = y_.dtb, d2 = y_.dtb + 0.5 * h * a1, d3 = y_.dtb + 0.5 * h * a2,
-               d4 = y_.dtb + h * a3;
+  auto f = [&](double tb, double dtb, double dps) {
+    Rates out{0.0, 0.0, Friction{}};
+    const double spin = yw.k_track * dps;
+    if (coef_.coulomb_total_nm != 0.0) {
+      const double half = 0.5 * coef_.coulomb_total_nm;
+      const double left = half * std::tanh((-dtb - spin) * coef_.inv_coulomb_width);
+      const double right = half * std::tanh((-dtb + spin) * coef_.inv_coulomb_width);
+      out.fric = Friction{left + right, yw.k_track * (right - left)};
+    }
+    const double s = std::sin(tb), c = std::cos(tb);
+    const double u = tau.planar_nm + coef_.c_w * dtb - out.fric.planar;
+    out.ddtb = (t.n12 * s + yw.j_pitch * s * c * dps * dps - u) / t.m11;
+    out.ddps = (yw.k_track * tau.diff_nm - coef_.c_w * yw.k_track * spin - out.fric.yaw -
+                2.0 * yw.j_pitch * s * c * dtb * dps) /
+               (yw.j0 + yw.j_pitch * s * s);
+    return out;
+  };
+  const Rates a1 = f(y_.tb, y_.dtb, y_.dps);
+  const Rates a2 =
+      f(y_.tb + 0.5 * h * y_.dtb, y_.dtb + 0.5 * h * a1.ddtb, y_.dps + 0.5 * h * a1.ddps);
+  const Rates a3 = f(y_.tb + 0.5 * h * (y_.dtb + 0.5 * h * a1.ddtb), y_.dtb + 0.5 * h * a2.ddtb,
+                     y_.dps + 0.5 * h * a2.ddps);
+  const Rates a4 = f(y_.tb + h * (y_.dtb + 0.5 * h * a2.ddtb), y_.dtb + h * a3.ddtb,
+                     y_.dps + h * a3.ddps);
+  const double d1 = y_.dtb, d2 = y_.dtb + 0.5 * h * a1.ddtb, d3 = y_.dtb + 0.5 * h * a2.ddtb,
+               d4 = y_.dtb + h * a3.ddtb;
+  const double p1 = y_.dps, p2 = y_.dps + 0.5 * h * a1.ddps, p3 = y_.dps + 0.5 * h * a2.ddps,
+               p4 = y_.dps + h * a3.ddps;
   y_.tb += h / 6.0 * (d1 + 2.0 * (d2 + d3) + d4);
-  y_.dtb += h / 6.0 * (a1 + 2.0 * (a2 + a3) + a4);
-  friction_impulse_ += h / 6.0 * (f1 + 2.0 * (f2 + f3) + f4);
+  y_.dtb += h / 6.0 * (a1.ddtb + 2.0 * (a2.ddtb + a3.ddtb) + a4.ddtb);
+  y_.ps += h / 6.0 * (p1 + 2.0 * (p2 + p3) + p4);
+  y_.dps += h / 6.0 * (a1.ddps + 2.0 * (a2.ddps + a3.ddps) + a4.ddps);
+  add_friction(Friction{
+      h / 6.0 * (a1.fric.planar + 2.0 * (a2.fric.planar + a3.fric.planar) + a4.fric.planar),
+      h / 6.0 * (a1.fric.yaw + 2.0 * (a2.fric.yaw + a3.fric.yaw) + a4.fric.yaw)});
 }
 
 void TwipPlant::update_kinematics(const Y& last_start, const std::array<double, 2>& v0,
@@ -358,6 +401,8 @@ void TwipPlant::update_kinematics(const Y& last_start, const std::array<double, 
     kin_.z_m = p.cz;
   }
   kin_.alpha_rad = std::atan2(sa, ca);
+  kin_.wheel_yaw_angle_rad = coef_.yaw.k_track * y_.ps;
+  kin_.wheel_yaw_rate_radps = coef_.yaw.k_track * y_.dps;
   const double inv_h = 1.0 / h_last;
   kin_.ddtheta_w_radps2 = (y_.dtw - last_start.dtw) * inv_h;
   kin_.ddtheta_b_radps2 = (y_.dtb - last_start.dtb) * inv_h;
@@ -368,8 +413,9 @@ void TwipPlant::update_kinematics(const Y& last_start, const std::array<double, 
 std::array<double, 2> TwipPlant::accelerations(const PlantState& s, double tau_planar_nm) const {
   const PathGeometry g =
       ground_ ? harmonic_geometry(ground_->at(y_.x)) : path_geometry(piece_, y_.tw);
-  const Accelerations a = generalised_accelerations(
-      coef_, g, std::sin(s.theta_b), std::cos(s.theta_b), s.dtheta_w, s.dtheta_b, tau_planar_nm);
+  const Accelerations a =
+      generalised_accelerations(coef_, g, std::sin(s.theta_b), std::cos(s.theta_b), s.dtheta_w,
+                                s.dtheta_b, s.dpsi, MotorTorques{tau_planar_nm, 0.0});
   return {a.ddtheta_w, a.ddtheta_b};
 }
 
@@ -383,7 +429,9 @@ const PlantConfig& TwipPlant::config() const { return config_; }
 double TwipPlant::energy_j() const {
   const auto& t = coef_.terms;
   const PlantRobotParams& p = config_.robot;
-  return kinetic_energy_j(t, y_.tb, kin_.alpha_rad, y_.dtw, y_.dtb) +
+  const double sb = std::sin(y_.tb);
+  const double yaw_j = coef_.yaw.j0 + coef_.yaw.j_pitch * sb * sb;
+  return kinetic_energy_j(t, y_.tb, kin_.alpha_rad, y_.dtw, y_.dtb) + 0.5 * yaw_j * y_.dps * y_.dps +
          (p.m_w + p.m_b) * p.g * kin_.z_m + t.n12 * std::cos(y_.tb);
 }
 

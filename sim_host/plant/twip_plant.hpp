@@ -42,7 +42,8 @@ class TwipPlant {
   // invalid (eq 12/13 violations name the x where they happen).
   TwipPlant(const PlantConfig& config, double initial_contact_x_m, const PlantState& initial);
 
-  // Advance one control tick with the per-motor torque commands (forward positive) held.
+  // Advance one control tick with the per-motor torque commands [left, right] (forward
+  // positive) held: their sum drives the planar rows, their difference the yaw.
   void step(const std::array<double, 2>& tau_cmd_nm);
 
   const PlantState& state() const;
@@ -51,7 +52,7 @@ class TwipPlant {
   // Per-motor torque actually applied over the last tick (after saturation, lag, friction).
   const std::array<double, 2>& applied_torque_nm() const;
   const std::vector<ContactEvent>& events() const;
-  // Total mechanical energy (kinetic + potential), J.
+  // Total mechanical energy (kinetic, yaw included, + potential), J.
   double energy_j() const;
   const PlantConfig& config() const;
 
@@ -62,18 +63,24 @@ class TwipPlant {
  private:
   // Integration state: the plant state plus the contact x (harmonic ground only).
   struct Y {
-    double tw, tb, dtw, dtb, x;
+    double tw, tb, dtw, dtb, x, ps, dps;
+  };
+  // Friction torque (planar, yaw) at one RK4 stage, or its integral over a step.
+  struct Friction {
+    double planar = 0.0;
+    double yaw = 0.0;
   };
   template <typename F>
-  static Y rk4(const Y& y, double h, F&& derivative, double* friction_impulse);
-  Y rk4_harmonic(const Y& y, double h, double tau, double* friction_impulse);
-  Y rk4_path(const Y& y, int piece, double h, double tau, double* friction_impulse);
+  static Y rk4(const Y& y, double h, F&& derivative, Friction* friction_impulse);
+  Y rk4_harmonic(const Y& y, double h, MotorTorques tau, Friction* friction_impulse);
+  Y rk4_path(const Y& y, int piece, double h, MotorTorques tau, Friction* friction_impulse);
   PathGeometry harmonic_geometry(const GroundPoint& g) const;
   GroundPoint ground_at(double x);  // exact, through the anchors (kept for the next substep)
   PathGeometry path_geometry(int piece, double theta_w) const;
   double path_s(double theta_w) const { return coef_.r_m * theta_w + s0_; }
-  void substep_path(double h, double tau);
-  void substep_wedged(double h, double tau);
+  void substep_path(double h, MotorTorques tau);
+  void substep_wedged(double h, MotorTorques tau);
+  void add_friction(const Friction& f);
   void cross_boundary(bool forward);
   void log_event(ContactEvent::Kind kind, double corner_x, double loss, const Y& before);
   std::array<double, 2> centre_velocity();  // world (x, z) velocity of the axle
@@ -95,7 +102,7 @@ class TwipPlant {
   double lag_factor_ = 1.0;  // 1 - exp(-tick / lag): the discrete first-order lag per tick
   std::array<double, 2> lagged_nm_{};
   std::array<double, 2> applied_nm_{};
-  double friction_impulse_ = 0.0;  // integral of the friction torque over the current tick
+  Friction friction_impulse_{};  // integral of the friction torques over the current tick
   PlantState state_{};
   PlantKinematics kin_{};
   std::vector<ContactEvent> events_;

@@ -65,7 +65,10 @@ ImuSample ImuModel::update(const PlantState& state, const PlantKinematics& kinem
   const double bandwidth_scale = std::sqrt(0.5 / params_.sample_period_s);
   const double gyro_sigma = params_.gyro_noise_density * bandwidth_scale;
   const double accel_sigma = params_.accel_noise_density * bandwidth_scale;
-  const std::array<double, 3> rate{0.0, state.dtheta_b, 0.0};
+  // The yaw rate about the world vertical seen on the pitched body axes (x forward, z up
+  // the body): x reads -dpsi sin th_b, z reads dpsi cos th_b.
+  const std::array<double, 3> rate{-state.dpsi * std::sin(state.theta_b), state.dtheta_b,
+                                   state.dpsi * std::cos(state.theta_b)};
   const std::array<double, 3> force = true_specific_force(state, kinematics);
 
   ImuSample now;

@@ -1,8 +1,10 @@
 #pragma once
 // The body IMU (BMI088-like 3-axis gyro + accelerometer) as the plant's sensor model. Body
 // frame of firmware/loop/sensor_frame.hpp: x forward, y left, z up the body axis, so the
-// planar robot's pitch rate is gyro[1] and the accelerometer reads specific force in the
-// (x, z) plane. Values are quantised to the LSBs of firmware/loop/sensor_scaling.hpp.
+// pitch rate is gyro[1], the yaw rate shows on gyro[2] (and gyro[0] when pitched) and the
+// accelerometer reads specific force in the (x, z) plane. The turn's lateral and centripetal
+// accelerations are not modelled (v dpsi = 0.15 m/s^2 at 0.3 m/s and 0.5 rad/s, on the
+// unused y axis). Values are quantised to the LSBs of firmware/loop/sensor_scaling.hpp.
 
 #include <array>
 #include <cstdint>

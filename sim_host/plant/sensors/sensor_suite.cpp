@@ -26,8 +26,10 @@ void SensorSuite::reset(uint64_t seed) {
 SensorFrame SensorSuite::update(const PlantState& state, const PlantKinematics& kinematics) {
   SensorFrame frame;
   frame.imu = imu_.update(state, kinematics);
-  frame.wheel[kLeftWheel] = wheels_[kLeftWheel].update(state);
-  frame.wheel[kRightWheel] = wheels_[kRightWheel].update(state);
+  frame.wheel[kLeftWheel] = wheels_[kLeftWheel].update(state, -kinematics.wheel_yaw_angle_rad,
+                                                      -kinematics.wheel_yaw_rate_radps);
+  frame.wheel[kRightWheel] = wheels_[kRightWheel].update(state, kinematics.wheel_yaw_angle_rad,
+                                                        kinematics.wheel_yaw_rate_radps);
   frame.overrun = false;
   return frame;
 }

@@ -24,8 +24,9 @@ void WheelEncoderModel::reset(uint64_t seed) {
   primed_ = false;
 }
 
-WheelSample WheelEncoderModel::update(const PlantState& state) {
-  const double phi = state.theta_w - state.theta_b;
+WheelSample WheelEncoderModel::update(const PlantState& state, double yaw_lead_rad,
+                                      double yaw_lead_radps) {
+  const double phi = (state.theta_w - state.theta_b) + yaw_lead_rad;
   const double revs = phi / (2.0 * std::numbers::pi);
   // Beyond +-2^62 counts (or NaN) the plant has failed already; hold the last count.
   const double ticks = std::floor(revs * static_cast<double>(params_.counts_per_rev));
@@ -35,7 +36,7 @@ WheelSample WheelEncoderModel::update(const PlantState& state) {
     last_count_ = static_cast<int32_t>(static_cast<uint32_t>(wide));  // modulo 2^32, like the counter
   }
 
-  const double dphi = state.dtheta_w - state.dtheta_b;
+  const double dphi = (state.dtheta_w - state.dtheta_b) + yaw_lead_radps;
   const double measured = dphi + params_.velocity_noise_radps * noise_.next();
   if (!primed_) {
     velocity_filtered_ = measured;

@@ -32,7 +32,9 @@ class WheelEncoderModel {
   WheelEncoderModel(const Params& params, uint64_t seed);
 
   void reset(uint64_t seed);
-  WheelSample update(const PlantState& state);
+  // `yaw_lead_rad`, `yaw_lead_radps`: this wheel's angle and rate beyond the mean theta_w
+  // from the turn, +k psi for the right wheel, -k psi for the left (PlantKinematics).
+  WheelSample update(const PlantState& state, double yaw_lead_rad = 0.0, double yaw_lead_radps = 0.0);
 
   const Params& params() const { return params_; }
 
