@@ -14,6 +14,7 @@ void CanTelemetry::publish_trace(const ControlOutput& output) {
   send(protocol::encode_trace_reference(output));
   send(protocol::encode_trace_estimate(output));
   send(protocol::encode_trace_position(output));
+  send(protocol::encode_trace_yaw(output));
   send(protocol::encode_trace_command(output));
 }
 

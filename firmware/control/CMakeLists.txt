@@ -7,4 +7,5 @@ target_sources(twip_firmware PRIVATE
   reference_generator.cpp
   torque_allocator.cpp
   smc_epe_plus.cpp
-  wheel_disturbance_observer.cpp)
+  wheel_disturbance_observer.cpp
+  yaw_rate_controller.cpp)

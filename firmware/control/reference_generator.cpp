@@ -16,6 +16,8 @@ const char* ReferenceGenerator::Params::validate() const {
   if (!positive_finite(max_speed_mps)) return "max_speed_mps";
   if (!positive_finite(max_accel_mps2)) return "max_accel_mps2";
   if (!positive_finite(remote_timeout_s)) return "remote_timeout_s";
+  if (!positive_finite(max_yaw_rate_radps)) return "max_yaw_rate_radps";
+  if (!positive_finite(max_yaw_accel_radps2)) return "max_yaw_accel_radps2";
   return nullptr;
 }
 
@@ -24,6 +26,7 @@ void ReferenceGenerator::reset(float pos_m) {
   ref_.pos_m = std::isfinite(pos_m) ? pos_m : 0.0f;
   pos_carry_m_ = 0.0f;
   remote_mps_ = 0.0f;
+  remote_yaw_radps_ = 0.0f;
   remote_age_s_ = 0.0f;
   remote_valid_ = false;
 }
@@ -43,9 +46,10 @@ float ReferenceGenerator::position_speed(float target_pos_m, float cruise_mps) c
 
 float ReferenceGenerator::speed_target(const Command& cmd, bool& rejected) {
   if (cmd.remote_fresh) {
-    remote_valid_ = std::isfinite(cmd.remote_speed_mps);
+    remote_valid_ = std::isfinite(cmd.remote_speed_mps) && std::isfinite(cmd.remote_yaw_rate_radps);
     rejected = rejected || !remote_valid_;
     remote_mps_ = remote_valid_ ? cmd.remote_speed_mps : 0.0f;
+    remote_yaw_radps_ = remote_valid_ ? cmd.remote_yaw_rate_radps : 0.0f;
     remote_age_s_ = 0.0f;
   } else if (remote_valid_) {
     remote_age_s_ += p_.dt_s;
@@ -70,9 +74,24 @@ float ReferenceGenerator::speed_target(const Command& cmd, bool& rejected) {
   return 0.0f;
 }
 
+// Called after speed_target(), which keeps the remote command's freshness.
+float ReferenceGenerator::yaw_rate_target(const Command& cmd, bool& rejected) const {
+  if (cmd.reference == ReferenceMode::kRemote) return remote_valid_ ? remote_yaw_radps_ : 0.0f;
+  if (!std::isfinite(cmd.target_yaw_rate_radps)) {
+    rejected = true;
+    return 0.0f;
+  }
+  return cmd.target_yaw_rate_radps;
+}
+
 Reference ReferenceGenerator::update(const Command& cmd) {
   bool rejected = false;
   const float target = clamp(speed_target(cmd, rejected), p_.max_speed_mps);
+  const float yaw_target = clamp(yaw_rate_target(cmd, rejected), p_.max_yaw_rate_radps);
+  const float w0 = ref_.yaw_rate_radps;
+  const float w1 = w0 + clamp(yaw_target - w0, p_.max_yaw_accel_radps2 * p_.dt_s);
+  ref_.yaw_rate_radps = w1;
+  ref_.yaw_accel_radps2 = (w1 - w0) / p_.dt_s;
   const float v0 = ref_.vel_mps;
   const float v1 = v0 + clamp(target - v0, p_.max_accel_mps2 * p_.dt_s);
   // Kahan-compensated trapezoid integration of the speed.

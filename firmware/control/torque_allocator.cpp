@@ -30,6 +30,8 @@ TorqueAllocation TorqueAllocator::update(float tau_nm, float yaw_nm) {
   const float yaw_room = 2.0f * (max - 0.5f * std::fabs(tau));
   const float yaw = clamp(yaw_nm, -yaw_room, yaw_room);
   out.clipped = tau != tau_nm || yaw != yaw_nm;
+  out.tau_clipped = tau != tau_nm;
+  out.yaw_clipped = yaw != yaw_nm;
   const std::array<float, kWheelCount> wanted{0.5f * (tau - yaw), 0.5f * (tau + yaw)};
   const float step = p_.slew_nmps * p_.dt_s;
   for (int i = 0; i < kWheelCount; ++i) {

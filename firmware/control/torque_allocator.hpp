@@ -22,10 +22,14 @@ struct TorqueAllocation {
   std::array<float, kWheelCount> torque_nm{};  // per-motor command, forward positive
   float tau_nm = 0.0f;         // planar torque actually commanded: the sum of both
   bool clipped = false;        // the demand exceeded the per-motor torque limit
+  bool tau_clipped = false;    // the planar torque exceeded the two-motor budget
+  bool yaw_clipped = false;    // the yaw difference exceeded the headroom balance left
   bool slew_limited = false;   // the slew limit held a motor back this tick
   bool nonfinite_input = false;  // tau or yaw was NaN/inf: torque forced to zero
 
   bool saturated() const { return clipped || slew_limited || nonfinite_input; }
+  // The planar torque is not what was asked (a clipped yaw difference leaves it intact).
+  bool planar_saturated() const { return tau_clipped || slew_limited || nonfinite_input; }
 };
 
 class TorqueAllocator {

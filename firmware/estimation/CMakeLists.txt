@@ -1,6 +1,7 @@
 target_sources(twip_firmware PRIVATE
   attitude_estimator.cpp
   equilibrium_point_estimator.cpp
+  heading_estimator.cpp
   rate_differentiator.cpp
   slope_ekf.cpp
   wheel_odometry.cpp)

@@ -17,7 +17,7 @@ enum class ModeRequest : uint8_t {
 enum class ReferenceMode : uint8_t {
   kVelocity = 0,  // constant speed target_speed_mps, reached under the acceleration limit
   kPosition = 1,  // drive to target_pos_m under speed and acceleration limits, then hold
-  kRemote = 2,    // follow remote_speed_mps while it is fresh; decays to zero on timeout
+  kRemote = 2,    // follow remote_speed_mps, remote_yaw_rate_radps while fresh; decay to zero on timeout
 };
 
 struct Command {
@@ -26,7 +26,9 @@ struct Command {
   ReferenceMode reference = ReferenceMode::kVelocity;
   float target_speed_mps = 0.0f;  // path speed for kVelocity
   float target_pos_m = 0.0f;      // path position for kPosition
+  float target_yaw_rate_radps = 0.0f;  // yaw rate for kVelocity and kPosition, left (CCW) positive
   float remote_speed_mps = 0.0f;  // latest remote command for kRemote
+  float remote_yaw_rate_radps = 0.0f;  // latest remote yaw rate for kRemote, left positive
   bool remote_fresh = false;      // a new remote command arrived this tick
 };
 

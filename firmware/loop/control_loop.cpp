@@ -10,6 +10,9 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.attitude.dt_s = dt_s;
   p.attitude.g_mps2 = robot.g;
   p.odometry.dt_s = dt_s;
+  p.heading.dt_s = dt_s;
+  p.heading.wheel_radius_m = robot.r;
+  p.heading.track_m = robot.track_m;
   p.rate.dt_s = dt_s;
   p.slope.robot = robot;
   p.slope.dt_s = dt_s;
@@ -18,6 +21,8 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.disturbance.robot = robot;
   p.disturbance.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
+  p.yaw.dt_s = dt_s;
+  p.yaw.robot = robot;
   p.allocator.dt_s = dt_s;
   return p;
 }
@@ -28,6 +33,8 @@ const char* ControlLoop::Params::validate() const {
   if (attitude.dt_s != dt_s) return "attitude.dt_s";
   if (odometry.validate() != nullptr) return "odometry";
   if (odometry.dt_s != dt_s) return "odometry.dt_s";
+  if (heading.validate() != nullptr) return "heading";
+  if (heading.dt_s != dt_s) return "heading.dt_s";
   if (rate.validate() != nullptr) return "rate";
   if (rate.dt_s != dt_s) return "rate.dt_s";
   if (slope.validate() != nullptr) return "slope";
@@ -38,6 +45,8 @@ const char* ControlLoop::Params::validate() const {
   if (disturbance.validate() != nullptr) return "disturbance";
   if (disturbance.dt_s != dt_s) return "disturbance.dt_s";
   if (controllers.validate() != nullptr) return "controllers";
+  if (yaw.validate() != nullptr) return "yaw";
+  if (yaw.dt_s != dt_s) return "yaw.dt_s";
   if (allocator.validate() != nullptr) return "allocator";
   if (allocator.dt_s != dt_s) return "allocator.dt_s";
   if (supervisor.validate() != nullptr) return "supervisor";
@@ -49,6 +58,7 @@ ControlLoop::ControlLoop(const Params& params)
       wheel_radius_m_(params.slope.robot.r),
       attitude_(params.attitude),
       odometry_(params.odometry),
+      heading_(params.heading),
       pitch_rate_(params.rate),
       wheel_rate_(params.rate),
       supervisor_(params.supervisor),
@@ -57,6 +67,7 @@ ControlLoop::ControlLoop(const Params& params)
       reference_(params.reference),
       disturbance_observer_(params.disturbance),
       controllers_(params.controllers),
+      yaw_(params.yaw),
       allocator_(params.allocator) {
   reset();
 }
@@ -64,6 +75,7 @@ ControlLoop::ControlLoop(const Params& params)
 void ControlLoop::reset() {
   attitude_.reset();
   odometry_.reset();
+  heading_.reset();
   pitch_rate_.reset();
   wheel_rate_.reset();
   supervisor_.reset();
@@ -71,6 +83,7 @@ void ControlLoop::reset() {
   epe_.reset();
   reference_.reset(0.0f);
   controllers_.reset();
+  yaw_.reset();
   allocator_.reset();
   held_wheel_ = {};
   wheel_seen_ = {};
@@ -81,6 +94,7 @@ void ControlLoop::reset() {
   ddtheta_w_radps2_ = 0.0f;
   tau_applied_nm_ = 0.0f;
   saturated_ = false;
+  yaw_clipped_ = false;
 }
 
 void ControlLoop::hold_valid_wheels(const SensorFrame& frame) {
@@ -111,6 +125,14 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   if (wheel_seen_[kLeftWheel] && wheel_seen_[kRightWheel]) {
     wheel_ = odometry_.update(held_wheel_, att.theta_b_rad, att.dtheta_b_radps);
   }
+  HeadingEstimator::Input head_in;
+  head_in.gyro_radps = frame.imu.gyro_radps;
+  head_in.theta_b_rad = att.theta_b_rad;
+  head_in.wheel_dphi_radps = {held_wheel_[kLeftWheel].velocity_radps,
+                              held_wheel_[kRightWheel].velocity_radps};
+  head_in.imu_valid = frame.imu.fresh;
+  head_in.wheels_valid = wheel_seen_[kLeftWheel] && wheel_seen_[kRightWheel];
+  const HeadingEstimate head = heading_.update(head_in);
   ddtheta_b_radps2_ = pitch_rate_.update(att.dtheta_b_radps).derivative;
   ddtheta_w_radps2_ = wheel_rate_.update(wheel_.dtheta_w_radps).derivative;
 
@@ -121,6 +143,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     // A run starts where the robot stands: no position step for the controller.
     reference_.reset(pos_m);
     controllers_.reset();
+    yaw_.reset();
     allocator_.reset();
   }
 
@@ -163,19 +186,23 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     in.saturated = saturated_;
     in.wheel_disturbance_nm = disturbance_.torque_nm;
     ctl = controllers_.update(command.controller, in);
-    alloc = allocator_.update(ctl.tau_nm);
+    const YawCommand turn = yaw_.update(YawRateController::Input{
+        ref.yaw_rate_radps, ref.yaw_accel_radps2, head.yaw_rate_radps, att.theta_b_rad, yaw_clipped_});
+    alloc = allocator_.update(ctl.tau_nm, turn.diff_torque_nm);
   }
 
   ControlOutput out;
   out.actuator = supervisor_.gate(alloc.torque_nm, ctl.tau_nm);
   if (out.actuator.enable) {
     tau_applied_nm_ = out.actuator.torque_nm[kLeftWheel] + out.actuator.torque_nm[kRightWheel];
-    saturated_ = alloc.saturated();
+    saturated_ = alloc.planar_saturated();
+    yaw_clipped_ = alloc.yaw_clipped;
   } else {
     // Torque is off: the next run ramps up from zero.
     allocator_.reset();
     tau_applied_nm_ = 0.0f;
     saturated_ = false;
+    yaw_clipped_ = false;
   }
 
   Telemetry& t = out.telemetry;
@@ -193,6 +220,9 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   t.alpha_hat_rad = slope_.alpha_rad;
   t.tau_cmd_nm = out.actuator.enable ? ctl.tau_nm : 0.0f;
   t.saturated = out.actuator.enable && alloc.saturated();
+  t.heading_rad = head.heading_rad;
+  t.yaw_rate_radps = head.yaw_rate_radps;
+  t.yaw_rate_ref_radps = ref.yaw_rate_radps;
   return out;
 }
 

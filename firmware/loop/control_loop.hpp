@@ -1,10 +1,10 @@
 #pragma once
 // ControlLoop: one control tick, SensorFrame + Command -> ControlOutput (DESIGN.md section 1).
 // Owns the whole chain by value, so its owner allocates it statically:
-//   attitude -> wheel odometry -> rate differentiators -> supervisor -> slope EKF -> EPE ->
-//   wheel disturbance observer -> reference -> controller (LQR | SMC | SMC+EPE | SMC+EPE+,
-//   Command::controller) -> torque allocation ->
-//   supervisor gate.
+//   attitude -> wheel odometry -> heading -> rate differentiators -> supervisor -> slope EKF ->
+//   EPE -> wheel disturbance observer -> reference -> controller (LQR | SMC | SMC+EPE |
+//   SMC+EPE+, Command::controller) + yaw-rate controller -> torque allocation (balance
+//   first) -> supervisor gate.
 //
 //   static twip::ControlLoop loop{twip::ControlLoop::Params{}};  // params.validate() == nullptr
 //   const twip::ControlOutput out = loop.step(frame, command);   // every dt_s
@@ -20,8 +20,10 @@
 #include "firmware/control/reference_generator.hpp"
 #include "firmware/control/torque_allocator.hpp"
 #include "firmware/control/wheel_disturbance_observer.hpp"
+#include "firmware/control/yaw_rate_controller.hpp"
 #include "firmware/estimation/attitude_estimator.hpp"
 #include "firmware/estimation/equilibrium_point_estimator.hpp"
+#include "firmware/estimation/heading_estimator.hpp"
 #include "firmware/estimation/rate_differentiator.hpp"
 #include "firmware/estimation/slope_ekf.hpp"
 #include "firmware/estimation/wheel_odometry.hpp"
@@ -41,6 +43,7 @@ class ControlLoop {
     float dt_s = kDefaultDt;  // s, the fixed tick; every component's dt_s must equal it
     AttitudeEstimator::Params attitude{};
     WheelOdometry::Params odometry{};
+    HeadingEstimator::Params heading{};
     // Differentiates the pitch and wheel rates for the attitude estimator's acceleration
     // compensation (the axle's path acceleration and the sensor's lever arm); 20 ms keeps
     // rate noise out of the derivative at a lag the 0.2 rad/s attitude crossover never sees.
@@ -51,6 +54,7 @@ class ControlLoop {
     // The ground's torque on the wheel, for smc-epe-plus (runs while balancing).
     WheelDisturbanceObserver::Params disturbance{};
     Controllers::Params controllers = Controllers::Params::for_robot(RobotParams{});
+    YawRateController::Params yaw{};
     TorqueAllocator::Params allocator{};
     Supervisor::Params supervisor{};
 
@@ -75,6 +79,7 @@ class ControlLoop {
   float wheel_radius_m_;
   AttitudeEstimator attitude_;
   WheelOdometry odometry_;
+  HeadingEstimator heading_;
   RateDifferentiator pitch_rate_;
   RateDifferentiator wheel_rate_;
   Supervisor supervisor_;
@@ -83,6 +88,7 @@ class ControlLoop {
   ReferenceGenerator reference_;
   WheelDisturbanceObserver disturbance_observer_;
   Controllers controllers_;
+  YawRateController yaw_;
   TorqueAllocator allocator_;
 
   // State carried from one tick to the next.
@@ -94,7 +100,8 @@ class ControlLoop {
   float ddtheta_b_radps2_ = 0.0f;  // previous tick's rate derivatives, for the attitude estimator
   float ddtheta_w_radps2_ = 0.0f;
   float tau_applied_nm_ = 0.0f;    // planar torque sent to the motors in the previous tick
-  bool saturated_ = false;         // the previous tick's torque was clipped or slew limited
+  bool saturated_ = false;         // the previous tick's planar torque was clipped or slew limited
+  bool yaw_clipped_ = false;       // the previous tick's yaw difference was clipped
 };
 
 }  // namespace twip

@@ -41,6 +41,9 @@ struct Telemetry {
   float alpha_hat_rad = 0.0f;      // slope estimate
   float tau_cmd_nm = 0.0f;         // planar torque the controller asked for (sum of both motors)
   bool saturated = false;          // a motor torque was clipped this tick
+  float heading_rad = 0.0f;        // estimated heading psi, (-pi, pi], left (CCW) positive
+  float yaw_rate_radps = 0.0f;     // estimated yaw rate
+  float yaw_rate_ref_radps = 0.0f; // yaw-rate reference
 };
 
 struct ControlOutput {

@@ -7,7 +7,7 @@
 //   0x080        SYNC, as in CANopen: the lockstep time master's tick
 //   0x100-0x101  IMU sample (gyro, accel)
 //   0x110-0x112  firmware telemetry (state, torque, timing)
-//   0x113-0x116  full-resolution trace (lockstep host-in-the-loop only)
+//   0x113-0x117  full-resolution trace (lockstep host-in-the-loop only)
 // Motor node ids above 3 would reach 0x080 and are rejected by MotorParams::validate().
 // firmware/protocol/twip.dbc describes the same map; a test keeps them equal.
 
@@ -30,5 +30,6 @@ inline constexpr uint32_t kTraceReferenceId = 0x113;
 inline constexpr uint32_t kTraceEstimateId = 0x114;
 inline constexpr uint32_t kTraceCommandId = 0x115;
 inline constexpr uint32_t kTracePositionId = 0x116;
+inline constexpr uint32_t kTraceYawId = 0x117;
 
 }  // namespace twip::protocol

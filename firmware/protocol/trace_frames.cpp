@@ -34,6 +34,10 @@ hal::CanFrame encode_trace_position(const ControlOutput& output) {
   return pair_frame(kTracePositionId, output.telemetry.pos_m, output.telemetry.vel_mps);
 }
 
+hal::CanFrame encode_trace_yaw(const ControlOutput& output) {
+  return pair_frame(kTraceYawId, output.telemetry.yaw_rate_ref_radps, output.telemetry.yaw_rate_radps);
+}
+
 hal::CanFrame encode_trace_command(const ControlOutput& output) {
   const Telemetry& t = output.telemetry;
   hal::CanFrame f;
@@ -62,6 +66,12 @@ Decoded<TracePosition> decode_trace_position(const hal::CanFrame& frame) {
   const DecodeError e = check(frame, kTracePositionId);
   if (e != DecodeError::kNone) return decode_failure<TracePosition>(e);
   return {TracePosition{get_f32_le(&frame.data[0]), get_f32_le(&frame.data[4])}, DecodeError::kNone};
+}
+
+Decoded<TraceYaw> decode_trace_yaw(const hal::CanFrame& frame) {
+  const DecodeError e = check(frame, kTraceYawId);
+  if (e != DecodeError::kNone) return decode_failure<TraceYaw>(e);
+  return {TraceYaw{get_f32_le(&frame.data[0]), get_f32_le(&frame.data[4])}, DecodeError::kNone};
 }
 
 Decoded<TraceCommand> decode_trace_command(const hal::CanFrame& frame) {

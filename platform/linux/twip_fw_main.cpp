@@ -60,6 +60,9 @@ Config configure(const FwArgs& a) {
     if (a.lockstep && std::abs(s.plant.tick_s - c.tick_s) > 1e-12)
       throw FwUsageError("--rate " + std::to_string(a.rate_hz) + " differs from the scenario's tick of " +
                          std::to_string(s.plant.tick_s) + " s");
+    if (s.reference.yaw_rate_from_s > 0.0)
+      throw FwUsageError(a.scenario_file + ": reference.yaw_rate_from is a time line twip-fw cannot follow "
+                         "(it runs one constant command); run the scenario with twip-sim");
     const auto p = sim::FirmwareInTheLoop::Params::for_scenario(s, kind);
     c.app.loop = p.loop;
     c.app.motors.motor = {p.motors.left, p.motors.right};

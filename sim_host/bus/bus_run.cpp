@@ -72,7 +72,7 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
     released = released || tr.command.mode == Mode::kBalance;
     const FirmwareReport report{tr.command.mode,          tr.position.pos_m,           tr.command.tau_cmd_nm,
                                 tr.reference.pos_ref_m,   tr.reference.vel_ref_mps,    tr.estimate.theta_b_ref_rad,
-                                tr.estimate.alpha_hat_rad};
+                                tr.estimate.alpha_hat_rad, tr.yaw.yaw_rate_ref_radps};
     TickDecision d = firmware_decision(report, released, r, plant, offset_m);
     // A disabled loop sends +0 and -0 Nm (mirrored motor): the plant gets exact zeros, as in process.
     if (tr.command.enable) d.tau_nm = node.drivers().wheel_torque(node.motor_torque_nm());

@@ -210,6 +210,12 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
       part = 8;
       break;
     }
+    case protocol::kTraceYawId: {
+      const auto m = protocol::decode_trace_yaw(frame);
+      if ((ok = m.ok())) trace_.yaw = m.value;
+      part = 16;
+      break;
+    }
     case protocol::kTelemetryStateId:
       ok = protocol::decode_telemetry_state(frame).ok();
       break;
@@ -227,7 +233,7 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
     return true;
   }
   trace_parts_ = static_cast<uint8_t>(trace_parts_ | part);
-  trace_.complete = trace_parts_ == 0x0F;
+  trace_.complete = trace_parts_ == 0x1F;
   return true;
 }
 

@@ -33,6 +33,7 @@ struct FirmwareTrace {
   protocol::TraceEstimate estimate{};
   protocol::TracePosition position{};
   protocol::TraceCommand command{};
+  protocol::TraceYaw yaw{};
   bool complete = false;  // all four frames arrived since the last publish()
 };
 

@@ -129,7 +129,7 @@ const char* usage_text() {
          "       twip-sim --help\n"
          "\n"
          "The default study runs lqr, smc, smc-epe and smc-epe-plus on paper-sine,\n"
-         "paper-piecewise and slope-updown (sim_host/scenarios), with the firmware's\n"
+         "paper-piecewise, slope-updown and turn-sine (sim_host/scenarios), with the firmware's\n"
          "ControlLoop in the loop, prints the comparison table and writes OUT/:\n"
          "  <scenario>/<controller>.csv  one row per 1 ms tick (DESIGN.md section 5 layout)\n"
          "  summary.json                 the metrics of every run\n"

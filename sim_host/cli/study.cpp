@@ -29,7 +29,7 @@ std::vector<ControllerChoice> study_controllers() {
 
 StudySpec default_study(const std::string& scenario_dir) {
   StudySpec spec;
-  for (const char* name : {"paper-sine", "paper-piecewise", "slope-updown"})
+  for (const char* name : {"paper-sine", "paper-piecewise", "slope-updown", "turn-sine"})
     spec.scenarios.push_back(load_scenario(scenario_dir + "/" + name + ".toml"));
   spec.controllers = study_controllers();
   return spec;

@@ -10,10 +10,14 @@ namespace {
 
 constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
 
-void append_number(std::string& out, double v) {
+void append_digits(std::string& out, double v) {
   std::array<char, 32> buf{};
   const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 9);
   out.append(buf.data(), res.ptr);
+}
+
+void append_number(std::string& out, double v) {
+  append_digits(out, v);
   out.push_back(',');
 }
 
@@ -35,6 +39,11 @@ void append_run_log_row(std::string& out, const RunLogRow& r) {
                    r.vel_ref_mps, r.theta_b_ref_rad, r.alpha_hat_rad})
     append_number(out, v);
   out.append(r.mode);
+  for (double v : {r.psi_rad, r.dpsi_radps, r.dpsi_ref_radps, r.plane_x_m, r.plane_y_m, r.tau_left_nm,
+                   r.tau_right_nm}) {
+    out.push_back(',');
+    append_digits(out, v);
+  }
   out.push_back('\n');
 }
 

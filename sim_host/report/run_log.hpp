@@ -30,11 +30,22 @@ struct RunLogRow {
   double theta_b_ref_rad = 0.0;
   double alpha_hat_rad = 0.0;
   std::string_view mode;         // mode_name() of the loop's mode, or "open-loop"
+  // Yaw and the plane (after `mode`): the plant's true heading and yaw rate at the start of
+  // the tick, the firmware's yaw-rate reference, the axle's horizontal track, and each
+  // motor's torque applied over the tick that follows (their sum is tau_applied_nm).
+  double psi_rad = 0.0;
+  double dpsi_radps = 0.0;
+  double dpsi_ref_radps = 0.0;
+  double plane_x_m = 0.0;
+  double plane_y_m = 0.0;
+  double tau_left_nm = 0.0;
+  double tau_right_nm = 0.0;
 };
 
 inline constexpr const char* kRunLogHeader =
     "t_s,x_m,z_m,alpha_rad,theta_b_rad,dtheta_b_radps,theta_w_rad,dtheta_w_radps,tau_cmd_nm,"
-    "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode";
+    "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode,"
+    "psi_rad,dpsi_radps,dpsi_ref_radps,plane_x_m,plane_y_m,tau_left_nm,tau_right_nm";
 inline constexpr const char* kOpenLoopMode = "open-loop";
 
 // "boot", "standby", "balance", "fault".

@@ -33,7 +33,9 @@ void read_robot(TomlFields& f, PlantRobotParams& p) {
   set_if(f, "l_c", Bound::kPositive, p.l_c);
   set_if(f, "g", Bound::kPositive, p.g);
   set_if(f, "c_w", Bound::kNonNegative, p.c_w);
-  f.reject_unknown("m_w, m_b, I_b, I_w, r, l_c, g, c_w");
+  set_if(f, "track", Bound::kPositive, p.track_m);
+  set_if(f, "I_bz", Bound::kPositive, p.I_bz);
+  f.reject_unknown("m_w, m_b, I_b, I_w, r, l_c, g, c_w, track, I_bz");
 }
 
 void read_plant(TomlFields& f, PlantConfig& c) {

@@ -31,6 +31,11 @@ struct InitialCondition {
 struct ReferenceSpec {
   double speed_mps = 0.0;               // constant path speed (or the speed limit of a move)
   std::optional<double> position_m;     // when set: drive to this path position and hold
+  double yaw_rate_radps = 0.0;          // yaw-rate target, left (CCW) positive
+  double yaw_rate_from_s = 0.0;         // the yaw-rate target applies from this time on (0 before)
+
+  // The yaw-rate target at time t after the release.
+  double yaw_rate_at(double t_s) const { return t_s >= yaw_rate_from_s ? yaw_rate_radps : 0.0; }
 };
 
 struct RunSpec {

@@ -36,7 +36,14 @@ ReferenceSpec read_reference(TomlFields& f) {
   ref.speed_mps = f.number("speed", Bound::kFinite);
   ref.position_m = f.optional_number("position", Bound::kFinite);
   if (ref.position_m && !(ref.speed_mps > 0.0)) f.fail("speed", "must be positive (the speed limit of the move to 'position')");
-  f.reject_unknown("speed, position");
+  // A drive frame carries at most 3 rad/s (SPEC-drive.md); the same bound here.
+  ref.yaw_rate_radps = f.optional_number("yaw_rate", Bound::kFinite).value_or(0.0);
+  if (std::fabs(ref.yaw_rate_radps) > 3.0) f.fail("yaw_rate", "must be within [-3, 3] rad/s");
+  if (const auto from = f.optional_number("yaw_rate_from", Bound::kNonNegative)) {
+    if (ref.yaw_rate_radps == 0.0) f.fail("yaw_rate_from", "needs a nonzero 'yaw_rate'");
+    ref.yaw_rate_from_s = *from;
+  }
+  f.reject_unknown("speed, position, yaw_rate, yaw_rate_from");
   return ref;
 }
 

@@ -33,6 +33,7 @@ FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario
     p.command.reference = ReferenceMode::kVelocity;
   }
   p.command.target_speed_mps = static_cast<float>(s.reference.speed_mps);
+  p.command.target_yaw_rate_radps = static_cast<float>(s.reference.yaw_rate_at(0.0));
   if (const char* bad = p.validate()) throw ScenarioError(s.path + ": the firmware rejects its configuration (" + bad + ")");
   return p;
 }
@@ -45,14 +46,20 @@ const char* FirmwareInTheLoop::Params::validate() const {
 }
 
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params), drivers_(params.motors), loop_(params.loop), request_(params.command) {}
+    : params_(params),
+      drivers_(params.motors),
+      loop_(params.loop),
+      request_(params.command),
+      yaw_rate_target_radps_(params.command.target_yaw_rate_radps) {}
 
 FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
   Tick t;
-  t.out = loop_.step(frame, request_.next());
+  Command command = request_.next();
+  command.target_yaw_rate_radps = yaw_rate_target_radps_;
+  t.out = loop_.step(frame, command);
   request_.saw(t.out.telemetry.mode);
   t.released = request_.released();
   t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)

@@ -48,6 +48,8 @@ class FirmwareInTheLoop {
 
   // One control tick on the frame the plant's sensor models delivered.
   Tick step(const SensorFrame& plant_frame);
+  // The yaw-rate target of the following ticks (a scenario's yaw_rate_from step).
+  void set_yaw_rate_target(float radps) { yaw_rate_target_radps_ = radps; }
 
   const Params& params() const { return params_; }
 
@@ -56,6 +58,7 @@ class FirmwareInTheLoop {
   MotorDrivers drivers_;
   ControlLoop loop_;
   app::BalanceRequest request_;  // the test stand's boot protocol
+  float yaw_rate_target_radps_ = 0.0f;
 };
 
 // The firmware's ControllerKind for a scenario's controller choice (false for kNone).

@@ -17,6 +17,7 @@ TickController zero_torque_controller(const Scenario& scenario) {
     TickDecision d;
     d.pos_ref_m = ref.speed_mps * t_s;
     d.vel_ref_mps = ref.speed_mps;
+    d.yaw_rate_ref_radps = ref.yaw_rate_at(t_s);
     if (ref.position_m) {
       // A move to the target at the speed limit, then a hold (path position starts at 0).
       const double dist = std::fabs(*ref.position_m);
@@ -38,6 +39,7 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
   d.vel_ref_mps = report.vel_ref_mps;
   d.theta_b_ref_rad = report.theta_b_ref_rad;
   d.alpha_hat_rad = report.alpha_hat_rad;
+  d.yaw_rate_ref_radps = report.yaw_rate_ref_radps;
   d.mode = mode_name(report.mode);
   return d;
 }
@@ -47,12 +49,15 @@ TickController scenario_controller(const Scenario& scenario) {
   if (!firmware_kind(scenario.controller, kind)) return zero_torque_controller(scenario);
   auto fw = std::make_shared<FirmwareInTheLoop>(FirmwareInTheLoop::Params::for_scenario(scenario, kind));
   const double r = scenario.plant.robot.r;
+  const ReferenceSpec ref = scenario.reference;
   auto offset_m = std::make_shared<double>(0.0);
-  return [fw, offset_m, r](const SensorFrame& frame, double, const PlantState& plant) {
+  return [fw, offset_m, r, ref](const SensorFrame& frame, double t_s, const PlantState& plant) {
+    fw->set_yaw_rate_target(static_cast<float>(ref.yaw_rate_at(t_s)));
     const FirmwareInTheLoop::Tick t = fw->step(frame);
     const Telemetry& tm = t.out.telemetry;
-    const FirmwareReport report{tm.mode,     tm.pos_m,           tm.tau_cmd_nm,     tm.pos_ref_m,
-                                tm.vel_ref_mps, tm.theta_b_ref_rad, tm.alpha_hat_rad};
+    const FirmwareReport report{tm.mode,           tm.pos_m,          tm.tau_cmd_nm,
+                                tm.pos_ref_m,      tm.vel_ref_mps,    tm.theta_b_ref_rad,
+                                tm.alpha_hat_rad,  tm.yaw_rate_ref_radps};
     TickDecision d = firmware_decision(report, t.released, r, plant, *offset_m);
     d.tau_nm = t.plant_torque_nm;
     return d;
@@ -115,6 +120,13 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       row.theta_b_ref_rad = d.theta_b_ref_rad;
       row.alpha_hat_rad = d.alpha_hat_rad;
       row.mode = d.mode;
+      row.psi_rad = x.psi;
+      row.dpsi_radps = x.dpsi;
+      row.dpsi_ref_radps = d.yaw_rate_ref_radps;
+      row.plane_x_m = kin.plane_x_m;
+      row.plane_y_m = kin.plane_y_m;
+      row.tau_left_nm = plant.applied_torque_nm()[0];
+      row.tau_right_nm = plant.applied_torque_nm()[1];
       if (log) log->append(row);
       if (sink) sink(row);
     }

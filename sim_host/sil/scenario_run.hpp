@@ -30,6 +30,7 @@ struct TickDecision {
   double vel_ref_mps = 0.0;
   double theta_b_ref_rad = 0.0;
   double alpha_hat_rad = 0.0;
+  double yaw_rate_ref_radps = 0.0;
   std::string_view mode = kOpenLoopMode;
   bool hold = false;               // keep the robot still this tick (not released yet)
 };
@@ -60,6 +61,7 @@ struct FirmwareReport {
   float vel_ref_mps = 0.0f;
   float theta_b_ref_rad = 0.0f;
   float alpha_hat_rad = 0.0f;
+  float yaw_rate_ref_radps = 0.0f;
 };
 
 // The log's view of a firmware tick (tau_nm is left to the caller): held until the firmware

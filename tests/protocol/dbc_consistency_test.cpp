@@ -91,6 +91,9 @@ std::vector<Sample> all_samples() {
   out.telemetry.pos_m = 3.25f;
   out.telemetry.vel_mps = 0.3f;
   v.push_back({encode_trace_position(out), {{"Pos", 3.25}, {"Vel", 0.3f}}});
+  out.telemetry.yaw_rate_ref_radps = 0.5f;
+  out.telemetry.yaw_rate_radps = -0.125f;
+  v.push_back({encode_trace_yaw(out), {{"Yaw_Rate_Ref", 0.5}, {"Yaw_Rate", -0.125}}});
   v.push_back({encode_nmt(Nmt{NmtCommand::kStop, 0}), {{"Nmt_Command", 2}, {"Nmt_Node", 0}}});
   v.push_back({encode_trace_command(out),
                {{"Tau_Cmd", -37.5}, {"Mode", 3}, {"Fault", 6}, {"Enable", 0}, {"Saturated", 1}}});

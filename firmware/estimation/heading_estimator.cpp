@@ -1,0 +1,53 @@
+#include "firmware/estimation/heading_estimator.hpp"
+
+#include <cmath>
+
+namespace twip {
+namespace {
+
+bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
+
+constexpr float kPi = 3.14159265358979f;
+
+}  // namespace
+
+const char* HeadingEstimator::Params::validate() const {
+  if (!positive_finite(dt_s)) return "dt_s";
+  if (!positive_finite(wheel_radius_m)) return "wheel_radius_m";
+  if (!positive_finite(track_m)) return "track_m";
+  if (!positive_finite(bias_tau_s)) return "bias_tau_s";
+  if (!(max_bias_radps >= 0.0f) || !std::isfinite(max_bias_radps)) return "max_bias_radps";
+  return nullptr;
+}
+
+HeadingEstimate HeadingEstimator::update(const Input& in) {
+  const bool wheels = in.wheels_valid && std::isfinite(in.wheel_dphi_radps[0]) &&
+                      std::isfinite(in.wheel_dphi_radps[1]);
+  const bool imu = in.imu_valid && std::isfinite(in.gyro_radps[0]) &&
+                   std::isfinite(in.gyro_radps[2]) && std::isfinite(in.theta_b_rad);
+  const float previous_rate = est_.yaw_rate_radps;
+  if (wheels) {
+    est_.wheel_yaw_rate_radps =
+        p_.wheel_radius_m * (in.wheel_dphi_radps[1] - in.wheel_dphi_radps[0]) / p_.track_m;
+  }
+  if (imu) {
+    const float vertical =
+        in.gyro_radps[2] * std::cos(in.theta_b_rad) - in.gyro_radps[0] * std::sin(in.theta_b_rad);
+    if (wheels) {
+      const float bias = est_.gyro_bias_radps + p_.dt_s / p_.bias_tau_s *
+                                                    (vertical - est_.wheel_yaw_rate_radps -
+                                                     est_.gyro_bias_radps);
+      est_.gyro_bias_radps = std::fmax(-p_.max_bias_radps, std::fmin(p_.max_bias_radps, bias));
+    }
+    est_.yaw_rate_radps = vertical - est_.gyro_bias_radps;
+  } else if (wheels) {
+    est_.yaw_rate_radps = est_.wheel_yaw_rate_radps;
+  }
+  float heading = est_.heading_rad + 0.5f * p_.dt_s * (previous_rate + est_.yaw_rate_radps);
+  if (heading > kPi) heading -= 2.0f * kPi;
+  if (heading <= -kPi) heading += 2.0f * kPi;
+  est_.heading_rad = heading;
+  return est_;
+}
+
+}  // namespace twip

@@ -1,0 +1,61 @@
+#pragma once
+// HeadingEstimator: heading psi and yaw rate about the vertical, from the gyro fused with the
+// wheels' speed difference.
+//
+//   HeadingEstimator head(HeadingEstimator::Params{});      // params.validate() == nullptr
+//   HeadingEstimator::Input in{frame.imu.gyro_radps, att.theta_b_rad,
+//                              {left.velocity_radps, right.velocity_radps}, imu_ok, wheels_ok};
+//   const HeadingEstimate h = head.update(in);              // h.heading_rad, h.yaw_rate_radps
+//
+// Two rate sources (SPEC-drive.md sign convention: counter-clockwise seen from above > 0):
+//  - gyro: the vertical component of the body rate, gz cos th_b - gx sin th_b (body x forward,
+//    z up the body); immediate and smooth, but offset by the gyro's bias;
+//  - wheels: r (dphi_R - dphi_L) / track (the body's pitch rate cancels in the difference);
+//    no bias while the wheels roll without slip, but they slip in a hard turn or on a bump.
+// The gyro carries the rate; its bias is learnt from the difference of the two through a
+// first-order filter of time constant bias_tau_s, clamped to max_bias_radps (a wheel that
+// slips for a moment moves it by at most slip * dt / bias_tau_s). Without a valid IMU sample
+// the wheels' rate is used as is; with neither, the rate is held. The heading integrates the
+// fused rate by the trapezoid rule and is wrapped to (-pi, pi].
+
+#include <array>
+
+namespace twip {
+
+struct HeadingEstimate {
+  float heading_rad = 0.0f;           // psi, (-pi, pi]
+  float yaw_rate_radps = 0.0f;        // dpsi/dt, fused
+  float wheel_yaw_rate_radps = 0.0f;  // the wheels' own estimate
+  float gyro_bias_radps = 0.0f;       // the learnt offset of the gyro's vertical rate
+};
+
+class HeadingEstimator {
+ public:
+  struct Params {
+    float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
+    float wheel_radius_m = 0.107f;  // m, r (RobotParams::r)
+    float track_m = 0.5f;           // m, distance between the wheels (RobotParams::track_m)
+    float bias_tau_s = 2.0f;        // s, time constant of the gyro bias learnt from the wheels
+    float max_bias_radps = 0.1f;    // rad/s, |bias| clamp (BMI088 zero-rate offset is 0.017)
+
+    const char* validate() const;
+  };
+
+  struct Input {
+    std::array<float, 3> gyro_radps{};     // body frame, as in ImuSample
+    float theta_b_rad = 0.0f;              // estimated pitch
+    std::array<float, 2> wheel_dphi_radps{};  // [left, right] driver velocities, forward positive
+    bool imu_valid = false;                // gyro is a fresh, finite sample
+    bool wheels_valid = false;             // both wheel rates are fresh and finite
+  };
+
+  explicit HeadingEstimator(const Params& params) : p_(params) {}
+  void reset() { est_ = HeadingEstimate{}; }
+  HeadingEstimate update(const Input& in);
+
+ private:
+  Params p_;
+  HeadingEstimate est_{};
+};
+
+}  // namespace twip
