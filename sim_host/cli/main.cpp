@@ -86,6 +86,7 @@ int study_command(const CliArgs& cli, const std::string& command) {
   const Clock::time_point t1 = Clock::now();
   if (cli.study.plots) plots = make_plots(spec.out_dir);
   ctx.plots = plots.made;
+  ctx.out_dir = spec.out_dir;
   write_report(spec.out_dir, runs, ctx);
 
   char line[256];

@@ -68,6 +68,10 @@ std::string report_markdown(const std::vector<RunMetrics>& runs, const ReportCon
     out += "### " + m.scenario + "\n\n";
     for (const char* p : {"position", "velocity", "torque", "terrain", "slope"})
       out += "![" + m.scenario + " " + p + "](" + m.scenario + "/" + p + ".png)\n";
+    // plots.py draws these only for a scenario that steers.
+    for (const char* p : {"plane", "yaw"})
+      if (std::filesystem::exists(std::filesystem::path(ctx.out_dir) / m.scenario / (std::string(p) + ".png")))
+        out += "![" + m.scenario + " " + p + "](" + m.scenario + "/" + p + ".png)\n";
     out += "\n";
   }
   return out;

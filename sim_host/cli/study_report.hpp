@@ -22,6 +22,7 @@ struct ReportContext {
   double start_window_s = 2.0;
   double planar_budget_nm = 38.0;
   bool plots = false;           // PNGs exist under <scenario>/
+  std::string out_dir;          // where they are: the steering plots are listed when present
 };
 
 std::string report_markdown(const std::vector<RunMetrics>& runs, const ReportContext& ctx);

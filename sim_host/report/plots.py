@@ -5,7 +5,9 @@ Usage: /usr/bin/python3 sim_host/report/plots.py OUT_DIR
 Reads OUT_DIR/summary.json and OUT_DIR/<scenario>/<controller>.csv (run-log layout of
 DESIGN.md section 5) and writes OUT_DIR/<scenario>/{position,velocity,torque,terrain,slope}.png:
 position and velocity tracking (reference dashed, tracking error below), the applied planar
-torque, the terrain with each controller's wheel-centre path, true vs estimated slope.
+torque, the terrain with each controller's wheel-centre path, true vs estimated slope; and for
+a scenario that steers (a nonzero dpsi_ref_radps) {plane,yaw}.png: the axle's track in the
+horizontal plane and yaw-rate tracking (the plant's true rate against the firmware's reference).
 Every controller of a scenario is on the same axes. Logs are read at 100 Hz (every 10th
 1 ms row), which is finer than any line on a 800-pixel plot. Needs Debian's
 python3-matplotlib (call /usr/bin/python3: a python3 on PATH may lack it).
@@ -22,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLE = {"none": "tab:gray", "lqr": "tab:blue", "smc": "tab:orange", "smc-epe": "tab:green",
          "smc-epe-plus": "tab:red"}
 COLUMNS = ("t_s", "x_m", "z_m", "alpha_rad", "tau_applied_nm", "pos_m", "pos_ref_m", "vel_mps",
-           "vel_ref_mps", "alpha_hat_rad")
+           "vel_ref_mps", "alpha_hat_rad", "dpsi_radps", "dpsi_ref_radps", "plane_x_m", "plane_y_m")
 DECIMATE = 10
 DEG = 57.29577951308232
 
@@ -100,6 +102,12 @@ def plot_scenario(out_dir, scenario, controllers):
     lines += [(L["t_s"], [a * DEG for a in L["alpha_hat_rad"]], dict(label=f"estimate ({c})", color=STYLE.get(c), lw=0.8))
               for c, L in logs.items()]
     single(os.path.join(d, "slope.png"), f"{scenario}: true vs estimated slope", "t [s]", "slope [deg]", lines)
+    if any(v != 0.0 for L in logs.values() for v in L["dpsi_ref_radps"]):
+        single(os.path.join(d, "plane.png"), f"{scenario}: track in the horizontal plane", "x [m]", "y [m]",
+               [(L["plane_x_m"], L["plane_y_m"], dict(label=c, color=STYLE.get(c), lw=1)) for c, L in logs.items()],
+               equal=True)
+        tracking(os.path.join(d, "yaw.png"), f"{scenario}: yaw-rate tracking", "yaw rate [rad/s]",
+                 logs, "dpsi_radps", "dpsi_ref_radps", "rad/s")
 
 
 def main():

@@ -160,3 +160,55 @@ TEST_CASE("bad ReferenceGenerator parameters are named by validate()") {
   p.dt_s = 0.0f;
   CHECK(std::string(p.validate()) == "dt_s");
 }
+
+TEST_CASE("the yaw-rate reference ramps to its target at its own acceleration limit") {
+  // GIVEN a velocity command that also asks for 0.5 rad/s of yaw
+  ReferenceGenerator gen{ReferenceGenerator::Params{}};
+  gen.reset(0.0f);
+  Command c;
+  c.target_speed_mps = 0.3f;
+  c.target_yaw_rate_radps = 0.5f;
+  // WHEN 0.1 s passes: THEN it has climbed at 4 rad/s^2, independently of the speed's 1 m/s^2
+  Reference r{};
+  for (int i = 0; i < 100; ++i) r = gen.update(c);
+  CHECK(r.yaw_rate_radps == doctest::Approx(0.4f).epsilon(1e-3));
+  CHECK(r.yaw_accel_radps2 == doctest::Approx(4.0f).epsilon(1e-3));
+  CHECK(r.vel_mps == doctest::Approx(0.1f).epsilon(1e-3));
+  // AND it settles on the target with no overshoot, and the target is clamped to the limit
+  for (int i = 0; i < 100; ++i) r = gen.update(c);
+  CHECK(r.yaw_rate_radps == 0.5f);
+  CHECK(r.yaw_accel_radps2 == 0.0f);
+  c.target_yaw_rate_radps = -10.0f;
+  for (int i = 0; i < 1000; ++i) r = gen.update(c);
+  CHECK(r.yaw_rate_radps == -2.0f);
+}
+
+TEST_CASE("a remote yaw rate is followed while fresh and ramps to 0 on timeout") {
+  ReferenceGenerator gen{ReferenceGenerator::Params{}};
+  gen.reset(0.0f);
+  Command c;
+  c.reference = ReferenceMode::kRemote;
+  c.target_yaw_rate_radps = 1.0f;  // ignored in kRemote
+  c.remote_yaw_rate_radps = -0.3f;
+  c.remote_fresh = true;
+  Reference r = gen.update(c);
+  c.remote_fresh = false;
+  for (int i = 0; i < 200; ++i) r = gen.update(c);
+  CHECK(r.yaw_rate_radps == doctest::Approx(-0.3f));
+  // WHEN no command arrives for longer than the timeout: THEN it is back at 0
+  for (int i = 0; i < 500; ++i) r = gen.update(c);
+  CHECK(r.yaw_rate_radps == 0.0f);
+}
+
+TEST_CASE("a non-finite yaw-rate target is rejected and treated as no turn") {
+  ReferenceGenerator gen{ReferenceGenerator::Params{}};
+  gen.reset(0.0f);
+  Command c;
+  c.target_yaw_rate_radps = NAN;
+  const Reference r = gen.update(c);
+  CHECK(r.input_rejected);
+  CHECK(r.yaw_rate_radps == 0.0f);
+  ReferenceGenerator::Params p;
+  p.max_yaw_accel_radps2 = 0.0f;
+  CHECK(std::string(p.validate()) == "max_yaw_accel_radps2");
+}

@@ -102,3 +102,21 @@ TEST_CASE("bad TorqueAllocator parameters are named by validate()") {
   p.dt_s = INFINITY;
   CHECK(std::string(p.validate()) == "dt_s");
 }
+
+TEST_CASE("a clipped yaw difference leaves the planar torque intact: not a planar saturation") {
+  // GIVEN a planar demand that fits and a yaw difference beyond the headroom left
+  TorqueAllocator a{TorqueAllocator::Params{}};
+  const auto out = settle(a, 30.0f, 20.0f);
+  // THEN the planar torque is all there, the difference got the 8 N m left, and only the
+  // yaw clip is flagged (the slope EKF and the controllers keep running)
+  CHECK(out.tau_nm == doctest::Approx(30.0f));
+  CHECK(out.torque_nm[1] - out.torque_nm[0] == doctest::Approx(8.0f));
+  CHECK(out.yaw_clipped);
+  CHECK_FALSE(out.tau_clipped);
+  CHECK_FALSE(out.planar_saturated());
+  CHECK(out.saturated());
+  // AND a planar demand beyond the budget is a planar saturation
+  const auto over = settle(a, 50.0f, 0.0f);
+  CHECK(over.tau_clipped);
+  CHECK(over.planar_saturated());
+}

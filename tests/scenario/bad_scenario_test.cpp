@@ -128,3 +128,25 @@ TEST_CASE("malformed TOML, unknown names and missing files give one line naming 
     CHECK(std::string(e.what()).rfind("/nonexistent/dir/x.toml: ", 0) == 0);
   }
 }
+
+TEST_CASE("the steering keys load, and bad ones are named") {
+  // GIVEN a yaw-rate step and a robot with its own track and yaw inertia
+  const std::string p = write_file(
+      "steer.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate = -0.5\nyaw_rate_from = 2.5\n") +
+                        "\n[robot]\ntrack = 0.6\nI_bz = 0.9\n");
+  const Scenario s = load_scenario(p);
+  CHECK(s.reference.yaw_rate_radps == -0.5);
+  CHECK(s.reference.yaw_rate_at(2.4) == 0.0);
+  CHECK(s.reference.yaw_rate_at(2.5) == -0.5);
+  CHECK(s.plant.robot.track_m == 0.6);
+  CHECK(s.plant.robot.I_bz == 0.9);
+  // THEN out-of-range or meaningless values are errors naming the key
+  check_names("yaw_fast.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate = 3.5\n"), 10, "reference.yaw_rate",
+              "[-3, 3]");
+  check_names("yaw_from_alone.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate_from = 1\n"), 10,
+              "reference.yaw_rate_from", "nonzero");
+  check_names("yaw_from_neg.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate = 0.5\nyaw_rate_from = -1\n"),
+              11, "reference.yaw_rate_from", "must be");
+  check_names("track.toml", std::string(kGoodScenario) + "\n[robot]\ntrack = 0\n", 19, "robot.track",
+              "must be positive");
+}

@@ -29,14 +29,25 @@ TEST_CASE("a run-log row prints the DESIGN.md columns in order, at 9 significant
   r.theta_b_ref_rad = -0.05;
   r.alpha_hat_rad = 0.09;
   r.mode = "balance";
+  r.psi_rad = 1.5;
+  r.dpsi_radps = -0.25;
+  r.dpsi_ref_radps = 0.5;
+  r.plane_x_m = 2.0;
+  r.plane_y_m = -3.0;
+  r.tau_left_nm = 18.5;
+  r.tau_right_nm = 19.0;
   std::string out;
   append_run_log_row(out, r);
   // THEN it is exactly this line
-  CHECK(out == "0.001,0.333333333,-2.5,0.1,0.2,-0.3,4,5e-12,38,37.5,123456789,0,0.3,0.3,-0.05,0.09,balance\n");
-  // AND the header is DESIGN.md section 5's, column for column
+  CHECK(out ==
+        "0.001,0.333333333,-2.5,0.1,0.2,-0.3,4,5e-12,38,37.5,123456789,0,0.3,0.3,-0.05,0.09,balance,"
+        "1.5,-0.25,0.5,2,-3,18.5,19\n");
+  // AND the header starts with DESIGN.md section 5's 17 columns, column for column, and the
+  // yaw and plane columns follow
   CHECK(std::string(kRunLogHeader) ==
         "t_s,x_m,z_m,alpha_rad,theta_b_rad,dtheta_b_radps,theta_w_rad,dtheta_w_radps,tau_cmd_nm,"
-        "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode");
+        "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode,"
+        "psi_rad,dpsi_radps,dpsi_ref_radps,plane_x_m,plane_y_m,tau_left_nm,tau_right_nm");
   CHECK(std::string(mode_name(twip::Mode::kFault)) == "fault");
 }
 

@@ -65,7 +65,8 @@ twip_target_test(target_model_estimation_tests
           ${tests_dir}/estimation/equilibrium_point_estimator_test.cpp
           ${tests_dir}/estimation/rate_differentiator_test.cpp
           ${tests_dir}/estimation/slope_ekf_test.cpp
-          ${tests_dir}/estimation/wheel_odometry_test.cpp)
+          ${tests_dir}/estimation/wheel_odometry_test.cpp
+          ${tests_dir}/estimation/heading_estimator_test.cpp)
 twip_target_test(target_control_tests
   SOURCES ${tests_dir}/control/twip_model_test.cpp
           ${tests_dir}/control/smc_test.cpp
@@ -74,7 +75,8 @@ twip_target_test(target_control_tests
           ${tests_dir}/control/torque_allocator_test.cpp
           ${tests_dir}/control/closed_loop_test.cpp
           ${tests_dir}/control/smc_epe_plus_test.cpp
-          ${tests_dir}/control/wheel_disturbance_observer_test.cpp)
+          ${tests_dir}/control/wheel_disturbance_observer_test.cpp
+          ${tests_dir}/control/yaw_rate_controller_test.cpp)
 twip_target_test(target_loop_supervisor_tests
   SOURCES ${tests_dir}/loop/control_loop_test.cpp
           ${tests_dir}/supervisor/supervisor_test.cpp)
