@@ -146,7 +146,7 @@ TEST_CASE("the steering keys load, and bad ones are named") {
   check_names("yaw_from_alone.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate_from = 1\n"), 10,
               "reference.yaw_rate_from", "nonzero");
   check_names("yaw_from_neg.toml", edited("speed = 0.3\n", "speed = 0.3\nyaw_rate = 0.5\nyaw_rate_from = -1\n"),
-              11, "reference.yaw_rate_from", "must be");
+              11, "reference.yaw_rate_from", "must not be negative");
   check_names("track.toml", std::string(kGoodScenario) + "\n[robot]\ntrack = 0\n", 19, "robot.track",
               "must be positive");
 }

@@ -47,14 +47,14 @@ const Study& study() {
   return s;
 }
 
-const std::vector<std::string> kScenarios = {"paper-sine", "paper-piecewise", "slope-updown"};
+const std::vector<std::string> kScenarios = {"paper-sine", "paper-piecewise", "slope-updown", "turn-sine"};
 const std::vector<std::string> kControllers = {"lqr", "smc", "smc-epe", "smc-epe-plus"};
 
 }  // namespace
 
 TEST_CASE("the default study runs every controller on every scenario and none falls with 2 x 19 N m") {
   const Study& s = study();
-  REQUIRE(s.runs.size() == 12);
+  REQUIRE(s.runs.size() == 16);
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const RunMetrics& m = s.runs[i];
     INFO(m.scenario << "/" << m.controller);
@@ -93,7 +93,7 @@ TEST_CASE("summary.json has exactly the DESIGN.md keys, in order, for every run"
     CHECK(found == keys);
     CHECK(line.find("null") == std::string::npos);
   }
-  CHECK(runs == 12);
+  CHECK(runs == 16);
 }
 
 TEST_CASE("every run log has the DESIGN.md header and finite numbers in every row") {
@@ -116,7 +116,18 @@ TEST_CASE("every run log has the DESIGN.md header and finite numbers in every ro
           finite = finite && res.ec == std::errc{} && std::isfinite(v) && res.ptr < end && *res.ptr == ',';
           p = res.ptr + 1;
         }
-        finite = finite && std::string_view(p, static_cast<std::size_t>(end - p)) == "balance";
+        // mode, then the 7 steering columns
+        const std::string_view mode = "balance,";
+        finite = finite && std::string_view(p, static_cast<std::size_t>(end - p)).starts_with(mode);
+        p += mode.size();
+        for (int col = 0; col < 7 && finite; ++col) {
+          double v = 0.0;
+          const auto res = std::from_chars(p, end, v);
+          const bool last = col == 6;
+          finite = res.ec == std::errc{} && std::isfinite(v) &&
+                   (last ? res.ptr == end : res.ptr < end && *res.ptr == ',');
+          if (!last) p = res.ptr + 1;
+        }
       }
       CHECK(finite);
       CHECK(rows >= 30000);
