@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace twip {
+namespace {
+
+// A disarm brings the robot to rest where it is, whatever the operator's reference was.
+Command rest_command(const Command& command) {
+  Command c = command;
+  c.reference = ReferenceMode::kVelocity;
+  c.target_speed_mps = 0.0f;
+  c.target_yaw_rate_radps = 0.0f;
+  return c;
+}
+
+}  // namespace
 
 ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, float dt_s) {
   Params p;
@@ -24,6 +36,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.yaw.dt_s = dt_s;
   p.yaw.robot = robot;
   p.allocator.dt_s = dt_s;
+  p.supervisor.dt_s = dt_s;
   return p;
 }
 
@@ -50,6 +63,7 @@ const char* ControlLoop::Params::validate() const {
   if (allocator.validate() != nullptr) return "allocator";
   if (allocator.dt_s != dt_s) return "allocator.dt_s";
   if (supervisor.validate() != nullptr) return "supervisor";
+  if (supervisor.dt_s != dt_s) return "supervisor.dt_s";
   return nullptr;
 }
 
@@ -95,6 +109,7 @@ void ControlLoop::reset() {
   tau_applied_nm_ = 0.0f;
   saturated_ = false;
   yaw_clipped_ = false;
+  reference_at_rest_ = false;
 }
 
 void ControlLoop::hold_valid_wheels(const SensorFrame& frame) {
@@ -136,7 +151,12 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ddtheta_b_radps2_ = pitch_rate_.update(att.dtheta_b_radps).derivative;
   ddtheta_w_radps2_ = wheel_rate_.update(wheel_.dtheta_w_radps).derivative;
 
-  const Mode mode = supervisor_.update(frame, att.theta_b_rad, command.request);
+  Supervisor::Input sup_in;
+  sup_in.theta_b_rad = att.theta_b_rad;
+  sup_in.dtheta_b_radps = att.dtheta_b_radps;
+  sup_in.speed_mps = wheel_radius_m_ * wheel_.dtheta_w_radps;
+  sup_in.reference_at_rest = reference_at_rest_;
+  const Mode mode = supervisor_.update(frame, sup_in, command.request);
   const bool balancing = mode == Mode::kBalance;
   const float pos_m = wheel_radius_m_ * wheel_.theta_w_rad;
   if (balancing && before != Mode::kBalance) {
@@ -170,7 +190,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ControllerOutput ctl{};
   TorqueAllocation alloc{};
   if (balancing) {
-    ref = reference_.update(command);
+    ref = reference_.update(supervisor_.disarming() ? rest_command(command) : command);
     ControllerInput in;
     in.theta_b_rad = att.theta_b_rad;
     in.dtheta_b_radps = att.dtheta_b_radps;
@@ -190,6 +210,9 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
         ref.yaw_rate_radps, ref.yaw_accel_radps2, head.yaw_rate_radps, att.theta_b_rad, yaw_clipped_});
     alloc = allocator_.update(ctl.tau_nm, turn.diff_torque_nm);
   }
+
+  // At rest means neither driving nor turning.
+  reference_at_rest_ = balancing && ref.vel_mps == 0.0f && ref.yaw_rate_radps == 0.0f;
 
   ControlOutput out;
   out.actuator = supervisor_.gate(alloc.torque_nm, ctl.tau_nm);
@@ -223,6 +246,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   t.heading_rad = head.heading_rad;
   t.yaw_rate_radps = head.yaw_rate_radps;
   t.yaw_rate_ref_radps = ref.yaw_rate_radps;
+  t.disarming = supervisor_.disarming();
+  t.arm_ready = supervisor_.arm_ready();
   return out;
 }
 

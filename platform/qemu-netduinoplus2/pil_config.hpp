@@ -4,23 +4,31 @@
 // same FirmwareApp with the same configuration and refuses a scenario the image was not
 // built for. It is what twip-fw --lockstep --scenario derives (platform/linux) for a
 // scenario with the paper's robot, 19 Nm motors and 8192-count encoders, such as
-// paper-piecewise: smc-epe at 0.3 m/s, telemetry at 100 Hz, trace frames every tick.
+// paper-piecewise: smc-epe following the operator's speed from drive frames (the harness
+// sends the scenario's [reference] speed over SLCAN), telemetry at 100 Hz, trace frames every tick.
 
 #include <algorithm>
 #include <cstdint>
 
-#include "firmware/app/balance_request.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
 
 namespace twip::qemu {
 
-inline constexpr float kPilSpeedMps = 0.3f;
 inline constexpr ControllerKind kPilController = ControllerKind::kSmcEpe;
+
+// The image follows the operator's drive frames (the harness sends the scenario's speed).
+inline Command pil_command() {
+  Command c;
+  c.controller = kPilController;
+  c.reference = ReferenceMode::kRemote;
+  return c;
+}
 
 inline app::FirmwareAppParams pil_app_params() {
   app::FirmwareAppParams p;
+  p.drive = pil_command();
   p.loop = ControlLoop::Params::for_robot(RobotParams{});
   p.loop.allocator.max_torque_nm = 19.0f;
   p.motors.motor = {protocol::left_motor_defaults(), protocol::right_motor_defaults()};
@@ -30,14 +38,6 @@ inline app::FirmwareAppParams pil_app_params() {
   p.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
   p.telemetry.trace = true;  // the time master logs the firmware's side from the trace
   return p;
-}
-
-inline Command pil_command() {
-  Command c;
-  c.controller = kPilController;
-  c.reference = ReferenceMode::kVelocity;
-  c.target_speed_mps = kPilSpeedMps;
-  return c;
 }
 
 }  // namespace twip::qemu

@@ -46,22 +46,17 @@ const char* FirmwareInTheLoop::Params::validate() const {
 }
 
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params),
-      drivers_(params.motors),
-      loop_(params.loop),
-      request_(params.command),
-      yaw_rate_target_radps_(params.command.target_yaw_rate_radps) {}
+    : params_(params), drivers_(params.motors), loop_(params.loop), command_(params.command) {}
 
 FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
   Tick t;
-  Command command = request_.next();
-  command.target_yaw_rate_radps = yaw_rate_target_radps_;
-  t.out = loop_.step(frame, command);
-  request_.saw(t.out.telemetry.mode);
-  t.released = request_.released();
+  command_.request = arm_.next();
+  t.out = loop_.step(frame, command_);
+  arm_.saw(t.out.telemetry.mode);
+  t.released = arm_.released();
   t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)
                                             : std::array<double, kWheelCount>{};
   return t;
