@@ -32,6 +32,7 @@ class CanTelemetryT final : public hal::TelemetrySink {
     send(protocol::encode_trace_reference(output));
     send(protocol::encode_trace_estimate(output));
     send(protocol::encode_trace_position(output));
+    send(protocol::encode_trace_yaw(output));
     send(protocol::encode_trace_command(output));
   }
 

@@ -21,7 +21,7 @@ enum class ModeRequest : uint8_t {
 enum class ReferenceMode : uint8_t {
   kVelocity = 0,  // constant speed target_speed_mps, reached under the acceleration limit
   kPosition = 1,  // drive to target_pos_m under speed and acceleration limits, then hold
-  kRemote = 2,    // follow remote_speed_mps while it is fresh; decays to zero on timeout
+  kRemote = 2,    // follow remote_speed_mps, remote_yaw_rate_radps while fresh; decay to zero on timeout
 };
 
 struct Command {

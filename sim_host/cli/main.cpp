@@ -87,6 +87,7 @@ int study_command(const CliArgs& cli, const std::string& command) {
   const Clock::time_point t1 = Clock::now();
   if (cli.study.plots) plots = make_plots(spec.out_dir);
   ctx.plots = plots.made;
+  ctx.out_dir = spec.out_dir;
   if (cli.study.animate) {
     // One per scenario: its smc-epe-plus run (the best mode), else its first controller's.
     std::string last;

@@ -26,6 +26,7 @@ struct ReportContext {
   double start_window_s = 2.0;
   double planar_budget_nm = 38.0;
   bool plots = false;           // PNGs exist under <scenario>/
+  std::string out_dir;          // where they are: the steering plots are listed when present
   std::vector<std::string> animations;  // GIFs made, relative to the report (<scenario>/<controller>.gif)
 };
 

@@ -33,6 +33,7 @@ FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario
     p.command.reference = ReferenceMode::kVelocity;
   }
   p.command.target_speed_mps = static_cast<float>(s.reference.speed_mps);
+  p.command.target_yaw_rate_radps = static_cast<float>(s.reference.yaw_rate_at(0.0));
   if (const char* bad = p.validate()) throw ScenarioError(s.path + ": the firmware rejects its configuration (" + bad + ")");
   return p;
 }

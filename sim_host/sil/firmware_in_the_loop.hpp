@@ -48,6 +48,8 @@ class FirmwareInTheLoop {
 
   // One control tick on the frame the plant's sensor models delivered.
   Tick step(const SensorFrame& plant_frame);
+  // The yaw-rate target of the following ticks (a scenario's yaw_rate_from step).
+  void set_yaw_rate_target(float radps) { command_.target_yaw_rate_radps = radps; }
 
   const Params& params() const { return params_; }
 
