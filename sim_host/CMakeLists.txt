@@ -5,7 +5,7 @@ target_include_directories(twip_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twip_sim PUBLIC twip_firmware Eigen3::Eigen PkgConfig::TOMLPLUSPLUS)
 twip_warnings(twip_sim)
 
-foreach(part plant scenario report sil bus pil)
+foreach(part plant scenario report sil bus pil sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

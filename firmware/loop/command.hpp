@@ -28,6 +28,11 @@ struct Command {
   float target_pos_m = 0.0f;      // path position for kPosition
   float remote_speed_mps = 0.0f;  // latest remote command for kRemote
   bool remote_fresh = false;      // a new remote command arrived this tick
+  // Simulator diagnostic only (twip-sim --oracle-slope): the controllers and the EPE take
+  // slope_override_rad (rad, the true slope under the wheel) instead of the EKF's estimate,
+  // so a report can tell estimation cost from control cost. The firmware never sets it.
+  bool slope_override = false;
+  float slope_override_rad = 0.0f;
 };
 
 }  // namespace twip

@@ -134,6 +134,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ekf_in.balancing = balancing;
   ekf_in.saturated = saturated_;
   slope_ = slope_ekf_.update(ekf_in);
+  if (command.slope_override) slope_.alpha_rad = command.slope_override_rad;  // Command: sim only
   const EquilibriumPoint eq = epe_.update(slope_.alpha_rad);
 
   // Like the EKF, the observer sees the torque of the tick just ended; it starts afresh at

@@ -44,7 +44,8 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
   bool released = false;
   double offset_m = 0.0;
   uint32_t tick = 0;
-  const TickController controller = [&](const SensorFrame& frame, double t_s, const PlantState& plant) {
+  const TickController controller = [&](const SensorFrame& frame, double t_s, const PlantState& plant,
+                                        const PlantKinematics&) {
     const bool faults_active = released && t_s >= opt.fault_at_s;
     node.set_faults_active(faults_active);
     if (opt.on_tick) opt.on_tick(tick, faults_active);

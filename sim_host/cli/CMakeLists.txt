@@ -6,11 +6,13 @@ add_library(twip_sim_cli STATIC
   study.cpp
   study_report.cpp
   plant_demo.cpp
+  sweep_command.cpp
 )
 target_link_libraries(twip_sim_cli PUBLIC twip_sim Threads::Threads)
 target_compile_definitions(twip_sim_cli PUBLIC
   TWIP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios"
-  TWIP_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/plots.py")
+  TWIP_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/plots.py"
+  TWIP_SWEEP_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/sim_host/report/sweep_plots.py")
 twip_warnings(twip_sim_cli)
 
 add_executable(twip-sim main.cpp)

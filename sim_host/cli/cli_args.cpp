@@ -52,6 +52,10 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.plots = false;
     return true;
   }
+  if (args[i] == "--oracle-slope") {
+    s.overrides.oracle_slope = true;
+    return true;
+  }
   if (take_option(args, i, "--out", value)) {
     s.out_dir = value;
   } else if (take_option(args, i, "--seed", value)) {
@@ -97,6 +101,41 @@ CliArgs parse_run(const std::vector<std::string>& args) {
   return cli;
 }
 
+int parse_count(const std::string& name, const std::string& value, int max) {
+  int n = 0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+  if (ec != std::errc{} || end != value.data() + value.size() || n < 1 || n > max)
+    throw UsageError("option '" + name + "' needs a whole number in [1, " + std::to_string(max) + "], got '" + value + "'");
+  return n;
+}
+
+CliArgs parse_sweep(const std::vector<std::string>& args) {
+  CliArgs cli;
+  cli.command = CliCommand::kSweep;
+  bool have_file = false;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string value;
+    if (args[i] == "--no-plots") {
+      cli.sweep.plots = false;
+    } else if (take_option(args, i, "--out", value)) {
+      cli.sweep.out_dir = value;
+    } else if (take_option(args, i, "--jobs", value)) {
+      cli.sweep.jobs = parse_count("--jobs", value, 1024);
+    } else if (take_option(args, i, "--cases", value)) {
+      cli.sweep.cases = parse_count("--cases", value, 100000);
+    } else if (take_option(args, i, "--seed", value)) {
+      cli.sweep.seed = parse_seed(value);
+    } else {
+      reject(args[i]);
+      if (have_file) throw UsageError("unexpected argument '" + args[i] + "': 'sweep' takes one sweep file");
+      cli.sweep.sweep_file = args[i];
+      have_file = true;
+    }
+  }
+  if (!have_file) throw UsageError("'sweep' needs a sweep file: twip-sim sweep FILE.toml");
+  return cli;
+}
+
 }  // namespace
 
 CliArgs parse_cli(const std::vector<std::string>& args) {
@@ -108,6 +147,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
     return cli;
   }
   if (args[0] == "run") return parse_run(args);
+  if (args[0] == "sweep") return parse_sweep(args);
   if (args[0] == "demo") {
     if (args.size() > 1) throw UsageError("'demo' takes no arguments");
     cli.command = CliCommand::kDemo;
@@ -125,6 +165,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
 const char* usage_text() {
   return "usage: twip-sim [OPTIONS]          the default study (below)\n"
          "       twip-sim run FILE.toml [--controller NAME|all] [OPTIONS]\n"
+         "       twip-sim sweep FILE.toml [--out DIR] [--jobs N] [--cases N] [--seed N] [--no-plots]\n"
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
@@ -137,6 +178,11 @@ const char* usage_text() {
          "  report.md                    the table, the plots and a reading of the result\n"
          "run   the same for one scenario file, with the file's controller, NAME, or all four.\n"
          "  --controller NAME  none (zero torque), lqr, smc, smc-epe, smc-epe-plus, or all\n"
+         "sweep the robustness sweep of a sweep file (sim_host/scenarios/sweeps/robustness.toml):\n"
+         "  random grounds and perturbations, every controller on every case, on --jobs threads\n"
+         "  (default: one per core); writes DIR (default out/sweep): sweep.json, runs.csv,\n"
+         "  report.md, plots, and cases/case-NNNN.toml (each re-runs with twip-sim run).\n"
+         "  --cases N and --seed N override the file's [sweep] cases and seed.\n"
          "\n"
          "OPTIONS\n"
          "  --out DIR          output directory (default: out)\n"
@@ -146,6 +192,8 @@ const char* usage_text() {
          "                     is the paper's 19 N m read as the whole robot's budget.\n"
          "  --duration S       overrides [run] duration (simulated seconds)\n"
          "  --no-plots         skip the plots\n"
+         "  --oracle-slope     diagnostic: the controllers get the true slope under the wheel\n"
+         "                     instead of the EKF's estimate ([controller] oracle_slope = true)\n"
          "\n"
          "Errors are measured after a 2 s start window (see out/report.md).\n"
          "exit status: 0 done, 2 bad input (one line on stderr says what), 1 internal error\n";

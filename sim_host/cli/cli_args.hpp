@@ -31,12 +31,22 @@ struct RunArgs {
   bool all_controllers = false;                // --controller all: lqr smc smc-epe smc-epe-plus
 };
 
-enum class CliCommand { kStudy, kDemo, kHelp, kRun };
+struct SweepArgs {
+  std::string sweep_file;
+  std::string out_dir = "out/sweep";
+  int jobs = 0;                  // --jobs N: threads (0 = one per core)
+  std::optional<int> cases;      // --cases N: overrides [sweep] cases
+  std::optional<uint64_t> seed;  // --seed N: overrides [sweep] seed
+  bool plots = true;
+};
+
+enum class CliCommand { kStudy, kDemo, kHelp, kRun, kSweep };
 
 struct CliArgs {
   CliCommand command = CliCommand::kStudy;
   StudyArgs study;
   RunArgs run;
+  SweepArgs sweep;
 };
 
 CliArgs parse_cli(const std::vector<std::string>& args);  // args without argv[0]

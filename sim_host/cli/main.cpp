@@ -14,6 +14,7 @@
 #include "sim_host/cli/plant_demo.hpp"
 #include "sim_host/cli/study.hpp"
 #include "sim_host/cli/study_report.hpp"
+#include "sim_host/cli/sweep_command.hpp"
 #include "sim_host/report/comparison_table.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 
@@ -116,6 +117,14 @@ int main(int argc, char** argv) {
       case CliCommand::kRun:
       case CliCommand::kStudy:
         return study_command(cli, command_line(argc, argv));
+      case CliCommand::kSweep:
+        try {
+          run_sweep_command(cli.sweep, command_line(argc, argv), std::cout);
+        } catch (const std::runtime_error& e) {
+          if (dynamic_cast<const ScenarioError*>(&e)) throw;
+          return bad_input(e.what());
+        }
+        return kExitOk;
     }
   } catch (const UsageError& e) {
     return bad_input(e.what());

@@ -20,6 +20,7 @@ struct ScenarioOverrides {
   std::optional<uint64_t> seed;                 // [run] seed
   std::optional<double> planar_torque_limit_nm; // total of both motors: each gets half
   std::optional<double> duration_s;             // [run] duration
+  bool oracle_slope = false;                    // --oracle-slope: [controller] oracle_slope = true
 };
 
 void apply_overrides(Scenario& s, const ScenarioOverrides& o);

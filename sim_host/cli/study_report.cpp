@@ -23,16 +23,16 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-PlotOutcome make_plots(const std::string& out_dir) {
+PlotOutcome make_plots(const std::string& out_dir, const std::string& script) {
   PlotOutcome o;
   const std::string probe = std::string(kPython) + " -c 'import matplotlib' >/dev/null 2>&1";
   if (!std::filesystem::exists(kPython) || std::system(probe.c_str()) != 0) {
     o.note = "no plots: /usr/bin/python3 cannot import matplotlib (apt-get install python3-matplotlib)";
     return o;
   }
-  const std::string cmd = std::string(kPython) + " " + quoted(TWIP_PLOTS_SCRIPT) + " " + quoted(out_dir);
+  const std::string cmd = std::string(kPython) + " " + quoted(script) + " " + quoted(out_dir);
   if (std::system(cmd.c_str()) != 0) {
-    o.note = "no plots: " + std::string(TWIP_PLOTS_SCRIPT) + " failed (its message is above)";
+    o.note = "no plots: " + script + " failed (its message is above)";
     return o;
   }
   o.made = true;

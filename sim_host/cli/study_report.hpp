@@ -14,8 +14,9 @@ struct PlotOutcome {
   std::string note;  // one line: why there are no plots and how to get them, or empty
 };
 
-// Runs the plot script on `out_dir` when /usr/bin/python3 can import matplotlib.
-PlotOutcome make_plots(const std::string& out_dir);
+// Runs a plot script (the study's plots.py by default) on `out_dir` when /usr/bin/python3
+// can import matplotlib.
+PlotOutcome make_plots(const std::string& out_dir, const std::string& script = TWIP_PLOTS_SCRIPT);
 
 struct ReportContext {
   std::string command;          // the command line that produced the study

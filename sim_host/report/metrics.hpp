@@ -13,9 +13,22 @@
 //   torque_tv  sum |tau_k - tau_k-1| / window duration: the chattering measure, N m/s
 //   saturated  |tau| within 1e-6 of the planar budget (both motors at their limit)
 //   slope err  alpha_hat - alpha (the EKF runs under every controller)
+// Slope-estimate health (issue 12), over the whole run after release:
+//   slope_hold_max_s    the longest stretch of ticks in which alpha_hat did not change while
+//                       the loop balanced and the torque was below the budget (the EKF
+//                       updates every 20 ms, so a live estimate reads 0.02)
+//   slope_settle_max_s  piecewise ground only (NaN, "null" in JSON, otherwise): for each
+//                       corner the wheel passes, the time from the first tick on the new
+//                       segment (alpha equal to its slope) until |alpha_hat - alpha| <= 2 deg;
+//                       an estimate still off at the next corner or the end counts the time
+//                       until then. The max over the corners.
+// ran_away / left_ground: the RunFailureMonitor's verdict (run_log.hpp `failure` column).
 
+#include <limits>
 #include <string>
+#include <vector>
 
+#include "sim_host/plant/plant_config.hpp"
 #include "sim_host/report/run_log.hpp"
 
 namespace twip::sim {
@@ -34,6 +47,10 @@ struct RunMetrics {
   double torque_tv_nmps = 0.0;
   double sat_fraction = 0.0;       // of the ticks in the window
   double rms_slope_err_rad = 0.0;
+  bool ran_away = false;
+  bool left_ground = false;
+  double slope_hold_max_s = 0.0;
+  double slope_settle_max_s = std::numeric_limits<double>::quiet_NaN();
   // Not in summary.json (DESIGN.md fixes its keys): for smc and smc-epe, the fraction of
   // ticks in the window at which the SMC's model inversion is guarded (eq 18, |c g-hat| below
   // its floor), evaluated at the logged pitch and the slope the law assumes; -1 otherwise.
@@ -46,6 +63,9 @@ class MetricsAccumulator {
     double start_window_s = 2.0;  // s after release excluded from the tracking metrics
     double tick_s = 0.001;        // s, one row per tick
     double planar_budget_nm = 38.0;  // N m, sum of the two motors' torque limits
+    // Slopes (rad) of the piecewise ground's segments in x order; empty for other grounds.
+    std::vector<double> segment_slopes_rad{};
+    double settle_tolerance_rad = 0.0349066;  // rad, 2 deg: "within" for slope_settle_max_s
 
     const char* validate() const;
   };
@@ -53,6 +73,9 @@ class MetricsAccumulator {
   explicit MetricsAccumulator(const Params& params) : p_(params) {}
   void add(const RunLogRow& row);
   RunMetrics finish(const std::string& scenario, const std::string& controller, bool fell) const;
+
+  // The segment slopes of a terrain for Params::segment_slopes_rad (empty unless piecewise).
+  static std::vector<double> segment_slopes(const TerrainSpec& terrain);
 
  private:
   Params p_;
@@ -65,6 +88,18 @@ class MetricsAccumulator {
   double sum_slope2_ = 0.0;
   double max_tilt_ = 0.0;
   double last_tau_ = 0.0;
+  void track_slope(const RunLogRow& row);
+  // slope health
+  bool have_last_alpha_hat_ = false;
+  double last_alpha_hat_ = 0.0;
+  long held_rows_ = 0, max_held_rows_ = 0;
+  int segment_ = -1;          // index into segment_slopes_rad the wheel is on, -1 unknown
+  bool settling_ = false;     // a corner passed, estimate not yet within tolerance
+  double settle_start_s_ = 0.0;
+  double settle_max_s_ = 0.0;
+  bool any_corner_ = false;
+  double last_t_s_ = 0.0;
+  bool ran_away_ = false, left_ground_ = false;
 };
 
 }  // namespace twip::sim

@@ -35,6 +35,8 @@ void append_run_log_row(std::string& out, const RunLogRow& r) {
                    r.vel_ref_mps, r.theta_b_ref_rad, r.alpha_hat_rad})
     append_number(out, v);
   out.append(r.mode);
+  out.push_back(',');
+  out.append(r.failure);
   out.push_back('\n');
 }
 

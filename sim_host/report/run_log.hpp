@@ -30,11 +30,14 @@ struct RunLogRow {
   double theta_b_ref_rad = 0.0;
   double alpha_hat_rad = 0.0;
   std::string_view mode;         // mode_name() of the loop's mode, or "open-loop"
+  // The simulator's verdict so far (sim_host/sil/run_failure_monitor.hpp): "none",
+  // "ran-away" (latched) or "left-ground" (the last row of a run that left the checked ground)
+  std::string_view failure = "none";
 };
 
 inline constexpr const char* kRunLogHeader =
     "t_s,x_m,z_m,alpha_rad,theta_b_rad,dtheta_b_radps,theta_w_rad,dtheta_w_radps,tau_cmd_nm,"
-    "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode";
+    "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode,failure";
 inline constexpr const char* kOpenLoopMode = "open-loop";
 
 // "boot", "standby", "balance", "fault".

@@ -8,9 +8,7 @@
 
 namespace twip::sim {
 
-namespace {
-
-void number(std::string& out, double v) {
+void append_json_number(std::string& out, double v) {
   if (!std::isfinite(v)) {
     out += "null";
     return;
@@ -20,8 +18,7 @@ void number(std::string& out, double v) {
   out.append(buf.data(), res.ptr);
 }
 
-// Scenario and controller names are file stems and fixed names; escape what JSON requires.
-void string(std::string& out, const std::string& s) {
+void append_json_string(std::string& out, const std::string& s) {
   out.push_back('"');
   for (char c : s) {
     if (c == '"' || c == '\\') {
@@ -39,7 +36,6 @@ void string(std::string& out, const std::string& s) {
   out.push_back('"');
 }
 
-}  // namespace
 
 std::string summary_json(const std::vector<RunMetrics>& runs) {
   std::string out = "{\"runs\": [";
@@ -47,9 +43,9 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
     const RunMetrics& m = runs[i];
     out += i == 0 ? "\n  {" : ",\n  {";
     out += "\"scenario\": ";
-    string(out, m.scenario);
+    append_json_string(out, m.scenario);
     out += ", \"controller\": ";
-    string(out, m.controller);
+    append_json_string(out, m.controller);
     out += ", \"fell\": ";
     out += m.fell ? "true" : "false";
     const std::array<std::pair<const char*, double>, 10> fields{{
@@ -68,8 +64,16 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
       out += ", \"";
       out += key;
       out += "\": ";
-      number(out, v);
+      append_json_number(out, v);
     }
+    out += ", \"ran_away\": ";
+    out += m.ran_away ? "true" : "false";
+    out += ", \"left_ground\": ";
+    out += m.left_ground ? "true" : "false";
+    out += ", \"slope_hold_max_s\": ";
+    append_json_number(out, m.slope_hold_max_s);
+    out += ", \"slope_settle_max_s\": ";
+    append_json_number(out, m.slope_settle_max_s);  // null: not piecewise ground
     out += "}";
   }
   out += runs.empty() ? "]}\n" : "\n]}\n";

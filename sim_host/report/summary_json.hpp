@@ -1,6 +1,7 @@
 #pragma once
-// out/summary.json: {"runs": [{...}]} with exactly the keys of DESIGN.md section 5, in that
-// order, one run per line. Numbers are std::to_chars shortest round-trip form (the same
+// out/summary.json: {"runs": [{...}]} with the keys of DESIGN.md section 5, in that order,
+// then issue 12's ran_away, left_ground, slope_hold_max_s and slope_settle_max_s (null
+// unless the ground is piecewise; metrics.hpp defines them), one run per line. Numbers are std::to_chars shortest round-trip form (the same
 // bytes on every run); a non-finite number (never expected) is written as null.
 
 #include <string>
@@ -9,6 +10,11 @@
 #include "sim_host/report/metrics.hpp"
 
 namespace twip::sim {
+
+// JSON pieces shared with the sweep's outputs: a number in shortest round-trip form (null
+// when not finite), a string with what JSON requires escaped.
+void append_json_number(std::string& out, double v);
+void append_json_string(std::string& out, const std::string& s);
 
 std::string summary_json(const std::vector<RunMetrics>& runs);
 

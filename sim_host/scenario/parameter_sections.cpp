@@ -3,6 +3,7 @@
 #include <limits>
 #include <string>
 
+#include "sim_host/scenario/payload.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
 
 namespace twip::sim {
@@ -24,7 +25,9 @@ void set_vector_if(TomlFields& f, std::string_view key, std::array<double, N>& o
 
 }  // namespace
 
-void read_robot(TomlFields& f, PlantRobotParams& p) {
+namespace {
+
+void read_robot_fields(TomlFields& f, PlantRobotParams& p) {
   set_if(f, "m_w", Bound::kPositive, p.m_w);
   set_if(f, "m_b", Bound::kPositive, p.m_b);
   set_if(f, "I_b", Bound::kPositive, p.I_b);
@@ -33,7 +36,22 @@ void read_robot(TomlFields& f, PlantRobotParams& p) {
   set_if(f, "l_c", Bound::kPositive, p.l_c);
   set_if(f, "g", Bound::kPositive, p.g);
   set_if(f, "c_w", Bound::kNonNegative, p.c_w);
+}
+
+}  // namespace
+
+void read_robot(TomlFields& f, PlantRobotParams& p) {
+  read_robot_fields(f, p);
   f.reject_unknown("m_w, m_b, I_b, I_w, r, l_c, g, c_w");
+}
+
+void read_plant_robot(TomlFields& f, PlantRobotParams& p) {
+  read_robot_fields(f, p);
+  const double mass = f.optional_number("payload_mass", Bound::kNonNegative).value_or(0.0);
+  const auto height = f.optional_number("payload_height", Bound::kFinite);
+  if (mass > 0.0 && !height) f.fail("payload_mass", "needs payload_height (m above the axle)");
+  f.reject_unknown("m_w, m_b, I_b, I_w, r, l_c, g, c_w, payload_mass, payload_height");
+  p = with_payload(p, mass, height.value_or(0.0));
 }
 
 void read_plant(TomlFields& f, PlantConfig& c) {
@@ -71,13 +89,14 @@ void read_sensors(TomlFields& f, SensorSuite::Params& s) {
   set_vector_if(f, "mount", mount);
   s.imu.mount_along_m = mount[0];
   s.imu.mount_forward_m = mount[1];
+  set_if(f, "misalignment", Bound::kFinite, s.imu.misalignment_rad);
   if (const auto n = f.optional_integer("latency", 0, 1000)) s.imu.latency_ticks = static_cast<int>(*n);
   if (const auto n = f.optional_integer("counts_per_rev", 1, int64_t{1} << 30))
     s.wheel.counts_per_rev = static_cast<int32_t>(*n);
   if (const auto n = f.optional_integer("encoder_offset", std::numeric_limits<int32_t>::min(),
                                         std::numeric_limits<int32_t>::max()))
     s.wheel.initial_count = static_cast<int32_t>(*n);
-  f.reject_unknown("noise, gyro_bias, accel_bias, mount, latency, counts_per_rev, encoder_offset");
+  f.reject_unknown("noise, gyro_bias, accel_bias, mount, misalignment, latency, counts_per_rev, encoder_offset");
 }
 
 }  // namespace twip::sim

@@ -41,10 +41,16 @@ struct RunSpec {
 struct Scenario {
   std::string name;  // the file's stem, e.g. "paper-sine"
   std::string path;  // the file as given
+  // plant.robot is the world's robot ([plant_robot], defaulting to [robot]); firmware_robot
+  // is the robot the firmware is told about ([robot] alone). Equal unless the file mismatches them.
   PlantConfig plant{};
+  PlantRobotParams firmware_robot{};
   InitialCondition initial{};
   ReferenceSpec reference{};
   ControllerChoice controller = ControllerChoice::kNone;
+  // [controller] oracle_slope / --oracle-slope: the firmware is handed the true slope under
+  // the wheel instead of its EKF estimate (a diagnostic; Command::slope_override).
+  bool oracle_slope = false;
   RunSpec run{};
   SensorSuite::Params sensors{};
 

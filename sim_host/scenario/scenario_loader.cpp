@@ -40,11 +40,12 @@ ReferenceSpec read_reference(TomlFields& f) {
   return ref;
 }
 
-ControllerChoice read_controller(TomlFields& f) {
+ControllerChoice read_controller(TomlFields& f, bool& oracle_slope) {
   const std::string kind = f.string("kind");
   const auto choice = controller_from_name(kind);
   if (!choice) f.fail("kind", "unknown controller '" + kind + "' (expected one of " + kControllerNames + ")");
-  f.reject_unknown("kind");
+  oracle_slope = f.optional_bool("oracle_slope").value_or(false);
+  f.reject_unknown("kind, oracle_slope");
   return *choice;
 }
 
@@ -95,13 +96,18 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   TomlFields reference(file, "reference", root.table("reference"));
   s.reference = read_reference(reference);
   TomlFields controller(file, "controller", root.table("controller"));
-  s.controller = read_controller(controller);
+  s.controller = read_controller(controller, s.oracle_slope);
   TomlFields run(file, "run", root.table("run"));
   s.run = read_run(run);
 
   if (const toml::table* t = root.optional_table("robot")) {
     TomlFields robot(file, "robot", *t);
     read_robot(robot, s.plant.robot);
+  }
+  s.firmware_robot = s.plant.robot;
+  if (const toml::table* t = root.optional_table("plant_robot")) {
+    TomlFields robot(file, "plant_robot", *t);
+    read_plant_robot(robot, s.plant.robot);
   }
   if (const toml::table* t = root.optional_table("plant")) {
     TomlFields plant(file, "plant", *t);
@@ -118,11 +124,13 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     read_sensors(sensors, s.sensors);
   }
   s.sensors.imu.gravity_mps2 = s.plant.robot.g;
-  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant, motor, sensors");
+  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant_robot, plant, motor, sensors");
 
   check_terrain(root, terrain, s);
   // Per-key checks above cover these; the validators are the last word on combinations.
-  if (const char* bad = s.plant.robot.validate()) root.fail("robot", std::string("invalid robot parameter ") + bad);
+  if (const char* bad = s.firmware_robot.validate()) root.fail("robot", std::string("invalid robot parameter ") + bad);
+  if (const char* bad = s.plant.robot.validate())
+    root.fail("plant_robot", std::string("invalid robot parameter ") + bad);
   if (const char* bad = s.sensors.validate()) root.fail("sensors", std::string("invalid sensor parameter ") + bad);
   return s;
 }

@@ -9,6 +9,8 @@ namespace twip::sim {
 
 TerrainSpec read_terrain(TomlFields& terrain);
 void read_robot(TomlFields& robot, PlantRobotParams& params);
+// [plant_robot]: the [robot] keys plus payload_mass (kg) at payload_height (m, payload.hpp).
+void read_plant_robot(TomlFields& robot, PlantRobotParams& params);
 void read_plant(TomlFields& plant, PlantConfig& config);
 void read_motor(TomlFields& motor, MotorParams& params);
 void read_sensors(TomlFields& sensors, SensorSuite::Params& params);

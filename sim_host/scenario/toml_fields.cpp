@@ -106,6 +106,14 @@ std::string TomlFields::string(std::string_view key) {
   return s->get();
 }
 
+std::optional<bool> TomlFields::optional_bool(std::string_view key) {
+  const toml::node* n = take(key, false);
+  if (!n) return std::nullopt;
+  const auto* b = n->as_boolean();
+  if (!b) fail_at(file_, n, key_path(key), expected("true or false", *n));
+  return b->get();
+}
+
 std::optional<std::string> TomlFields::optional_string(std::string_view key) {
   if (!table_.get(key)) {
     read_.emplace(key);

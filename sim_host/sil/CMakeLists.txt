@@ -4,4 +4,7 @@ target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/motor_drivers.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/firmware_in_the_loop.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_failure_monitor.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/measured_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parallel_runs.cpp
 )

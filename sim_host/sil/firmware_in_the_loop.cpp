@@ -19,7 +19,7 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
 
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
-  p.loop = ControlLoop::Params::for_robot(s.plant.robot.as<float>());
+  p.loop = ControlLoop::Params::for_robot(s.firmware_robot.as<float>());
   p.loop.allocator.max_torque_nm = static_cast<float>(s.plant.motor.torque_limit_nm);
   p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
   if (const char* bad = p.motors.validate())
@@ -47,12 +47,17 @@ const char* FirmwareInTheLoop::Params::validate() const {
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
     : params_(params), drivers_(params.motors), loop_(params.loop), request_(params.command) {}
 
-FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
+FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
+  Command command = request_.next();
+  if (oracle_slope_rad) {
+    command.slope_override = true;
+    command.slope_override_rad = *oracle_slope_rad;
+  }
   Tick t;
-  t.out = loop_.step(frame, request_.next());
+  t.out = loop_.step(frame, command);
   request_.saw(t.out.telemetry.mode);
   t.released = request_.released();
   t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)

@@ -9,12 +9,14 @@
 //   plant), exactly as tests/closed_loop does and as a lockstep twip-plant must.
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
-// firmware models, the per-motor torque limit of its allocator (the scenario's motor limit,
+// firmware models (Scenario::firmware_robot: [robot]; the plant's may differ: [plant_robot]),
+// the per-motor torque limit of its allocator (the scenario's motor limit,
 // the same number the plant saturates at), and the odometry's counts per wheel turn, which
 // is taken from the protocol MotorParams so that encoder model, driver and odometry cannot
 // disagree on the resolution.
 
 #include <array>
+#include <optional>
 
 #include "firmware/app/balance_request.hpp"
 #include "firmware/loop/command.hpp"
@@ -46,8 +48,9 @@ class FirmwareInTheLoop {
 
   explicit FirmwareInTheLoop(const Params& params);
 
-  // One control tick on the frame the plant's sensor models delivered.
-  Tick step(const SensorFrame& plant_frame);
+  // One control tick on the frame the plant's sensor models delivered. `oracle_slope_rad`
+  // (the oracle-slope diagnostic only) replaces the firmware's slope estimate with the truth.
+  Tick step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad = std::nullopt);
 
   const Params& params() const { return params_; }
 

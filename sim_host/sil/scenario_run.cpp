@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "sim_host/plant/sensors/sensor_suite.hpp"
@@ -13,7 +14,7 @@ namespace twip::sim {
 
 TickController zero_torque_controller(const Scenario& scenario) {
   const ReferenceSpec ref = scenario.reference;
-  return [ref](const SensorFrame&, double t_s, const PlantState&) {
+  return [ref](const SensorFrame&, double t_s, const PlantState&, const PlantKinematics&) {
     TickDecision d;
     d.pos_ref_m = ref.speed_mps * t_s;
     d.vel_ref_mps = ref.speed_mps;
@@ -48,8 +49,11 @@ TickController scenario_controller(const Scenario& scenario) {
   auto fw = std::make_shared<FirmwareInTheLoop>(FirmwareInTheLoop::Params::for_scenario(scenario, kind));
   const double r = scenario.plant.robot.r;
   auto offset_m = std::make_shared<double>(0.0);
-  return [fw, offset_m, r](const SensorFrame& frame, double, const PlantState& plant) {
-    const FirmwareInTheLoop::Tick t = fw->step(frame);
+  const bool oracle = scenario.oracle_slope;
+  return [fw, offset_m, r, oracle](const SensorFrame& frame, double, const PlantState& plant,
+                                   const PlantKinematics& kin) {
+    const FirmwareInTheLoop::Tick t =
+        fw->step(frame, oracle ? std::optional<float>(static_cast<float>(kin.alpha_rad)) : std::nullopt);
     const Telemetry& tm = t.out.telemetry;
     const FirmwareReport report{tm.mode,     tm.pos_m,           tm.tau_cmd_nm,     tm.pos_ref_m,
                                 tm.vel_ref_mps, tm.theta_b_ref_rad, tm.alpha_hat_rad};
@@ -77,6 +81,10 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
   const double r = s.plant.robot.r;
   const int ticks = static_cast<int>(std::llround(s.run.duration_s / s.plant.tick_s));
 
+  RunFailureMonitor::Params fp;
+  fp.tick_s = s.plant.tick_s;
+  RunFailureMonitor monitor(fp, s.plant.terrain);
+
   RunResult result;
   result.start_energy_j = plant.energy_j();
   while (result.ticks < ticks) {
@@ -87,7 +95,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       break;
     }
     const double t = plant.time_s();
-    const TickDecision d = controller(sensors.update(x, kin), t, x);
+    const TickDecision d = controller(sensors.update(x, kin), t, x, kin);
     if (d.hold) {
       if (++result.held_ticks > kMaxHoldTicks)
         throw ScenarioError(s.path + ": the controller never released the robot (still held after " +
@@ -96,6 +104,8 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
     }
     plant.step(d.tau_nm);
     ++result.ticks;
+    const RunFailure& failure =
+        monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps);
     if (log || sink) {
       RunLogRow row;
       row.t_s = t;
@@ -115,10 +125,13 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       row.theta_b_ref_rad = d.theta_b_ref_rad;
       row.alpha_hat_rad = d.alpha_hat_rad;
       row.mode = d.mode;
+      row.failure = failure_name(failure);
       if (log) log->append(row);
       if (sink) sink(row);
     }
+    if (failure.left_ground) break;
   }
+  result.failure = monitor.failure();
   if (!result.fell && std::fabs(plant.state().theta_b) >= kFallTiltRad) result.fell = true;
   result.end_time_s = plant.time_s();
   result.end_x_m = plant.kinematics().x_m;

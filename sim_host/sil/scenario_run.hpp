@@ -3,7 +3,8 @@
 // SensorFrame, asks the controller for the motor torques, logs the tick and steps the plant
 // with the torques held. While the controller asks to hold (the firmware booting), the
 // plant is held still: not stepped, not logged, its clock stays at 0; the sensors still
-// sample it. Stops early when the robot has fallen.
+// sample it. Stops early when the robot has fallen or has left the checked ground; a
+// RunFailureMonitor (run_failure_monitor.hpp) flags runs that ran away.
 
 #include <array>
 #include <functional>
@@ -14,6 +15,7 @@
 #include "sim_host/plant/twip_plant.hpp"
 #include "sim_host/report/run_log.hpp"
 #include "sim_host/scenario/scenario.hpp"
+#include "sim_host/sil/run_failure_monitor.hpp"
 
 namespace twip::sim {
 
@@ -34,15 +36,17 @@ struct TickDecision {
   bool hold = false;               // keep the robot still this tick (not released yet)
 };
 
-// `plant` is the true plant state at the start of the tick: a controller must not look at
-// it, but the log adapter may use it to express references in the plant's coordinates.
-using TickController =
-    std::function<TickDecision(const SensorFrame& frame, double t_s, const PlantState& plant)>;
+// `plant` and `kin` are the truth at the start of the tick: a controller must not look at
+// them, but the log adapter may use the state to express references in the plant's
+// coordinates, and the oracle-slope diagnostic hands the firmware kin.alpha_rad.
+using TickController = std::function<TickDecision(const SensorFrame& frame, double t_s, const PlantState& plant,
+                                                  const PlantKinematics& kin)>;
 
 struct RunResult {
   int ticks = 0;              // ticks simulated after release
   int held_ticks = 0;         // ticks the robot was held before release
   bool fell = false;          // |theta_b| reached kFallTiltRad
+  RunFailure failure{};       // ran away / left the checked ground (the run ends there)
   double end_time_s = 0.0;    // time of the fall, or the duration
   double end_x_m = 0.0;       // wheel-centre x at the end
   double start_energy_j = 0.0;

@@ -128,7 +128,7 @@ TEST_CASE("run writes one CSV row per tick under OUT/<scenario>/<controller>.csv
   CHECK(rows == 2000);
   CHECK(first.rfind("0,", 0) == 0);
   CHECK(last.rfind("1.999,", 0) == 0);
-  CHECK(last.ends_with(",open-loop"));
+  CHECK(last.ends_with(",open-loop,none"));
   // AND stdout has the run's row of the comparison table and says where it wrote
   CHECK(o.out.find("flat-still       none") != std::string::npos);
   CHECK(o.out.find("summary.json") != std::string::npos);

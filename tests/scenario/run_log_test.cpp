@@ -32,11 +32,11 @@ TEST_CASE("a run-log row prints the DESIGN.md columns in order, at 9 significant
   std::string out;
   append_run_log_row(out, r);
   // THEN it is exactly this line
-  CHECK(out == "0.001,0.333333333,-2.5,0.1,0.2,-0.3,4,5e-12,38,37.5,123456789,0,0.3,0.3,-0.05,0.09,balance\n");
-  // AND the header is DESIGN.md section 5's, column for column
+  CHECK(out == "0.001,0.333333333,-2.5,0.1,0.2,-0.3,4,5e-12,38,37.5,123456789,0,0.3,0.3,-0.05,0.09,balance,none\n");
+  // AND the header is DESIGN.md section 5's, column for column, then the failure verdict
   CHECK(std::string(kRunLogHeader) ==
         "t_s,x_m,z_m,alpha_rad,theta_b_rad,dtheta_b_radps,theta_w_rad,dtheta_w_radps,tau_cmd_nm,"
-        "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode");
+        "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode,failure");
   CHECK(std::string(mode_name(twip::Mode::kFault)) == "fault");
 }
 

@@ -70,13 +70,14 @@ TEST_CASE("the default study runs every controller on every scenario and none fa
   }
 }
 
-TEST_CASE("summary.json has exactly the DESIGN.md keys, in order, for every run") {
+TEST_CASE("summary.json has the DESIGN.md keys, in order, then issue 12's, for every run") {
   const std::string json = slurp(study().out / "summary.json");
   REQUIRE(json.starts_with("{\"runs\": ["));
   const std::vector<std::string> keys = {"scenario", "controller", "fell", "duration_s", "rms_pos_err_m",
                                          "max_pos_err_m", "rms_vel_err_mps", "max_vel_err_mps",
                                          "max_abs_tilt_rad", "rms_torque_nm", "torque_tv_nmps", "sat_fraction",
-                                         "rms_slope_err_rad"};
+                                         "rms_slope_err_rad", "ran_away", "left_ground", "slope_hold_max_s",
+                                         "slope_settle_max_s"};
   std::istringstream lines(json);
   std::string line;
   int runs = 0;
@@ -91,7 +92,11 @@ TEST_CASE("summary.json has exactly the DESIGN.md keys, in order, for every run"
       p = end;
     }
     CHECK(found == keys);
-    CHECK(line.find("null") == std::string::npos);
+    // null only where a key does not apply: the corner settling time off piecewise ground
+    const bool piecewise = line.find("paper-piecewise") != std::string::npos || line.find("slope-updown") != std::string::npos;
+    CHECK((line.find("null") == std::string::npos) == piecewise);
+    CHECK(line.find("\"ran_away\": false") != std::string::npos);
+    CHECK(line.find("\"left_ground\": false") != std::string::npos);
   }
   CHECK(runs == 12);
 }
@@ -116,7 +121,8 @@ TEST_CASE("every run log has the DESIGN.md header and finite numbers in every ro
           finite = finite && res.ec == std::errc{} && std::isfinite(v) && res.ptr < end && *res.ptr == ',';
           p = res.ptr + 1;
         }
-        finite = finite && std::string_view(p, static_cast<std::size_t>(end - p)) == "balance";
+        // AND every tick balances, judged upright by the failure monitor
+        finite = finite && std::string_view(p, static_cast<std::size_t>(end - p)) == "balance,none";
       }
       CHECK(finite);
       CHECK(rows >= 30000);

@@ -16,6 +16,7 @@ const char* ImuModel::Params::validate() const {
     if (!std::isfinite(b)) return "accel_bias_mps2";
   if (!std::isfinite(mount_along_m)) return "mount_along_m";
   if (!std::isfinite(mount_forward_m)) return "mount_forward_m";
+  if (!(std::fabs(misalignment_rad) < 0.5)) return "misalignment_rad";
   if (latency_ticks < 0 || latency_ticks > 1000) return "latency_ticks";
   if (!(sample_period_s > 0.0) || !std::isfinite(sample_period_s)) return "sample_period_s";
   if (!(gravity_mps2 > 0.0) || !std::isfinite(gravity_mps2)) return "gravity_mps2";
@@ -66,7 +67,12 @@ ImuSample ImuModel::update(const PlantState& state, const PlantKinematics& kinem
   const double gyro_sigma = params_.gyro_noise_density * bandwidth_scale;
   const double accel_sigma = params_.accel_noise_density * bandwidth_scale;
   const std::array<double, 3> rate{0.0, state.dtheta_b, 0.0};
-  const std::array<double, 3> force = true_specific_force(state, kinematics);
+  std::array<double, 3> force = true_specific_force(state, kinematics);
+  if (params_.misalignment_rad != 0.0) {
+    // The chip's x axis is the body's x pitched forward (towards -z) by the misalignment.
+    const double c = std::cos(params_.misalignment_rad), s = std::sin(params_.misalignment_rad);
+    force = {c * force[0] - s * force[2], force[1], s * force[0] + c * force[2]};
+  }
 
   ImuSample now;
   for (std::size_t i = 0; i < 3; ++i) {

@@ -23,6 +23,9 @@ class ImuModel {
     std::array<double, 3> accel_bias_mps2{};    // constant accelerometer offset, body axes
     double mount_along_m = 0.05;    // m, sensor position up the body axis from the axle
     double mount_forward_m = 0.0;   // m, sensor position ahead of the body axis (body x)
+    // rad, the chip's axes pitched forward about body y against the body's: it reads the
+    // body-frame specific force rotated by this angle (the pitch rate, along y, is unchanged)
+    double misalignment_rad = 0.0;
     int latency_ticks = 0;          // samples arrive this many ticks late
     double sample_period_s = 0.001; // s, one sample per control tick
     double gravity_mps2 = 9.8;      // m/s^2, the plant's g (the truth the sensor feels)

@@ -1,0 +1,61 @@
+#pragma once
+// RunFailureMonitor: the simulator's judge of a run that did not fall but is no upright run
+// either (issue 12), from the plant's true state each tick; the firmware never sees it.
+//
+//   ran away     the path speed |v| exceeds max_speed_mps, or |p - p_ref| exceeds
+//                max_pos_err_m, or |v - v_ref| exceeds max_vel_err_mps, without a break
+//                for hold_s (a biased gyro driving the robot off at 10 m/s; a wheel that
+//                has lost the reference for good). Latches.
+//   left ground  the wheel-centre x leaves the ground the loader validated: harmonic
+//                ground on [kHarmonicCheckMin_m, kHarmonicCheckMax_m] (terrain.hpp),
+//                piecewise ground between its first and last corner (the end segments
+//                extend to infinity in the plant, but no scenario said they are there);
+//                flat ground everywhere. The run ends there (scenario_run.hpp).
+//
+// The defaults are twice the firmware's speed limit (1 m/s) and errors no tracking run of
+// the study comes near (its largest |p - p_ref| is 0.70 m, |v - v_ref| 0.79 m/s, both
+// for a fraction of a second after a corner).
+
+#include <string_view>
+
+#include "sim_host/plant/plant_config.hpp"
+
+namespace twip::sim {
+
+struct RunFailure {
+  bool ran_away = false;
+  bool left_ground = false;
+  double ran_away_t_s = 0.0;  // time the condition had held for hold_s
+};
+
+class RunFailureMonitor {
+ public:
+  struct Params {
+    double max_speed_mps = 2.0;    // m/s, |r dtheta_w|
+    double max_pos_err_m = 2.0;    // m, |p - p_ref|
+    double max_vel_err_mps = 1.0;  // m/s, |v - v_ref|
+    double hold_s = 1.0;           // s the excess must last to count
+    double tick_s = 0.001;         // s per update
+
+    const char* validate() const;
+  };
+
+  RunFailureMonitor(const Params& params, const TerrainSpec& terrain);
+
+  // One tick's truth: wheel-centre x, path position/speed and their references.
+  const RunFailure& update(double t_s, double x_m, double pos_m, double pos_ref_m, double vel_mps,
+                           double vel_ref_mps);
+  const RunFailure& failure() const { return failure_; }
+
+ private:
+  Params p_;
+  double x_min_m_, x_max_m_;
+  long excess_ticks_ = 0;
+  long hold_ticks_;
+  RunFailure failure_{};
+};
+
+// The run log's `failure` column: "none", "ran-away", "left-ground".
+std::string_view failure_name(const RunFailure& f);
+
+}  // namespace twip::sim
