@@ -1,0 +1,96 @@
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "sim_host/scenario/scenario_loader.hpp"
+#include "sim_host/sil/measured_run.hpp"
+#include "sim_host/sil/run_failure_monitor.hpp"
+#include "sim_host/sil/scenario_run.hpp"
+
+using namespace twip::sim;
+
+namespace {
+
+Scenario shipped(const char* name) { return load_scenario(std::string(TWIP_SCENARIO_DIR) + "/" + name + ".toml"); }
+
+}  // namespace
+
+TEST_CASE("issue 12 reproduction: paper-sine with a 0.05 rad/s gyro bias under smc runs away and leaves the ground") {
+  // GIVEN the pitch gyro reads 0.05 rad/s too much
+  Scenario s = shipped("paper-sine");
+  s.sensors.imu.gyro_bias_radps[1] = 0.05;
+  s.controller = ControllerChoice::kSmc;
+  // WHEN it runs with the firmware in the loop
+  const RunMetrics m = measured_run(s, 2.0, nullptr);
+  // THEN it does not fall (the supervisor sees a corrupted tilt), but it is no upright run:
+  // it ran away, and it drove off the validated ground (x < -100 m) before the 30 s were up
+  CHECK_FALSE(m.fell);
+  CHECK(m.ran_away);
+  CHECK(m.left_ground);
+  CHECK(m.duration_s < 30.0);
+  CHECK(m.rms_pos_err_m > 10.0);
+}
+
+TEST_CASE("issue 12 reproduction: paper-piecewise at 1.0 m/s drives past the last corner and is flagged") {
+  Scenario s = shipped("paper-piecewise");
+  s.reference.speed_mps = 1.0;
+  s.controller = ControllerChoice::kSmcEpe;
+  std::string last_failure;
+  double last_x = 0.0;
+  const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
+    last_failure = std::string(row.failure);
+    last_x = row.x_m;
+  });
+  // THEN the run ends where the wheel passes x = 15 m (the last corner), flagged in the log
+  CHECK(r.failure.left_ground);
+  CHECK_FALSE(r.fell);
+  CHECK(last_failure == "left-ground");
+  CHECK(last_x > 15.0);
+  CHECK(last_x < 15.01);
+  CHECK(r.end_time_s < 48.0);
+}
+
+TEST_CASE("the shipped studies at their own speed are judged upright by the failure monitor") {
+  for (const char* name : {"paper-sine", "paper-piecewise", "slope-updown"}) {
+    Scenario s = shipped(name);
+    s.controller = ControllerChoice::kSmcEpePlus;
+    const RunMetrics m = measured_run(s, 2.0, nullptr);
+    INFO(name);
+    CHECK_FALSE(m.ran_away);
+    CHECK_FALSE(m.left_ground);
+  }
+}
+
+TEST_CASE("RunFailureMonitor: an excess must last hold_s without a break, then latches") {
+  RunFailureMonitor::Params p;
+  p.hold_s = 0.1;
+  p.tick_s = 0.01;
+  TerrainSpec flat;
+  RunFailureMonitor mon(p, flat);
+  // GIVEN a velocity error of 1.5 m/s (limit 1) for 10 ticks, a break, then 11 ticks
+  for (int k = 0; k < 10; ++k) CHECK_FALSE(mon.update(k * 0.01, 0.0, 0.0, 0.0, 1.5, 0.0).ran_away);
+  CHECK_FALSE(mon.update(0.1, 0.0, 0.0, 0.0, 0.3, 0.0).ran_away);
+  for (int k = 0; k < 10; ++k) CHECK_FALSE(mon.update(0.11 + k * 0.01, 0.0, 0.0, 0.0, 1.5, 0.0).ran_away);
+  CHECK(mon.update(0.21, 0.0, 0.0, 0.0, 1.5, 0.0).ran_away);
+  // THEN it stays latched once the excess is gone; flat ground is never left
+  CHECK(mon.update(0.22, 1e6, 0.0, 0.0, 0.0, 0.0).ran_away);
+  CHECK_FALSE(mon.failure().left_ground);
+  CHECK(failure_name(mon.failure()) == "ran-away");
+}
+
+TEST_CASE("RunFailureMonitor: the validated ground is harmonic's checked range and piecewise's corners") {
+  RunFailureMonitor::Params p;
+  TerrainSpec harmonic;
+  harmonic.kind = TerrainKind::kHarmonic;
+  RunFailureMonitor h(p, harmonic);
+  CHECK_FALSE(h.update(0.0, 99.9, 0, 0, 0, 0).left_ground);
+  CHECK(h.update(0.0, -100.1, 0, 0, 0, 0).left_ground);
+  TerrainSpec pw;
+  pw.kind = TerrainKind::kPiecewise;
+  pw.points = {{-1.0, 0.0}, {3.0, 0.5}};
+  RunFailureMonitor w(p, pw);
+  CHECK_FALSE(w.update(0.0, -1.0, 0, 0, 0, 0).left_ground);
+  CHECK_FALSE(w.update(0.0, 3.0, 0, 0, 0, 0).left_ground);
+  CHECK(w.update(0.0, 3.001, 0, 0, 0, 0).left_ground);
+  CHECK(failure_name(w.failure()) == "left-ground");
+}
