@@ -117,6 +117,8 @@ CliArgs parse_sweep(const std::vector<std::string>& args) {
     std::string value;
     if (args[i] == "--no-plots") {
       cli.sweep.plots = false;
+    } else if (args[i] == "--oracle-slope") {
+      cli.sweep.oracle_slope = true;
     } else if (take_option(args, i, "--out", value)) {
       cli.sweep.out_dir = value;
     } else if (take_option(args, i, "--jobs", value)) {
@@ -165,7 +167,8 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
 const char* usage_text() {
   return "usage: twip-sim [OPTIONS]          the default study (below)\n"
          "       twip-sim run FILE.toml [--controller NAME|all] [OPTIONS]\n"
-         "       twip-sim sweep FILE.toml [--out DIR] [--jobs N] [--cases N] [--seed N] [--no-plots]\n"
+         "       twip-sim sweep FILE.toml [--out DIR] [--jobs N] [--cases N] [--seed N] [--oracle-slope]\n"
+         "                  [--no-plots]\n"
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
@@ -182,7 +185,8 @@ const char* usage_text() {
          "  random grounds and perturbations, every controller on every case, on --jobs threads\n"
          "  (default: one per core); writes DIR (default out/sweep): sweep.json, runs.csv,\n"
          "  report.md, plots, and cases/case-NNNN.toml (each re-runs with twip-sim run).\n"
-         "  --cases N and --seed N override the file's [sweep] cases and seed.\n"
+         "  --cases N and --seed N override the file's [sweep] cases and seed; --oracle-slope\n"
+         "  runs every case with the true slope (below).\n"
          "\n"
          "OPTIONS\n"
          "  --out DIR          output directory (default: out)\n"

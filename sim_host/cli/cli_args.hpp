@@ -37,6 +37,7 @@ struct SweepArgs {
   int jobs = 0;                  // --jobs N: threads (0 = one per core)
   std::optional<int> cases;      // --cases N: overrides [sweep] cases
   std::optional<uint64_t> seed;  // --seed N: overrides [sweep] seed
+  bool oracle_slope = false;     // --oracle-slope: [sweep] oracle_slope = true
   bool plots = true;
 };
 

@@ -27,6 +27,7 @@ void run_sweep_command(const SweepArgs& args, const std::string& command, std::o
   SweepSpec spec = load_sweep_spec(args.sweep_file);
   if (args.cases) spec.cases = *args.cases;
   if (args.seed) spec.seed = *args.seed;
+  if (args.oracle_slope) spec.oracle_slope = true;
 
   SweepOptions opt;
   opt.out_dir = args.out_dir;

@@ -49,6 +49,9 @@ struct RunMetrics {
   double rms_slope_err_rad = 0.0;
   bool ran_away = false;
   bool left_ground = false;
+  // Not in summary.json: which runaway limit fired ("speed", "velocity-error",
+  // "position-error"; "" when it did not run away), set by measured_run.
+  const char* ran_away_cause = "";
   double slope_hold_max_s = 0.0;
   double slope_settle_max_s = std::numeric_limits<double>::quiet_NaN();
   // Not in summary.json (DESIGN.md fixes its keys): for smc and smc-epe, the fraction of

@@ -31,6 +31,7 @@ RunMetrics measured_run(const Scenario& s, double start_window_s, RunLog* log) {
   const RunResult r = run_scenario(s, scenario_controller(s), log, sink);
   if (log) log->close();
   RunMetrics m = acc.finish(s.name, controller_name(c), r.fell);
+  m.ran_away_cause = cause_name(r.failure.cause);
   if (smc && window > 0) m.model_guard_fraction = static_cast<double>(guarded) / static_cast<double>(window);
   return m;
 }

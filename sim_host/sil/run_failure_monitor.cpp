@@ -35,14 +35,31 @@ const RunFailure& RunFailureMonitor::update(double t_s, double x_m, double pos_m
                                             double vel_mps, double vel_ref_mps) {
   if (x_m < x_min_m_ || x_m > x_max_m_) failure_.left_ground = true;
   if (failure_.ran_away) return failure_;
-  const bool excess = std::fabs(vel_mps) > p_.max_speed_mps || std::fabs(pos_m - pos_ref_m) > p_.max_pos_err_m ||
-                      std::fabs(vel_mps - vel_ref_mps) > p_.max_vel_err_mps;
-  excess_ticks_ = excess ? excess_ticks_ + 1 : 0;
-  if (excess_ticks_ > hold_ticks_) {
+  auto count = [](bool excess, long& ticks) { ticks = excess ? ticks + 1 : 0; };
+  count(std::fabs(vel_mps) > p_.max_speed_mps, speed_ticks_);
+  count(std::fabs(vel_mps - vel_ref_mps) > p_.max_vel_err_mps, vel_ticks_);
+  count(std::fabs(pos_m - pos_ref_m) > p_.max_pos_err_m, pos_ticks_);
+  using Cause = RunFailure::Cause;
+  const Cause cause = speed_ticks_ > hold_ticks_ ? Cause::kSpeed
+                      : vel_ticks_ > hold_ticks_ ? Cause::kVelocityError
+                      : pos_ticks_ > hold_ticks_ ? Cause::kPositionError
+                                                 : Cause::kNone;
+  if (cause != Cause::kNone) {
     failure_.ran_away = true;
     failure_.ran_away_t_s = t_s;
+    failure_.cause = cause;
   }
   return failure_;
+}
+
+const char* cause_name(RunFailure::Cause cause) {
+  switch (cause) {
+    case RunFailure::Cause::kNone: return "";
+    case RunFailure::Cause::kSpeed: return "speed";
+    case RunFailure::Cause::kVelocityError: return "velocity-error";
+    case RunFailure::Cause::kPositionError: return "position-error";
+  }
+  return "";
 }
 
 std::string_view failure_name(const RunFailure& f) {

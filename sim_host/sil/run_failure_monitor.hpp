@@ -2,9 +2,9 @@
 // RunFailureMonitor: the simulator's judge of a run that did not fall but is no upright run
 // either (issue 12), from the plant's true state each tick; the firmware never sees it.
 //
-//   ran away     the path speed |v| exceeds max_speed_mps, or |p - p_ref| exceeds
-//                max_pos_err_m, or |v - v_ref| exceeds max_vel_err_mps, without a break
-//                for hold_s (a biased gyro driving the robot off at 10 m/s; a wheel that
+//   ran away     the path speed |v| exceeds max_speed_mps, or |v - v_ref| exceeds
+//                max_vel_err_mps, or |p - p_ref| exceeds max_pos_err_m (a lost reference),
+//                one of them without a break for hold_s (a biased gyro driving the robot off at 10 m/s; a wheel that
 //                has lost the reference for good). Latches.
 //   left ground  the wheel-centre x leaves the ground the loader validated: harmonic
 //                ground on [kHarmonicCheckMin_m, kHarmonicCheckMax_m] (terrain.hpp),
@@ -23,9 +23,12 @@
 namespace twip::sim {
 
 struct RunFailure {
+  // Which limit held for hold_s when the run was declared away (the first in this order).
+  enum class Cause { kNone, kSpeed, kVelocityError, kPositionError };
   bool ran_away = false;
   bool left_ground = false;
   double ran_away_t_s = 0.0;  // time the condition had held for hold_s
+  Cause cause = Cause::kNone;
 };
 
 class RunFailureMonitor {
@@ -50,12 +53,14 @@ class RunFailureMonitor {
  private:
   Params p_;
   double x_min_m_, x_max_m_;
-  long excess_ticks_ = 0;
+  long speed_ticks_ = 0, vel_ticks_ = 0, pos_ticks_ = 0;  // consecutive ticks beyond each limit
   long hold_ticks_;
   RunFailure failure_{};
 };
 
 // The run log's `failure` column: "none", "ran-away", "left-ground".
 std::string_view failure_name(const RunFailure& f);
+// "", "speed", "velocity-error", "position-error".
+const char* cause_name(RunFailure::Cause cause);
 
 }  // namespace twip::sim

@@ -101,7 +101,8 @@ std::string case_toml(const SweepSpec& spec, const SweepCase& c, const std::stri
   t += "[terrain]\n" + ground + "alpha_max = " + num(spec.alpha_max_rad) + "\n\n";
   t += "[initial]\nx = 0.0\ntheta_b = " + num(spec.theta_b_rad) + "\n\n";
   t += "[reference]\nspeed = " + value(v, Perturbation::kSpeed) + "\n\n";
-  t += "[controller]\nkind = \"" + std::string(controller_name(spec.controllers.front())) + "\"\n\n";
+  t += "[controller]\nkind = \"" + std::string(controller_name(spec.controllers.front())) + "\"\n";
+  t += spec.oracle_slope ? "oracle_slope = true\n\n" : "\n";
   t += "[run]\nduration = " + num(spec.duration_s) + "\nseed = " + std::to_string(run_seed) + "\n\n";
   t += "[plant_robot]\nm_b = " + num(nominal.m_b * at(Perturbation::kMb)) +
        "\nl_c = " + num(nominal.l_c * at(Perturbation::kLc)) + "\nI_b = " + num(nominal.I_b * at(Perturbation::kIb)) +

@@ -31,6 +31,12 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+std::string short_num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 std::string percent(int n, int of) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%d (%.1f %%)", n, of > 0 ? 100.0 * n / of : 0.0);
@@ -42,6 +48,12 @@ const char* failure_of(const SweepRun& r) {
   if (r.metrics.left_ground) return "left ground";
   if (r.metrics.ran_away) return "ran away";
   return "upright";
+}
+
+std::string outcome_of(const SweepRun& r) {
+  std::string o = failure_of(r);
+  if (r.metrics.ran_away && !r.metrics.fell) o += std::string(" (") + r.metrics.ran_away_cause + ")";
+  return o;
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -62,7 +74,7 @@ void percentiles_json(std::string& out, const char* key, const Percentiles& p) {
 std::string sweep_runs_csv(const SweepResult& result) {
   std::string out = "case,ground,controller";
   for (const PerturbationInfo& p : perturbation_table()) out += std::string(",") + p.column;
-  out += ",failed,fell,ran_away,left_ground,duration_s,rms_pos_err_m,max_pos_err_m,rms_vel_err_mps,max_vel_err_mps,"
+  out += ",failed,fell,ran_away,left_ground,ran_away_cause,duration_s,rms_pos_err_m,max_pos_err_m,rms_vel_err_mps,max_vel_err_mps,"
          "max_abs_tilt_rad,rms_torque_nm,torque_tv_nmps,sat_fraction,rms_slope_err_rad,slope_hold_max_s,"
          "slope_settle_max_s\n";
   for (const SweepRun& r : result.runs) {
@@ -73,6 +85,8 @@ std::string sweep_runs_csv(const SweepResult& result) {
       out += num(v);
     }
     for (bool b : {r.failed(), m.fell, m.ran_away, m.left_ground}) out += b ? ",1" : ",0";
+    out += ',';
+    out += m.ran_away_cause;
     for (double v : {m.duration_s, m.rms_pos_err_m, m.max_pos_err_m, m.rms_vel_err_mps, m.max_vel_err_mps,
                      m.max_abs_tilt_rad, m.rms_torque_nm, m.torque_tv_nmps, m.sat_fraction, m.rms_slope_err_rad,
                      m.slope_hold_max_s}) {
@@ -92,6 +106,7 @@ std::string sweep_json(const SweepResult& result, const std::vector<ControllerSu
   append_json_string(out, spec.path);
   out += ", \"cases\": " + std::to_string(spec.cases) + ", \"seed\": " + std::to_string(spec.seed) +
          ", \"duration_s\": " + num(spec.duration_s) + ", \"start_window_s\": " + num(kSweepStartWindowS) +
+         ", \"oracle_slope\": " + (spec.oracle_slope ? "true" : "false") +
          ",\n \"ranges\": {";
   bool first = true;
   for (std::size_t p = 0; p < kPerturbationCount; ++p) {
@@ -113,12 +128,18 @@ std::string sweep_json(const SweepResult& result, const std::vector<ControllerSu
     percentiles_json(out, "rms_vel_err_mps", s.rms_vel_mps);
     percentiles_json(out, "upright_rms_pos_err_m", s.rms_pos_upright_m);
     percentiles_json(out, "upright_max_abs_tilt_rad", s.max_tilt_upright_rad);
-    out += ", \"envelope\": {";
+    out += ", \"ran_away_by\": {\"speed\": " + std::to_string(s.away_speed) + ", \"velocity_error\": " +
+           std::to_string(s.away_velocity) + ", \"position_error\": " + std::to_string(s.away_position) + "}";
+    out += ", \"envelope\": {\"rms_pos_err_m\": " + num(s.envelope.rms_pos_err_m) + ", \"max_pos_err_m\": " +
+           num(s.envelope.max_pos_err_m) + ", \"max_vel_err_mps\": " + num(s.envelope.max_vel_err_mps) +
+           ", \"max_abs_tilt_rad\": " + num(s.envelope.max_abs_tilt_rad) + "}";
+    out += ", \"failure_free_range\": {";
     bool f = true;
     for (std::size_t p = 0; p < kPerturbationCount; ++p) {
       if (!spec.ranges[p]) continue;
       out += std::string(f ? "" : ", ") + "\"" + perturbation_table()[p].column + "\": ";
-      out += s.envelope[p] ? std::string("[") + num(s.envelope[p]->lo) + ", " + num(s.envelope[p]->hi) + "]" : std::string("null");
+      out += s.failure_free[p] ? std::string("[") + num(s.failure_free[p]->lo) + ", " + num(s.failure_free[p]->hi) + "]"
+                               : std::string("null");
       f = false;
     }
     out += "}, \"worst_cases\": [";
@@ -144,7 +165,12 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
         ", each accepted by the scenario loader), each run " + fixed(spec.duration_s, 1) + " s by " +
         std::to_string(spec.controllers.size()) + " controllers with the firmware's ControlLoop in the loop: " +
         std::to_string(result.runs.size()) + " runs in " + fixed(ctx.wall_s, 1) + " s wall on " +
-        std::to_string(ctx.threads) + " threads. Sweep seed " + std::to_string(spec.seed) + ".\n\n";
+        std::to_string(ctx.threads) + " threads (making the cases " + fixed(result.cases_wall_s, 1) + " s, the runs " +
+        fixed(result.runs_wall_s, 1) + " s). Sweep seed " + std::to_string(spec.seed) + "." +
+        (spec.oracle_slope ? " **Oracle slope**: the controllers were given the true slope under the wheel instead of "
+                             "the EKF's estimate (a diagnostic; compare with the same sweep without it)."
+                           : "") +
+        "\n\n";
   md += "Every case is a scenario file (`cases/case-NNNN.toml`): the firmware is told the nominal robot "
         "(`[robot]`, defaults), the world is the perturbed one (`[plant_robot]`). Errors are RMS after a " +
         fixed(kSweepStartWindowS, 0) +
@@ -155,8 +181,8 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
   for (std::size_t p = 0; p < kPerturbationCount; ++p) {
     if (!spec.ranges[p]) continue;
     const PerturbationInfo& pi = perturbation_table()[p];
-    md += std::string("| ") + pi.column + " | " + num(spec.ranges[p]->lo) + " .. " + num(spec.ranges[p]->hi) + " | " +
-          pi.unit + " | " + num(pi.nominal) + " |\n";
+    md += std::string("| ") + pi.column + " | " + short_num(spec.ranges[p]->lo) + " .. " + short_num(spec.ranges[p]->hi) +
+          " | " + pi.unit + " | " + short_num(pi.nominal) + " |\n";
   }
   md += "\nRobot factors (m_b, l_c, I_b, c_w, r) multiply the nominal robot's value, for the plant only; the payload "
         "is a point mass on the body axis at payload_height above the axle, folded into the plant's m_b, l_c and "
@@ -172,9 +198,22 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
           " | " + percent(s.failed, s.runs) + " | " + fixed(s.rms_pos_m.p50, 3) + " | " + fixed(s.rms_pos_m.p95, 3) +
           " | " + fixed(s.rms_vel_mps.p95, 3) + " | " + fixed(s.rms_pos_upright_m.p95, 3) + " | " +
           fixed(s.max_tilt_upright_rad.p95 * kDeg, 1) + " |\n";
-  md += "\n## Envelope\n\nPer perturbation, the drawn values around the nominal one with no failed run of the "
-        "controller in between (bounded by the nearest failures; the whole drawn range when none failed). "
-        "The other perturbations vary meanwhile.\n\n| perturbation |";
+  md += "\nA run away by limit (the first to hold for 1 s): ";
+  for (const ControllerSummary& s : summary)
+    md += std::string("`") + controller_name(s.controller) + "` speed " + std::to_string(s.away_speed) + ", velocity error " +
+          std::to_string(s.away_velocity) + ", position error " + std::to_string(s.away_position) + "; ";
+  md += "a position-error runaway is a lost reference: the robot stays upright and keeps a speed near the "
+        "reference's, but more than 2 m from where it should be.\n";
+  md += "\n## Envelope (the worst of the upright runs)\n\n| controller | RMS pos (m) | max pos err (m) | "
+        "max vel err (m/s) | max tilt (deg) |\n|---|---:|---:|---:|---:|\n";
+  for (const ControllerSummary& s : summary)
+    md += std::string("| ") + controller_name(s.controller) + " | " + fixed(s.envelope.rms_pos_err_m, 3) + " | " +
+          fixed(s.envelope.max_pos_err_m, 3) + " | " + fixed(s.envelope.max_vel_err_mps, 3) + " | " +
+          fixed(s.envelope.max_abs_tilt_rad * kDeg, 1) + " |\n";
+  md += "\n## Failure-free ranges\n\nPer perturbation, the drawn values around the nominal one with no failed run "
+        "of the controller in between (bounded by the nearest failures; the whole drawn range when none failed). "
+        "The other perturbations vary meanwhile, so a narrow range means failures happen near nominal for "
+        "other reasons too; the failure-rate plot shows the trend.\n\n| perturbation |";
   for (const ControllerSummary& s : summary) md += std::string(" ") + controller_name(s.controller) + " |";
   md += "\n|---|";
   for (std::size_t i = 0; i < summary.size(); ++i) md += "---|";
@@ -183,7 +222,8 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
     if (!spec.ranges[p]) continue;
     md += std::string("| ") + perturbation_table()[p].column + " |";
     for (const ControllerSummary& s : summary)
-      md += s.envelope[p] ? std::string(" ") + num(s.envelope[p]->lo) + " .. " + num(s.envelope[p]->hi) + " |" : std::string(" none |");
+      md += s.failure_free[p] ? std::string(" ") + short_num(s.failure_free[p]->lo) + " .. " + short_num(s.failure_free[p]->hi) + " |"
+                              : std::string(" none |");
     md += "\n";
   }
   md += "\n## Worst cases\n\nFailures first (earliest end first), then the largest RMS position error. Each line "
@@ -193,7 +233,7 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
           "max tilt (deg) | re-run |\n|---:|---|---|---:|---:|---:|---|\n";
     for (std::size_t j : s.worst) {
       const SweepRun& r = result.runs[j];
-      md += "| " + std::to_string(r.sweep_case->index) + " | " + r.sweep_case->ground + " | " + failure_of(r) + " | " +
+      md += "| " + std::to_string(r.sweep_case->index) + " | " + r.sweep_case->ground + " | " + outcome_of(r) + " | " +
             fixed(r.metrics.duration_s, 2) + " | " + fixed(r.metrics.rms_pos_err_m, 3) + " | " +
             fixed(r.metrics.max_abs_tilt_rad * kDeg, 1) + " | `" + rerun_command(result, r) + "` |\n";
     }

@@ -1,5 +1,6 @@
 #include "sim_host/sweep/sweep_run.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   std::filesystem::create_directories(cases_dir, ec);
   if (ec) throw std::runtime_error(cases_dir.string() + ": cannot create output directory (" + ec.message() + ")");
 
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
   const auto n_cases = static_cast<std::size_t>(spec.cases);
   result.cases.resize(n_cases);
   int done = 0;
@@ -51,6 +54,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
         if (opt.progress) opt.progress("cases", ++done, spec.cases);
       });
 
+  const Clock::time_point t1 = Clock::now();
+  result.cases_wall_s = std::chrono::duration<double>(t1 - t0).count();
   const std::size_t n_ctl = spec.controllers.size();
   result.runs.resize(n_cases * n_ctl);
   done = 0;
@@ -67,6 +72,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
       [&](std::size_t) {
         if (opt.progress) opt.progress("runs", ++done, static_cast<int>(result.runs.size()));
       });
+  result.runs_wall_s = std::chrono::duration<double>(Clock::now() - t1).count();
   return result;
 }
 

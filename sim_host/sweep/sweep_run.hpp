@@ -30,6 +30,8 @@ struct SweepResult {
   // OUT/cases/case-NNNN.toml as the report prints it (relative to where twip-sim ran)
   std::string case_path(int index) const;
   std::string out_dir;
+  double cases_wall_s = 0.0;  // wall time making and writing the cases (report.md only)
+  double runs_wall_s = 0.0;   // wall time of the runs
 };
 
 struct SweepOptions {

@@ -56,7 +56,8 @@ void read_sweep(TomlFields& f, SweepSpec& s) {
       s.controllers.push_back(*c);
     }
   }
-  f.reject_unknown("cases, seed, duration, theta_b, controllers");
+  s.oracle_slope = f.optional_bool("oracle_slope").value_or(false);
+  f.reject_unknown("cases, seed, duration, theta_b, controllers, oracle_slope");
 }
 
 void read_ground(TomlFields& f, SweepSpec& s) {

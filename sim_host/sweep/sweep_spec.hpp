@@ -27,6 +27,7 @@ struct SweepSpec {
   double duration_s = 30.0;         // [sweep] duration, s per run
   double theta_b_rad = 0.0;         // [sweep] theta_b, release tilt
   std::vector<ControllerChoice> controllers;  // [sweep] controllers (default: the four)
+  bool oracle_slope = false;        // [sweep] oracle_slope: every case's controllers get the true slope
 
   // [ground]: each case draws one of `kinds` with equal odds.
   bool harmonic = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace twip::sim {
 
@@ -25,7 +26,7 @@ Percentiles percentiles(std::vector<double> v) {
   return p;
 }
 
-std::optional<Range> envelope(const std::vector<const SweepRun*>& runs, std::size_t p) {
+std::optional<Range> failure_free(const std::vector<const SweepRun*>& runs, std::size_t p) {
   const double nominal = perturbation_table()[p].nominal;
   double fail_below = -kInf, fail_above = kInf;
   for (const SweepRun* r : runs) {
@@ -76,9 +77,18 @@ std::vector<ControllerSummary> summarise_sweep(const SweepResult& result) {
       s.failed += r->failed();
       pos.push_back(r->failed() ? kInf : m.rms_pos_err_m);
       vel.push_back(r->failed() ? kInf : m.rms_vel_err_mps);
+      const std::string cause = m.ran_away_cause;
+      s.away_speed += cause == "speed";
+      s.away_velocity += cause == "velocity-error";
+      s.away_position += cause == "position-error";
       if (!r->failed()) {
         pos_up.push_back(m.rms_pos_err_m);
         tilt_up.push_back(m.max_abs_tilt_rad);
+        Envelope& e = s.envelope;
+        e.rms_pos_err_m = std::max(e.rms_pos_err_m, m.rms_pos_err_m);
+        e.max_pos_err_m = std::max(e.max_pos_err_m, m.max_pos_err_m);
+        e.max_vel_err_mps = std::max(e.max_vel_err_mps, m.max_vel_err_mps);
+        e.max_abs_tilt_rad = std::max(e.max_abs_tilt_rad, m.max_abs_tilt_rad);
       }
     }
     s.rms_pos_m = percentiles(pos);
@@ -86,7 +96,7 @@ std::vector<ControllerSummary> summarise_sweep(const SweepResult& result) {
     s.rms_pos_upright_m = percentiles(pos_up);
     s.max_tilt_upright_rad = percentiles(tilt_up);
     for (std::size_t p = 0; p < kPerturbationCount; ++p)
-      if (result.spec.ranges[p]) s.envelope[p] = envelope(runs, p);
+      if (result.spec.ranges[p]) s.failure_free[p] = failure_free(runs, p);
     std::vector<std::size_t> order(runs.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return worse(*runs[a], *runs[b]); });

@@ -5,10 +5,12 @@
 //   percentiles (nearest rank) of the RMS position/velocity error over ALL runs, a failed
 //            run ranking worst (+inf: a percentile that lands on one reads "failed", null in
 //            JSON), and over the upright runs alone.
-//   envelope per declared perturbation: the drawn values [lo, hi] around the nominal value
-//            with no failed run of this controller in between (the nearest failures on
-//            either side bound it); the whole drawn range when none failed. A marginal view:
-//            the other perturbations vary meanwhile.
+//   envelope the worst the upright runs got: max RMS and max position error, max velocity
+//            error, max tilt (a bound on what the controller did when it did not fail)
+//   failure-free range per declared perturbation: the drawn values [lo, hi] around the
+//            nominal value with no failed run of this controller in between (the nearest
+//            failures on either side bound it); the whole drawn range when none failed. A
+//            marginal view: the other perturbations vary meanwhile.
 //   worst    up to kWorstRuns runs: failures first (earliest end first), then by RMS
 //            position error.
 
@@ -26,12 +28,18 @@ struct Percentiles {
   double p50 = 0.0, p90 = 0.0, p95 = 0.0, max = 0.0;  // +inf: a failed run
 };
 
+struct Envelope {
+  double rms_pos_err_m = 0.0, max_pos_err_m = 0.0, max_vel_err_mps = 0.0, max_abs_tilt_rad = 0.0;
+};
+
 struct ControllerSummary {
   ControllerChoice controller = ControllerChoice::kLqr;
   int runs = 0, fell = 0, ran_away = 0, left_ground = 0, failed = 0;
+  int away_speed = 0, away_velocity = 0, away_position = 0;  // ran_away by the limit that fired
+  Envelope envelope{};
   Percentiles rms_pos_m, rms_vel_mps;           // all runs, failures worst
   Percentiles rms_pos_upright_m, max_tilt_upright_rad;
-  std::array<std::optional<Range>, kPerturbationCount> envelope{};
+  std::array<std::optional<Range>, kPerturbationCount> failure_free{};
   std::vector<std::size_t> worst;               // indices into SweepResult::runs
 };
 

@@ -203,3 +203,33 @@ TEST_CASE("run --controller all runs the four controllers on one scenario file")
   for (std::string l; std::getline(csv, l);) ++lines;
   CHECK(lines == 4001);
 }
+
+TEST_CASE("twip-sim sweep: a small sweep writes its outputs and plots; bad sweep input exits 2 with one line") {
+  const fs::path file = scratch() / "tiny-sweep.toml";
+  write(file, "[sweep]\ncases = 2\nseed = 3\nduration = 3.0\ncontrollers = [\"lqr\"]\n[ground]\nkinds = [\"piecewise\"]\n"
+              "[perturbations]\ngyro_bias = [-0.01, 0.01]\n");
+  const fs::path out = scratch() / "sweep-out";
+  const Outcome o = twip_sim("sweep '" + file.string() + "' --jobs 2 --out '" + out.string() + "'");
+  REQUIRE(o.exit_code == 0);
+  CHECK(o.out.find("2 cases x 1 controllers = 2 runs") != std::string::npos);
+  for (const char* f : {"sweep.json", "runs.csv", "report.md", "cases/case-0000.toml", "cases/case-0001.toml"})
+    CHECK(fs::exists(out / f));
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0)
+    for (const char* png : {"failure_rate.png", "rms_pos_cdf.png", "worst_cases.png"}) CHECK(fs::exists(out / png));
+  // AND the re-run command the report prints runs
+  const Outcome rerun = twip_sim("run '" + (out / "cases" / "case-0001.toml").string() + "' --controller lqr --no-plots --out '" +
+                                 (out / "rerun").string() + "'");
+  CHECK(rerun.exit_code == 0);
+
+  for (const std::string& bad : {std::string("sweep"), "sweep '" + file.string() + "' --jobs 0",
+                                 "sweep '" + file.string() + "' --cases x", std::string("sweep /nonexistent/sweep.toml")}) {
+    const Outcome e = twip_sim(bad);
+    INFO(bad << " -> " << e.err);
+    CHECK(e.exit_code == 2);
+    CHECK(one_line(e.err));
+  }
+  write(file, "[sweep]\ncases = 2\nseed = 3\nduration = 3.0\n[ground]\nkinds = [\"piecewise\"]\n[perturbations]\nm_b = [2, 1]\n");
+  const Outcome e = twip_sim("sweep '" + file.string() + "'");
+  CHECK(e.exit_code == 2);
+  CHECK(e.err.find(file.string() + ":8: key 'perturbations.m_b': lo must not exceed hi") != std::string::npos);
+}

@@ -28,6 +28,7 @@ TEST_CASE("issue 12 reproduction: paper-sine with a 0.05 rad/s gyro bias under s
   CHECK(m.ran_away);
   CHECK(m.left_ground);
   CHECK(m.duration_s < 30.0);
+  CHECK(std::string(m.ran_away_cause) != "");
   CHECK(m.rms_pos_err_m > 10.0);
 }
 
@@ -72,10 +73,23 @@ TEST_CASE("RunFailureMonitor: an excess must last hold_s without a break, then l
   CHECK_FALSE(mon.update(0.1, 0.0, 0.0, 0.0, 0.3, 0.0).ran_away);
   for (int k = 0; k < 10; ++k) CHECK_FALSE(mon.update(0.11 + k * 0.01, 0.0, 0.0, 0.0, 1.5, 0.0).ran_away);
   CHECK(mon.update(0.21, 0.0, 0.0, 0.0, 1.5, 0.0).ran_away);
+  CHECK(mon.failure().cause == RunFailure::Cause::kVelocityError);
   // THEN it stays latched once the excess is gone; flat ground is never left
   CHECK(mon.update(0.22, 1e6, 0.0, 0.0, 0.0, 0.0).ran_away);
   CHECK_FALSE(mon.failure().left_ground);
   CHECK(failure_name(mon.failure()) == "ran-away");
+}
+
+TEST_CASE("RunFailureMonitor: each limit counts its own ticks; a lost reference is a position-error runaway") {
+  RunFailureMonitor::Params p;
+  p.hold_s = 0.05;
+  p.tick_s = 0.01;
+  RunFailureMonitor mon(p, TerrainSpec{});
+  // GIVEN 3 m behind the reference at the right speed for 6 ticks
+  for (int k = 0; k < 5; ++k) CHECK_FALSE(mon.update(k * 0.01, 0.0, 0.0, 3.0, 0.3, 0.3).ran_away);
+  CHECK(mon.update(0.05, 0.0, 0.0, 3.0, 0.3, 0.3).ran_away);
+  CHECK(mon.failure().cause == RunFailure::Cause::kPositionError);
+  CHECK(std::string(cause_name(mon.failure().cause)) == "position-error");
 }
 
 TEST_CASE("RunFailureMonitor: the validated ground is harmonic's checked range and piecewise's corners") {
