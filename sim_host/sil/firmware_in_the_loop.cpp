@@ -45,21 +45,19 @@ const char* FirmwareInTheLoop::Params::validate() const {
 }
 
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params), drivers_(params.motors), loop_(params.loop), request_(params.command) {}
+    : params_(params), drivers_(params.motors), loop_(params.loop), command_(params.command) {}
 
 FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
-  Command command = request_.next();
-  if (oracle_slope_rad) {
-    command.slope_override = true;
-    command.slope_override_rad = *oracle_slope_rad;
-  }
+  command_.request = arm_.next();
+  command_.slope_override = oracle_slope_rad.has_value();
+  command_.slope_override_rad = oracle_slope_rad.value_or(0.0f);
   Tick t;
-  t.out = loop_.step(frame, command);
-  request_.saw(t.out.telemetry.mode);
-  t.released = request_.released();
+  t.out = loop_.step(frame, command_);
+  arm_.saw(t.out.telemetry.mode);
+  t.released = arm_.released();
   t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)
                                             : std::array<double, kWheelCount>{};
   return t;

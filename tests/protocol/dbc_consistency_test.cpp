@@ -9,6 +9,7 @@
 
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -55,6 +56,9 @@ std::vector<Sample> all_samples() {
   for (auto& s : odrive_samples(kRightMotorNodeId)) v.push_back(s);
 
   v.push_back({encode_sync(Sync{4000000000u}), {{"Tick", 4000000000.0}}});
+  // checksum from the Python reference implementation (see drive_command_test.cpp)
+  v.push_back({encode_drive_command(DriveCommand{-2.0f, 3.0f, OperatorRequest::kEstop, 15}),
+               {{"Speed_Target", -2.0}, {"Yaw_Rate_Target", 3.0}, {"Request", 3}, {"Counter", 15}, {"Checksum", 0xF0}}});
 
   ImuRaw imu;
   imu.gyro = {-32768, 123, 32767};
@@ -94,6 +98,19 @@ std::vector<Sample> all_samples() {
   v.push_back({encode_nmt(Nmt{NmtCommand::kStop, 0}), {{"Nmt_Command", 2}, {"Nmt_Node", 0}}});
   v.push_back({encode_trace_command(out),
                {{"Tau_Cmd", -37.5}, {"Mode", 3}, {"Fault", 6}, {"Enable", 0}, {"Saturated", 1}}});
+  TelemetryStatus st;
+  st.heading_rad = -1.25f;
+  st.yaw_rate_radps = 0.5f;
+  st.yaw_rate_ref_radps = -2.75f;
+  st.arm_ready = true;
+  st.link_fresh = true;
+  st.config_error = 2;
+  v.push_back({encode_telemetry_status(st),
+               {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 1},
+                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Error", 2}}});
+  v.push_back({encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300}),
+               {{"Bad_Checksum", 65535}, {"Out_Of_Range", 3}, {"Bad_Format", 513}, {"Repeated_Counter", 7},
+                {"Skipped_Counter", 255}}});
   return v;
 }
 
@@ -148,6 +165,13 @@ TEST_CASE("the DBC scale factors are the codecs' LSBs, in the project's units") 
   CHECK(factor(kTelemetryStateId, "Theta_B") == doctest::Approx(kTelemetryAngleLsbRad).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Torque_Left") == doctest::Approx(kTelemetryWheelTorqueLsbNm).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Tau_Cmd") == doctest::Approx(kTelemetryPlanarTorqueLsbNm).epsilon(1e-7));
+  CHECK(factor(kTelemetryStatusId, "Heading") == doctest::Approx(kTelemetryAngleLsbRad).epsilon(1e-7));
+  CHECK(factor(kTelemetryStatusId, "Yaw_Rate") == doctest::Approx(kTelemetryYawRateLsbRadps).epsilon(1e-7));
+  CHECK(dbc.at(kTelemetryStatusId).find("Yaw_Rate")->unit == "rad/s");
+  CHECK(factor(kDriveCommandId, "Speed_Target") == doctest::Approx(kDriveSpeedLsbMps).epsilon(1e-7));
+  CHECK(factor(kDriveCommandId, "Yaw_Rate_Target") == doctest::Approx(kDriveYawRateLsbRadps).epsilon(1e-7));
+  CHECK(dbc.at(kDriveCommandId).find("Speed_Target")->unit == "m/s");
+  CHECK(dbc.at(kDriveCommandId).find("Yaw_Rate_Target")->unit == "rad/s");
   CHECK(dbc.at(kImuGyroId).find("Gyro_X")->unit == "rad/s");
   CHECK(dbc.at(kImuAccelId).find("Accel_X")->unit == "m/s^2");
   CHECK(dbc.at(kTelemetryStateId).find("Alpha_Hat")->unit == "rad");
