@@ -39,13 +39,24 @@ struct AnimateArgs {
   double fps = 10.0;   // frames per simulated second
 };
 
-enum class CliCommand { kStudy, kDemo, kHelp, kRun, kAnimate };
+struct SweepArgs {
+  std::string sweep_file;
+  std::string out_dir = "out/sweep";
+  int jobs = 0;                  // --jobs N: threads (0 = one per core)
+  std::optional<int> cases;      // --cases N: overrides [sweep] cases
+  std::optional<uint64_t> seed;  // --seed N: overrides [sweep] seed
+  bool oracle_slope = false;     // --oracle-slope: [sweep] oracle_slope = true
+  bool plots = true;
+};
+
+enum class CliCommand { kStudy, kDemo, kHelp, kRun, kAnimate, kSweep };
 
 struct CliArgs {
   CliCommand command = CliCommand::kStudy;
   StudyArgs study;
   RunArgs run;
   AnimateArgs animate;
+  SweepArgs sweep;
 };
 
 CliArgs parse_cli(const std::vector<std::string>& args);  // args without argv[0]

@@ -44,6 +44,8 @@ void append_run_log_row(std::string& out, const RunLogRow& r) {
     out.push_back(',');
     append_digits(out, v);
   }
+  out.push_back(',');
+  out.append(r.failure);
   out.push_back('\n');
 }
 

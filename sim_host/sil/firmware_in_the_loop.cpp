@@ -19,7 +19,7 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
 
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
-  p.loop = ControlLoop::Params::for_robot(s.plant.robot.as<float>());
+  p.loop = ControlLoop::Params::for_robot(s.firmware_robot.as<float>());
   p.loop.allocator.max_torque_nm = static_cast<float>(s.plant.motor.torque_limit_nm);
   p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
   if (const char* bad = p.motors.validate())
@@ -48,12 +48,14 @@ const char* FirmwareInTheLoop::Params::validate() const {
 FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
     : params_(params), drivers_(params.motors), loop_(params.loop), command_(params.command) {}
 
-FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
+FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad) {
   SensorFrame frame = plant_frame;
   frame.wheel = drivers_.report(plant_frame.wheel);
 
-  Tick t;
   command_.request = arm_.next();
+  command_.slope_override = oracle_slope_rad.has_value();
+  command_.slope_override_rad = oracle_slope_rad.value_or(0.0f);
+  Tick t;
   t.out = loop_.step(frame, command_);
   arm_.saw(t.out.telemetry.mode);
   t.released = arm_.released();

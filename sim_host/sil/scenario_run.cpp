@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "sim_host/mujoco/sim_plant.hpp"
@@ -14,7 +15,7 @@ namespace twip::sim {
 
 TickController zero_torque_controller(const Scenario& scenario) {
   const ReferenceSpec ref = scenario.reference;
-  return [ref](const SensorFrame&, double t_s, const PlantState&) {
+  return [ref](const SensorFrame&, double t_s, const PlantState&, const PlantKinematics&) {
     TickDecision d;
     d.pos_ref_m = ref.speed_mps * t_s;
     d.vel_ref_mps = ref.speed_mps;
@@ -52,9 +53,12 @@ TickController scenario_controller(const Scenario& scenario) {
   const double r = scenario.plant.robot.r;
   const ReferenceSpec ref = scenario.reference;
   auto offset_m = std::make_shared<double>(0.0);
-  return [fw, offset_m, r, ref](const SensorFrame& frame, double t_s, const PlantState& plant) {
+  const bool oracle = scenario.oracle_slope;
+  return [fw, offset_m, r, ref, oracle](const SensorFrame& frame, double t_s, const PlantState& plant,
+                                        const PlantKinematics& kin) {
     fw->set_yaw_rate_target(static_cast<float>(ref.yaw_rate_at(t_s)));
-    const FirmwareInTheLoop::Tick t = fw->step(frame);
+    const FirmwareInTheLoop::Tick t =
+        fw->step(frame, oracle ? std::optional<float>(static_cast<float>(kin.alpha_rad)) : std::nullopt);
     const Telemetry& tm = t.out.telemetry;
     const FirmwareReport report{tm.mode,           tm.pos_m,          tm.tau_cmd_nm,
                                 tm.pos_ref_m,      tm.vel_ref_mps,    tm.theta_b_ref_rad,
@@ -84,6 +88,10 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
   const double r = s.plant.robot.r;
   const int ticks = static_cast<int>(std::llround(s.run.duration_s / s.plant.tick_s));
 
+  RunFailureMonitor::Params fp;
+  fp.tick_s = s.plant.tick_s;
+  RunFailureMonitor monitor(fp, s.plant.terrain);
+
   RunResult result;
   result.start_energy_j = plant.energy_j();
   while (result.ticks < ticks) {
@@ -94,7 +102,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       break;
     }
     const double t = plant.time_s();
-    const TickDecision d = controller(sensors.update(x, kin), t, x);
+    const TickDecision d = controller(sensors.update(x, kin), t, x, kin);
     if (d.hold) {
       if (++result.held_ticks > kMaxHoldTicks)
         throw ScenarioError(s.path + ": the controller never released the robot (still held after " +
@@ -103,6 +111,8 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
     }
     plant.step(d.tau_nm);
     ++result.ticks;
+    const RunFailure& failure =
+        monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps);
     if (log || sink) {
       RunLogRow row;
       row.t_s = t;
@@ -129,10 +139,13 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       row.plane_y_m = kin.plane_y_m;
       row.tau_left_nm = plant.applied_torque_nm()[0];
       row.tau_right_nm = plant.applied_torque_nm()[1];
+      row.failure = failure_name(failure);
       if (log) log->append(row);
       if (sink) sink(row);
     }
+    if (failure.left_ground) break;
   }
+  result.failure = monitor.failure();
   if (!result.fell && std::fabs(plant.state().theta_b) >= kFallTiltRad) result.fell = true;
   result.end_time_s = plant.time_s();
   result.end_x_m = plant.kinematics().x_m;

@@ -41,13 +41,13 @@ TEST_CASE("a run-log row prints the DESIGN.md columns in order, at 9 significant
   // THEN it is exactly this line
   CHECK(out ==
         "0.001,0.333333333,-2.5,0.1,0.2,-0.3,4,5e-12,38,37.5,123456789,0,0.3,0.3,-0.05,0.09,balance,"
-        "1.5,-0.25,0.5,2,-3,18.5,19\n");
-  // AND the header starts with DESIGN.md section 5's 17 columns, column for column, and the
-  // yaw and plane columns follow
+        "1.5,-0.25,0.5,2,-3,18.5,19,none\n");
+  // AND the header starts with DESIGN.md section 5's 17 columns, column for column, then the
+  // yaw and plane columns and the failure verdict follow
   CHECK(std::string(kRunLogHeader) ==
         "t_s,x_m,z_m,alpha_rad,theta_b_rad,dtheta_b_radps,theta_w_rad,dtheta_w_radps,tau_cmd_nm,"
         "tau_applied_nm,pos_m,pos_ref_m,vel_mps,vel_ref_mps,theta_b_ref_rad,alpha_hat_rad,mode,"
-        "psi_rad,dpsi_radps,dpsi_ref_radps,plane_x_m,plane_y_m,tau_left_nm,tau_right_nm");
+        "psi_rad,dpsi_radps,dpsi_ref_radps,plane_x_m,plane_y_m,tau_left_nm,tau_right_nm,failure");
   CHECK(std::string(mode_name(twip::Mode::kFault)) == "fault");
 }
 
