@@ -16,6 +16,7 @@ set_property(CACHE TWIP_TARGET PROPERTY STRINGS host stm32f4)
 option(TWIP_BUILD_TESTS "Build the doctest suites and register them with ctest" ON)
 option(TWIP_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(TWIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TWIP_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 set(TWIP_CONTROL_RATE_HZ 1000 CACHE STRING "Control loop rate in Hz (compile-time)")
 
 include(TwipDependencies)
@@ -27,7 +28,14 @@ if(TWIP_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex,
   # std::function) under the sanitizers; they stay warnings there, not errors.
-  add_compile_options(-Wno-error=maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=maybe-uninitialized)
+  endif()
+endif()
+
+if(TWIP_BUILD_FUZZ)
+  # Every library gets libFuzzer's coverage instrumentation; only the targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(hal)
@@ -39,6 +47,9 @@ if(TWIP_TARGET STREQUAL "host")
   if(TWIP_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+  elseif(TWIP_BUILD_FUZZ)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
   endif()
 else()
   # Cross build: the images, and ctest entries that run them under qemu-system-arm.

@@ -4,7 +4,11 @@
 #   dev.sh test    build everything and run the whole test suite through ctest: the host
 #                  tree, then the cross trees (board image, QEMU images, target test
 #                  images) and ctest --preset qemu (labels target and pil, under QEMU)
+#                  and the fuzz tree (ctest --preset fuzz: every corpus and crash
+#                  reproducer replayed, each fuzz target run 10 s, under ASan + UBSan)
 #   dev.sh asan    the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   dev.sh fuzz [SECONDS]  every libFuzzer target for SECONDS each (default 60): new
+#                  coverage merged into tests/fuzz/corpus/, crashes into tests/fuzz/crashes/
 #   dev.sh bench   build and run the benchmarks (figures quoted in README.md)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,6 +31,11 @@ case "${1:-}" in
     "$root/toolchain/install-deps.sh" host
     configure_build host
     ctest --preset host -j "$jobs"
+    "$root/toolchain/install-deps.sh" fuzz
+    fuzz_start=$(date +%s)
+    configure_build fuzz
+    ctest --preset fuzz -j "$jobs"
+    echo "dev.sh: fuzz build + corpus replay + fuzz runs took $(( $(date +%s) - fuzz_start )) s"
     "$root/toolchain/install-deps.sh" cross
     cross_start=$(date +%s)
     configure_build stm32f4
@@ -41,6 +50,12 @@ case "${1:-}" in
     configure_build host-asan
     ctest --preset host-asan -j "$jobs"
     ;;
+  fuzz)
+    "$root/toolchain/install-deps.sh" host
+    "$root/toolchain/install-deps.sh" fuzz
+    configure_build fuzz
+    "$root/tests/fuzz/fuzz_all.sh" "${2:-60}"
+    ;;
   bench)
     "$root/toolchain/install-deps.sh" host
     configure_build host
@@ -49,7 +64,7 @@ case "${1:-}" in
     done
     ;;
   *)
-    echo "usage: toolchain/dev.sh study|test|asan|bench" >&2
+    echo "usage: toolchain/dev.sh study|test|asan|fuzz [SECONDS]|bench" >&2
     exit 2
     ;;
 esac

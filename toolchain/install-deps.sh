@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages a twip build needs, skipping what is present.
-# Usage: toolchain/install-deps.sh host|cross|all
+# Usage: toolchain/install-deps.sh host|cross|fuzz|all
 # Idempotent and non-interactive; runs apt-get update only when something is missing.
 set -euo pipefail
 
@@ -8,12 +8,15 @@ host_pkgs=(cmake g++ make pkg-config libeigen3-dev doctest-dev libtomlplusplus-d
            libbenchmark-dev python3-matplotlib python3-numpy)
 cross_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm binutils-arm-none-eabi)
+# The fuzz preset (tests/fuzz): clang 14 with libFuzzer and the sanitizer runtimes.
+fuzz_pkgs=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
 
 case "${1:-host}" in
   host) want=("${host_pkgs[@]}") ;;
   cross) want=("${cross_pkgs[@]}") ;;
-  all) want=("${host_pkgs[@]}" "${cross_pkgs[@]}") ;;
-  *) echo "install-deps.sh: unknown set '$1' (expected host, cross or all)" >&2; exit 2 ;;
+  fuzz) want=("${fuzz_pkgs[@]}") ;;
+  all) want=("${host_pkgs[@]}" "${cross_pkgs[@]}" "${fuzz_pkgs[@]}") ;;
+  *) echo "install-deps.sh: unknown set '$1' (expected host, cross, fuzz or all)" >&2; exit 2 ;;
 esac
 
 missing=()

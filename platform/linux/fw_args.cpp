@@ -1,5 +1,8 @@
 #include "platform/linux/fw_args.hpp"
 
+#include <cmath>
+
+#include "firmware/control/reference_generator.hpp"
 #include "platform/linux/flag_number.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
@@ -61,6 +64,10 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       a.scenario_file = value();
     } else if (f == "--speed") {
       a.speed_mps = number(f, value());
+      const double limit = ReferenceGenerator::Params{}.max_speed_mps;
+      if (!(std::fabs(*a.speed_mps) <= limit))
+        throw FwUsageError("--speed: beyond the firmware's limit of " + std::to_string(limit).substr(0, 4) +
+                           " m/s (ReferenceGenerator max_speed_mps)");
     } else if (f == "--priority") {
       a.priority = static_cast<int>(flag_whole<FwUsageError>(f, value(), 1, 99));
     } else if (f == "--no-trace") {

@@ -9,12 +9,14 @@
 #include <vector>
 
 #include "sim_host/bus/bus_faults.hpp"
+#include "sim_host/scenario/one_line.hpp"
 
 namespace twip::platform {
 
+// One line whatever the arguments hold (an argument may contain a newline).
 class PlantUsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit PlantUsageError(const std::string& what) : std::runtime_error(sim::one_line(what)) {}
 };
 
 struct PlantArgs {

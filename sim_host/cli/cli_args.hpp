@@ -9,13 +9,15 @@
 #include <vector>
 
 #include "sim_host/cli/study.hpp"
+#include "sim_host/scenario/one_line.hpp"
 #include "sim_host/scenario/scenario.hpp"
 
 namespace twip::sim {
 
+// One line whatever the arguments hold (an argument may contain a newline).
 class UsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& what) : std::runtime_error(sim::one_line(what)) {}
 };
 
 // Options shared by the study and `run`.

@@ -76,6 +76,13 @@ int study_command(const CliArgs& cli, const std::string& command) {
     return bad_input(e.what());
   }
   const double sim_s = seconds_since(t0);
+  for (const RunMetrics& m : runs) {
+    if (m.window_s > 0.0) continue;
+    std::fprintf(stderr,
+                 "twip-sim: warning: %s/%s: the run (%.3g s) ended inside the %.3g s start window: no tracking "
+                 "error was measured (summary.json: window_s 0, errors null)\n",
+                 m.scenario.c_str(), m.controller.c_str(), m.duration_s, spec.start_window_s);
+  }
   std::cout << comparison_text(runs);
 
   ReportContext ctx;

@@ -27,9 +27,19 @@ std::string at_x(double x) {
 // Scans the grid and names the worst point (a steepest slope or a sharpest valley), so the
 // x reported is where the violation peaks, not where the grid first meets it.
 std::string check_harmonic(const TerrainSpec& spec, double r) {
+  if (static_cast<double>(spec.terms.size()) > kHarmonicMaxTerms) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "harmonic terrain has %zu terms, at most %.0f are allowed", spec.terms.size(),
+                  kHarmonicMaxTerms);
+    return buf;
+  }
   for (const HarmonicTerm& t : spec.terms) {
-    if (!(t.wavelength_m > 0.0) || !std::isfinite(t.wavelength_m))
-      return "harmonic term wavelength must be > 0";
+    if (!(t.wavelength_m >= kHarmonicMinWavelength_m) || !std::isfinite(t.wavelength_m)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "harmonic term wavelength %.3g m is below %.3g m (surface texture, not ground)",
+                    t.wavelength_m, kHarmonicMinWavelength_m);
+      return buf;
+    }
     if (!std::isfinite(t.amplitude_m) || !std::isfinite(t.phase_rad))
       return "harmonic term amplitude and phase must be finite";
   }

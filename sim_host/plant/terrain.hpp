@@ -70,12 +70,19 @@ class HarmonicGround {
 inline constexpr double kHarmonicCheckMin_m = -100.0;
 inline constexpr double kHarmonicCheckMax_m = 100.0;
 inline constexpr int kHarmonicGridPerWavelength = 400;
+// Bounds on a harmonic ground that keep its validation (and every plant step) bounded in
+// time: at most kHarmonicMaxTerms terms x 800 000 grid points. A wavelength below 0.1 m is
+// surface texture, not ground the rigid-wheel contact describes: eq (12) allows it at most
+// lambda^2 / (4 pi^2 r) of amplitude, 2.4 mm for the paper's wheel.
+inline constexpr double kHarmonicMinWavelength_m = 0.1;
+inline constexpr double kHarmonicMaxTerms = 32;
 
 // "" when the terrain is valid, else one line naming the x of the violation:
 // |slope| <= alpha_max everywhere (eq 12/13), radius of curvature >= the wheel radius where
 // the ground is concave (eq 12), and piecewise segments long enough for the wheel to sit
 // between their concave corners. Also rejects malformed specs (non-finite values,
-// non-increasing x, fewer than two points, non-positive wavelength).
+// non-increasing x, fewer than two points, a wavelength below kHarmonicMinWavelength_m,
+// more than kHarmonicMaxTerms terms).
 std::string terrain_violation(const TerrainSpec& spec,
                               double wheel_radius_m = PlantRobotParams{}.r);
 

@@ -45,6 +45,7 @@ RunMetrics MetricsAccumulator::finish(const std::string& scenario, const std::st
   m.max_abs_tilt_rad = max_tilt_;
   if (window_rows_ == 0) return m;
   const double n = static_cast<double>(window_rows_);
+  m.window_s = n * p_.tick_s;
   m.rms_pos_err_m = std::sqrt(sum_pos2_ / n);
   m.max_pos_err_m = max_pos_;
   m.rms_vel_err_mps = std::sqrt(sum_vel2_ / n);

@@ -34,6 +34,10 @@ struct RunMetrics {
   double torque_tv_nmps = 0.0;
   double sat_fraction = 0.0;       // of the ticks in the window
   double rms_slope_err_rad = 0.0;
+  // Simulated time inside the measurement window (after the start window). 0: the run ended
+  // inside the start window, no tracking metric was measured (summary.json writes them as
+  // null and twip-sim warns), which is not the same as zero error.
+  double window_s = 0.0;
   // Not in summary.json (DESIGN.md fixes its keys): for smc and smc-epe, the fraction of
   // ticks in the window at which the SMC's model inversion is guarded (eq 18, |c g-hat| below
   // its floor), evaluated at the logged pitch and the slope the law assumes; -1 otherwise.

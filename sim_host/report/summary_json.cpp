@@ -5,16 +5,13 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace twip::sim {
 
 namespace {
 
 void number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
   std::array<char, 32> buf{};
   const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   out.append(buf.data(), res.ptr);
@@ -52,7 +49,7 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
     string(out, m.controller);
     out += ", \"fell\": ";
     out += m.fell ? "true" : "false";
-    const std::array<std::pair<const char*, double>, 10> fields{{
+    const std::array<std::pair<const char*, double>, 11> fields{{
         {"duration_s", m.duration_s},
         {"rms_pos_err_m", m.rms_pos_err_m},
         {"max_pos_err_m", m.max_pos_err_m},
@@ -63,12 +60,21 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
         {"torque_tv_nmps", m.torque_tv_nmps},
         {"sat_fraction", m.sat_fraction},
         {"rms_slope_err_rad", m.rms_slope_err_rad},
+        {"window_s", m.window_s},
     }};
     for (const auto& [key, v] : fields) {
       out += ", \"";
       out += key;
       out += "\": ";
-      number(out, v);
+      const std::string_view k = key;
+      if (m.window_s == 0.0 && k != "duration_s" && k != "max_abs_tilt_rad" && k != "window_s") {
+        out += "null";  // not measured: the run ended inside the start window
+      } else if (!std::isfinite(v)) {
+        throw std::runtime_error("summary.json: " + m.scenario + "/" + m.controller + ": metric " + key +
+                                 " is not finite; a diverged run is not a result (not written)");
+      } else {
+        number(out, v);
+      }
     }
     out += "}";
   }

@@ -1,7 +1,10 @@
 #pragma once
-// out/summary.json: {"runs": [{...}]} with exactly the keys of DESIGN.md section 5, in that
-// order, one run per line. Numbers are std::to_chars shortest round-trip form (the same
-// bytes on every run); a non-finite number (never expected) is written as null.
+// out/summary.json: {"runs": [{...}]} with the keys of DESIGN.md section 5, in that order,
+// then window_s (the measured time after the start window), one run per line. Numbers are
+// std::to_chars shortest round-trip form (the same bytes on every run). A run that ended
+// inside the start window (window_s = 0) has its tracking metrics written as null: not
+// measured. A non-finite metric is never written: summary_json throws std::runtime_error
+// naming the run and the key.
 
 #include <string>
 #include <vector>

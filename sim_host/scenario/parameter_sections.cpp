@@ -1,8 +1,10 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
 
 namespace twip::sim {
@@ -10,7 +12,14 @@ namespace twip::sim {
 namespace {
 
 void set_if(TomlFields& f, std::string_view key, Bound bound, double& out) {
-  if (const auto v = f.optional_number(key, bound)) out = *v;
+  if (const auto v = f.optional_number(key, bound)) out = enveloped(f, key, *v);
+}
+
+// An integer count whose range is the envelope's.
+std::optional<int64_t> optional_count(TomlFields& f, std::string_view key) {
+  const auto n = f.optional_integer(key, std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::max());
+  if (n) enveloped(f, key, static_cast<double>(*n));
+  return n;
 }
 
 template <std::size_t N>
@@ -19,10 +28,16 @@ void set_vector_if(TomlFields& f, std::string_view key, std::array<double, N>& o
   if (!a) return;
   if (a->size() != N) f.fail(key, "expected an array of " + std::to_string(N) + " numbers");
   for (std::size_t i = 0; i < N; ++i)
-    out[i] = number_value(f.file(), *a->get(i), f.key_path(key), Bound::kFinite);
+    out[i] = enveloped(f, key, number_value(f.file(), *a->get(i), f.key_path(key), Bound::kFinite));
 }
 
 }  // namespace
+
+double enveloped(TomlFields& f, std::string_view key, double value) {
+  const PhysicalRange& range = physical_range(f.key_path(key));
+  if (!within(range, value)) f.fail(key, range_message(range));
+  return value;
+}
 
 void read_robot(TomlFields& f, PlantRobotParams& p) {
   set_if(f, "m_w", Bound::kPositive, p.m_w);
@@ -60,7 +75,8 @@ void read_motor(TomlFields& f, MotorParams& m) {
 
 void read_sensors(TomlFields& f, SensorSuite::Params& s) {
   // `noise` scales every noise source at once: 1 = the BMI088-like defaults, 0 = none.
-  if (const auto scale = f.optional_number("noise", Bound::kNonNegative)) {
+  if (auto scale = f.optional_number("noise", Bound::kNonNegative)) {
+    enveloped(f, "noise", *scale);
     s.imu.gyro_noise_density *= *scale;
     s.imu.accel_noise_density *= *scale;
     s.wheel.velocity_noise_radps *= *scale;
@@ -71,8 +87,8 @@ void read_sensors(TomlFields& f, SensorSuite::Params& s) {
   set_vector_if(f, "mount", mount);
   s.imu.mount_along_m = mount[0];
   s.imu.mount_forward_m = mount[1];
-  if (const auto n = f.optional_integer("latency", 0, 1000)) s.imu.latency_ticks = static_cast<int>(*n);
-  if (const auto n = f.optional_integer("counts_per_rev", 1, int64_t{1} << 30))
+  if (const auto n = optional_count(f, "latency")) s.imu.latency_ticks = static_cast<int>(*n);
+  if (const auto n = optional_count(f, "counts_per_rev"))
     s.wheel.counts_per_rev = static_cast<int32_t>(*n);
   if (const auto n = f.optional_integer("encoder_offset", std::numeric_limits<int32_t>::min(),
                                         std::numeric_limits<int32_t>::max()))

@@ -5,11 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim_host/scenario/one_line.hpp"
+
 namespace twip::sim {
 
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ScenarioError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 }  // namespace twip::sim

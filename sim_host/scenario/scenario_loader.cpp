@@ -7,26 +7,22 @@
 #include <numbers>
 #include <sstream>
 
+#include "firmware/control/reference_generator.hpp"
 #include "sim_host/plant/terrain.hpp"
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
 
 namespace twip::sim {
 
 namespace {
 
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
 InitialCondition read_initial(TomlFields& f) {
   InitialCondition ic;
-  ic.x_m = f.number("x", Bound::kFinite);
+  ic.x_m = enveloped(f, "x", f.number("x", Bound::kFinite));
   ic.theta_b_rad = f.number("theta_b", Bound::kFinite);
   if (std::fabs(ic.theta_b_rad) >= std::numbers::pi / 2) f.fail("theta_b", "must be within (-pi/2, pi/2)");
-  ic.dtheta_b_radps = f.optional_number("dtheta_b", Bound::kFinite).value_or(0.0);
-  ic.speed_mps = f.optional_number("speed", Bound::kFinite).value_or(0.0);
+  ic.dtheta_b_radps = enveloped(f, "dtheta_b", f.optional_number("dtheta_b", Bound::kFinite).value_or(0.0));
+  ic.speed_mps = enveloped(f, "speed", f.optional_number("speed", Bound::kFinite).value_or(0.0));
   f.reject_unknown("x, theta_b, dtheta_b, speed");
   return ic;
 }
@@ -34,7 +30,12 @@ InitialCondition read_initial(TomlFields& f) {
 ReferenceSpec read_reference(TomlFields& f) {
   ReferenceSpec ref;
   ref.speed_mps = f.number("speed", Bound::kFinite);
+  if (!within(physical_range("reference.speed"), ref.speed_mps))
+    f.fail("speed", "|speed| " + std::to_string(std::fabs(ref.speed_mps)) + " m/s is beyond the firmware's limit of " +
+                        std::to_string(ReferenceGenerator::Params{}.max_speed_mps) +
+                        " m/s (ReferenceGenerator max_speed_mps): the firmware would clamp it");
   ref.position_m = f.optional_number("position", Bound::kFinite);
+  if (ref.position_m) enveloped(f, "position", *ref.position_m);
   if (ref.position_m && !(ref.speed_mps > 0.0)) f.fail("speed", "must be positive (the speed limit of the move to 'position')");
   f.reject_unknown("speed, position");
   return ref;
@@ -48,10 +49,12 @@ ControllerChoice read_controller(TomlFields& f) {
   return *choice;
 }
 
-RunSpec read_run(TomlFields& f) {
+RunSpec read_run(TomlFields& f, double tick_s) {
   RunSpec run;
   run.duration_s = f.number("duration", Bound::kPositive);
   if (run.duration_s > 1e6) f.fail("duration", "must be at most 1e6 s");
+  if (run.duration_s < tick_s)
+    f.fail("duration", "must be at least one control tick (" + std::to_string(tick_s) + " s): a shorter run runs no tick");
   run.seed = static_cast<uint64_t>(f.integer("seed", 0, std::numeric_limits<int64_t>::max()));
   f.reject_unknown("duration, seed");
   return run;
@@ -63,7 +66,7 @@ void check_terrain(TomlFields& root, TomlFields& terrain, const Scenario& s) {
                     : s.plant.terrain.kind == TerrainKind::kHarmonic ? "terms"
                                                                      : "slope";
   const std::string violation = terrain_violation(s.plant.terrain, s.plant.robot.r);
-  if (!violation.empty()) terrain.fail(terrain.node(key) ? key : "kind", one_line(violation));
+  if (!violation.empty()) terrain.fail(terrain.node(key) ? key : "kind", violation);
   const auto& pts = s.plant.terrain.points;
   if (s.plant.terrain.kind == TerrainKind::kPiecewise &&
       (s.initial.x_m < pts.front().first || s.initial.x_m > pts.back().first)) {
@@ -80,7 +83,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     doc = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     throw ScenarioError(file + ":" + std::to_string(e.source().begin.line) +
-                        ": malformed TOML: " + one_line(std::string(e.description())));
+                        ": malformed TOML: " + std::string(e.description()));
   }
 
   Scenario s;
@@ -97,7 +100,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   TomlFields controller(file, "controller", root.table("controller"));
   s.controller = read_controller(controller);
   TomlFields run(file, "run", root.table("run"));
-  s.run = read_run(run);
+  s.run = read_run(run, s.plant.tick_s);
 
   if (const toml::table* t = root.optional_table("robot")) {
     TomlFields robot(file, "robot", *t);
@@ -124,6 +127,11 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   // Per-key checks above cover these; the validators are the last word on combinations.
   if (const char* bad = s.plant.robot.validate()) root.fail("robot", std::string("invalid robot parameter ") + bad);
   if (const char* bad = s.sensors.validate()) root.fail("sensors", std::string("invalid sensor parameter ") + bad);
+  if (const EnvelopeViolation v = envelope_violation(s); !v.ok()) {
+    const std::string table = v.key.substr(0, v.key.find('.'));
+    const toml::node* at = doc[table][v.key.substr(table.size() + 1)].node();
+    fail_at(file, at ? at : doc.get(table), v.key, v.reason);
+  }
   return s;
 }
 

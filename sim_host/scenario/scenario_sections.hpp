@@ -7,6 +7,10 @@
 
 namespace twip::sim {
 
+// `value` of `key` (read from `f`) inside its physical envelope (physical_envelope.hpp), or
+// a ScenarioError at the key's line.
+double enveloped(TomlFields& f, std::string_view key, double value);
+
 TerrainSpec read_terrain(TomlFields& terrain);
 void read_robot(TomlFields& robot, PlantRobotParams& params);
 void read_plant(TomlFields& plant, PlantConfig& config);

@@ -2,11 +2,20 @@
 #include <numbers>
 #include <string>
 
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
 
 namespace twip::sim {
 
 namespace {
+
+// A term's or corner's key is an array element ("terrain.terms[3].wavelength"); its range is
+// the envelope's "terrain.<name>".
+double within_terrain(const TomlFields& f, std::string_view name, double value) {
+  const PhysicalRange& range = physical_range("terrain." + std::string(name));
+  if (!within(range, value)) f.fail(name, range_message(range));
+  return value;
+}
 
 HarmonicTerm read_term(const std::string& file, const toml::node& node, const std::string& path) {
   const auto* t = node.as_table();
@@ -16,8 +25,8 @@ HarmonicTerm read_term(const std::string& file, const toml::node& node, const st
   const std::string kind = f.string("kind");
   if (kind != "cos" && kind != "sin") f.fail("kind", "must be \"cos\" or \"sin\", got \"" + kind + "\"");
   term.is_sin = kind == "sin";
-  term.amplitude_m = f.number("amplitude", Bound::kFinite);
-  term.wavelength_m = f.number("wavelength", Bound::kPositive);
+  term.amplitude_m = within_terrain(f, "amplitude", f.number("amplitude", Bound::kFinite));
+  term.wavelength_m = within_terrain(f, "wavelength", f.number("wavelength", Bound::kPositive));
   term.phase_rad = f.optional_number("phase", Bound::kFinite).value_or(0.0);
   f.reject_unknown("kind, amplitude, wavelength, phase");
   return term;
@@ -26,8 +35,11 @@ HarmonicTerm read_term(const std::string& file, const toml::node& node, const st
 std::pair<double, double> read_point(const std::string& file, const toml::node& node, const std::string& path) {
   const auto* a = node.as_array();
   if (!a || a->size() != 2) fail_at(file, &node, path, "expected a corner [x, z] of two numbers");
-  return {number_value(file, *a->get(0), path, Bound::kFinite),
-          number_value(file, *a->get(1), path, Bound::kFinite)};
+  const PhysicalRange& range = physical_range("terrain.corner");
+  const std::pair<double, double> p{number_value(file, *a->get(0), path, Bound::kFinite),
+                                    number_value(file, *a->get(1), path, Bound::kFinite)};
+  if (!within(range, p.first) || !within(range, p.second)) fail_at(file, &node, path, range_message(range));
+  return p;
 }
 
 }  // namespace
@@ -45,9 +57,10 @@ TerrainSpec read_terrain(TomlFields& f) {
     f.reject_unknown("kind, slope, alpha_max");
   } else if (kind == "harmonic") {
     spec.kind = TerrainKind::kHarmonic;
-    spec.a0_m = f.optional_number("a0", Bound::kFinite).value_or(0.0);
+    spec.a0_m = within_terrain(f, "a0", f.optional_number("a0", Bound::kFinite).value_or(0.0));
     const toml::array& terms = f.array("terms");
     if (terms.empty()) f.fail("terms", "needs at least one term");
+    within_terrain(f, "terms", static_cast<double>(terms.size()));
     for (std::size_t i = 0; i < terms.size(); ++i)
       spec.terms.push_back(read_term(f.file(), *terms.get(i), f.key_path("terms") + "[" + std::to_string(i) + "]"));
     f.reject_unknown("kind, a0, terms, alpha_max");
@@ -55,6 +68,7 @@ TerrainSpec read_terrain(TomlFields& f) {
     spec.kind = TerrainKind::kPiecewise;
     const toml::array& points = f.array("points");
     if (points.size() < 2) f.fail("points", "needs at least two corners");
+    within_terrain(f, "points", static_cast<double>(points.size()));
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::string path = f.key_path("points") + "[" + std::to_string(i) + "]";
       spec.points.push_back(read_point(f.file(), *points.get(i), path));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim_host/plant/sensors/sensor_suite.hpp"
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
@@ -72,6 +73,8 @@ TwipPlant make_plant(const Scenario& s) {
 }  // namespace
 
 RunResult run_scenario(const Scenario& s, const TickController& controller, RunLog* log, const RowSink& sink) {
+  // The loader checked the file; overrides and the controller chosen since are checked here.
+  if (const EnvelopeViolation v = envelope_violation(s); !v.ok()) throw ScenarioError(s.path + ": " + v.text());
   TwipPlant plant = make_plant(s);
   SensorSuite sensors(s.sensors, s.run.seed);
   const double r = s.plant.robot.r;

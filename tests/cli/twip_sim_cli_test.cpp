@@ -62,6 +62,8 @@ TEST_CASE("bad input exits 2 with one line on stderr naming what is wrong") {
   const fs::path dir = scratch();
   write(dir / "malformed.toml", "[terrain\nkind = \"flat\"\n");
   write(dir / "unknown.toml", std::string(kFlatScenario) + "colour = \"red\"\n");
+  std::string fast = kFlatScenario;
+  write(dir / "fast.toml", fast.replace(fast.find("speed = 0.3"), 11, "speed = 1.5"));
   struct Case {
     std::string args;
     std::string names;
@@ -86,6 +88,13 @@ TEST_CASE("bad input exits 2 with one line on stderr naming what is wrong") {
            Case{"--out", "'--out' needs a value"},
            Case{"demo now", "'demo' takes no arguments"},
            Case{"run '" + sc + "' '" + sc + "'", "takes one scenario file"},
+           // a run shorter than one tick ran zero ticks and reported zero errors
+           Case{"run '" + sc + "' --duration 0.0001", "run.duration = 0.0001: must be within [0.001"},
+           // a planar budget of 1 mN m is a units mistake, not a motor
+           Case{"run '" + sc + "' --torque-limit 0.001", "motor.torque_limit = 0.0005"},
+           Case{"run '" + (dir / "fast.toml").string() + "'", "beyond the firmware's limit of 1"},
+           // an argument holding a newline cannot split the error line
+           Case{"'frob\nnicate'", "unknown command 'frob nicate'"},
        }) {
     // WHEN twip-sim is called with the bad input
     const Outcome o = twip_sim(c.args);
@@ -96,6 +105,28 @@ TEST_CASE("bad input exits 2 with one line on stderr naming what is wrong") {
     CHECK(one_line(o.err));
     CHECK(o.err.find(c.names) != std::string::npos);
   }
+}
+
+TEST_CASE("a run that ends inside the start window says so: a warning, window_s 0 and null errors") {
+  // GIVEN a 1.5 s run: the 2 s start window holds all of it
+  const fs::path dir = scratch();
+  write(dir / "short.toml", kFlatScenario);
+  const Outcome o = twip_sim("run '" + (dir / "short.toml").string() + "' --duration 1.5 --no-plots --out '" +
+                             (dir / "short-out").string() + "'");
+  INFO(o.err);
+  REQUIRE(o.exit_code == 0);
+  // THEN stderr warns, and summary.json writes no zero errors
+  CHECK(o.err.find("warning: short/none: the run (1.5 s) ended inside the 2 s start window") != std::string::npos);
+  const std::string json = slurp(dir / "short-out" / "summary.json");
+  CHECK(json.find("\"rms_pos_err_m\": null") != std::string::npos);
+  CHECK(json.find("\"window_s\": 0}") != std::string::npos);
+  CHECK(json.find("\"duration_s\": 1.5") != std::string::npos);
+  // AND a run past the window measures it and does not warn
+  const Outcome longer = twip_sim("run '" + (dir / "short.toml").string() + "' --duration 3 --no-plots --out '" +
+                                  (dir / "long-out").string() + "'");
+  REQUIRE(longer.exit_code == 0);
+  CHECK(longer.err.find("warning") == std::string::npos);
+  CHECK(slurp(dir / "long-out" / "summary.json").find("\"window_s\": 1") != std::string::npos);
 }
 
 TEST_CASE("--help prints the usage and exits 0") {

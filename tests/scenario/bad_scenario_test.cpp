@@ -3,6 +3,8 @@
 #include <string>
 
 #include "scenario_files.hpp"
+#include "sim_host/plant/terrain.hpp"
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 
 using namespace twip::sim;
@@ -127,4 +129,87 @@ TEST_CASE("malformed TOML, unknown names and missing files give one line naming 
   } catch (const ScenarioError& e) {
     CHECK(std::string(e.what()).rfind("/nonexistent/dir/x.toml: ", 0) == 0);
   }
+}
+
+TEST_CASE("a robot, motor or sensor outside the physical envelope is rejected, naming the key and the range") {
+  // The absurd settings of issue 14: each ran (and fell, or never released) before.
+  struct Case {
+    const char* table;
+    const char* key_value;
+    const char* key;
+  };
+  for (const Case& c : {Case{"robot", "l_c = 1e6", "robot.l_c"}, Case{"robot", "r = 1e-6", "robot.r"},
+                        Case{"robot", "g = 1e9", "robot.g"}, Case{"robot", "m_b = 1e5", "robot.m_b"},
+                        Case{"robot", "I_b = 1e-9", "robot.I_b"}, Case{"robot", "m_w = 1e-3", "robot.m_w"},
+                        Case{"motor", "torque_limit = 1e-9", "motor.torque_limit"},
+                        Case{"motor", "lag = 1e6", "motor.lag"},
+                        Case{"sensors", "latency = 1000", "sensors.latency"},
+                        Case{"sensors", "counts_per_rev = 1", "sensors.counts_per_rev"},
+                        Case{"sensors", "gyro_bias = [0.0, 5.0, 0.0]", "sensors.gyro_bias"}}) {
+    INFO(c.key_value);
+    check_names(std::string(c.table) + ".toml",
+                std::string(kGoodScenario) + "\n[" + c.table + "]\n" + c.key_value + "\n", 19, c.key,
+                "must be within [");
+  }
+}
+
+TEST_CASE("a ground whose validation or run would be slow is rejected at once") {
+  // wavelength 1e-4 / 1e-7 hung twip-sim run past 20 s; 1e-300 overflowed the validation grid
+  for (const char* w : {"1e-4", "1e-7", "1e-300", "0.09"}) {
+    INFO(w);
+    check_names("short_wave.toml",
+                edited("kind = \"flat\"", std::string("kind = \"harmonic\"\nterms = [{ kind = \"cos\", amplitude = 0.0, "
+                                                      "wavelength = ") + w + " }]"),
+                3, "terrain.terms[0].wavelength", "must be within [0.1, ");
+  }
+  // 20 000 terms: each costs every plant step and the validation grid
+  std::string terms;
+  for (int i = 0; i < 20000; ++i) terms += std::string(i ? ", " : "") + "{ kind = \"cos\", amplitude = 0.0, wavelength = 2.0 }";
+  check_names("many_terms.toml", edited("kind = \"flat\"", "kind = \"harmonic\"\nterms = [" + terms + "]"), 3,
+              "terrain.terms", "must be within [1, 32] terms");
+  // terrain_violation itself bounds the grid, whoever calls it (a sweep builds grounds in memory)
+  TerrainSpec spec;
+  spec.kind = TerrainKind::kHarmonic;
+  spec.terms.assign(1, HarmonicTerm{});
+  spec.terms[0].wavelength_m = 1e-300;
+  CHECK(terrain_violation(spec).find("below 0.1 m") != std::string::npos);
+  spec.terms.assign(33, HarmonicTerm{});
+  CHECK(terrain_violation(spec).find("33 terms") != std::string::npos);
+}
+
+TEST_CASE("a run shorter than one tick, a release tilt the supervisor never balances and a speed past the firmware's limit are rejected") {
+  check_names("tick.toml", edited("duration = 1.0", "duration = 1e-9"), 15, "run.duration", "at least one control tick");
+  // GIVEN a controller: the supervisor enters BALANCE only within 0.25 rad
+  std::string release = edited("kind = \"none\"", "kind = \"lqr\"");
+  release.replace(release.find("theta_b = 0.1"), 13, "theta_b = 1.5707");
+  check_names("release.toml", release, 6, "initial.theta_b", "never release");
+  // without one (the plant alone) any tilt below pi/2 is a valid experiment
+  CHECK(error_of("release_none.toml", edited("theta_b = 0.1", "theta_b = 1.5")).empty());
+  // [reference] speed = 1.5 ran silently at the firmware's 1.0 m/s
+  check_names("fast.toml", edited("speed = 0.3", "speed = 1.5"), 9, "reference.speed",
+              "beyond the firmware's limit of 1");
+  CHECK(error_of("limit.toml", edited("speed = 0.3", "speed = -1.0")).empty());
+}
+
+TEST_CASE("envelope_violation checks a scenario changed after loading (overrides, another controller)") {
+  Scenario s = parse_scenario(kGoodScenario, "good.toml");
+  CHECK(envelope_violation(s).ok());
+  s.plant.motor.torque_limit_nm = 0.0005;  // --torque-limit 0.001: both motors
+  CHECK(envelope_violation(s).key == "motor.torque_limit");
+  s = parse_scenario(kGoodScenario, "good.toml");
+  s.initial.theta_b_rad = 0.5;
+  CHECK(envelope_violation(s).ok());  // no controller
+  s.controller = ControllerChoice::kLqr;
+  CHECK(envelope_violation(s).key == "initial.theta_b");
+  s = parse_scenario(kGoodScenario, "good.toml");
+  s.run.duration_s = 1e-4;
+  CHECK(envelope_violation(s).text().find("run.duration = 0.0001: must be within [0.001, ") == 0);
+}
+
+TEST_CASE("text from the file cannot split the one-line error") {
+  // GIVEN a controller name holding a newline (a TOML escape)
+  const std::string msg = error_of("newline.toml", edited("kind = \"none\"", "kind = \"no\\nne\""));
+  INFO(msg);
+  CHECK(msg.find("unknown controller 'no ne'") != std::string::npos);
+  CHECK(msg.find('\n') == std::string::npos);
 }

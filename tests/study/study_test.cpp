@@ -70,13 +70,13 @@ TEST_CASE("the default study runs every controller on every scenario and none fa
   }
 }
 
-TEST_CASE("summary.json has exactly the DESIGN.md keys, in order, for every run") {
+TEST_CASE("summary.json has exactly the DESIGN.md keys, in order, then window_s, for every run") {
   const std::string json = slurp(study().out / "summary.json");
   REQUIRE(json.starts_with("{\"runs\": ["));
   const std::vector<std::string> keys = {"scenario", "controller", "fell", "duration_s", "rms_pos_err_m",
                                          "max_pos_err_m", "rms_vel_err_mps", "max_vel_err_mps",
                                          "max_abs_tilt_rad", "rms_torque_nm", "torque_tv_nmps", "sat_fraction",
-                                         "rms_slope_err_rad"};
+                                         "rms_slope_err_rad", "window_s"};
   std::istringstream lines(json);
   std::string line;
   int runs = 0;
