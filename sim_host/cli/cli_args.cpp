@@ -90,6 +90,7 @@ CliArgs parse_run(const std::vector<std::string>& args) {
     }
     reject(args[i]);
     if (have_file) throw UsageError("unexpected argument '" + args[i] + "': 'run' takes one scenario file");
+    if (args[i].empty()) throw UsageError("'run' needs a scenario file, got an empty argument");
     cli.run.scenario_file = args[i];
     have_file = true;
   }

@@ -95,6 +95,7 @@ TEST_CASE("bad input exits 2 with one line on stderr naming what is wrong") {
            Case{"run '" + (dir / "fast.toml").string() + "'", "beyond the firmware's limit of 1"},
            // an argument holding a newline cannot split the error line
            Case{"'frob\nnicate'", "unknown command 'frob nicate'"},
+           Case{"run ''", "got an empty argument"},
        }) {
     // WHEN twip-sim is called with the bad input
     const Outcome o = twip_sim(c.args);
