@@ -10,6 +10,7 @@
 // tick (what read() does after draining).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -89,7 +90,10 @@ class CanSimpleMotors final : public hal::WheelMotors {
           }
           return malformed();
         case od::Cmd::kGetEncoderEstimates:
-          if (const auto est = od::decode_encoder_estimates(frame, m.node_id); est.ok()) {
+          // A finite motor rate can still overflow in wheel units (3e38 turns/s times 2 pi):
+          // the loop is never handed a rate it cannot use.
+          if (const auto est = od::decode_encoder_estimates(frame, m.node_id);
+              est.ok() && std::isfinite(protocol::wheel_rate_from_motor(m, est.value.vel_turns_per_s))) {
             motor_vel_turns_per_s_[w] = est.value.vel_turns_per_s;
             return FrameUse::kTaken;
           }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -60,7 +61,10 @@ std::vector<std::string> targets_of(const hal::CanFrame& f) {
     case protocol::kImuAccelId: return {"imu_frames"};
     case protocol::kTelemetryStateId:
     case protocol::kTelemetryTorqueId:
-    case protocol::kTelemetryTimingId: return {"telemetry_frames"};
+    case protocol::kTelemetryTimingId:
+    case protocol::kTelemetryStatusId:
+    case protocol::kTelemetryLinkId: return {"telemetry_frames"};
+    case protocol::kDriveCommandId: return {"drive_command"};
     case protocol::kTraceReferenceId:
     case protocol::kTraceEstimateId:
     case protocol::kTraceCommandId:
@@ -103,6 +107,7 @@ void add_frames(Corpus& c, const std::string& prefix, const std::vector<hal::Can
   for (size_t i = 0; i + 8 <= frames.size(); i += 8) {
     const std::vector<hal::CanFrame> w(frames.begin() + static_cast<long>(i), frames.begin() + static_cast<long>(i) + 8);
     c.add("cansimple_motors", prefix, sequence_bytes(w, true), 100);
+    c.add("drive_command", prefix + "-seq", sequence_bytes(w, true), 100);
     c.add("imu_frames", prefix + "-seq", sequence_bytes(w, true), 100);
     c.add("cannelloni", prefix, datagram(static_cast<uint8_t>(i), w), 100);
     c.add("slcan", prefix, slcan_stream(w), 100);
@@ -177,6 +182,16 @@ std::vector<hal::CanFrame> valid_frames() {
   v.push_back(protocol::encode_trace_estimate(out));
   v.push_back(protocol::encode_trace_command(out));
   v.push_back(protocol::encode_trace_position(out));
+  protocol::TelemetryStatus status;
+  status.heading_rad = 0.5f;
+  status.yaw_rate_radps = -0.1f;
+  status.arm_ready = true;
+  status.link_fresh = true;
+  v.push_back(protocol::encode_telemetry_status(status));
+  v.push_back(protocol::encode_telemetry_link(protocol::TelemetryLink{1, 2, 3, 4, 5}));
+  for (uint8_t k = 0; k < 4; ++k)
+    v.push_back(protocol::encode_drive_command(
+        protocol::DriveCommand{0.25f * k, -0.5f, k == 1 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone, k}));
   return v;
 }
 

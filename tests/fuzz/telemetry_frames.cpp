@@ -1,6 +1,7 @@
-// Scaled telemetry frames (0x110-0x112). Property: an accepted frame re-encodes, from the
-// decoded values put back into a ControlOutput / LoopTiming, to the very frame (the int16
-// scaling is exact in float); decoded values are finite.
+// Scaled telemetry frames (0x110-0x112, status and link 0x120/0x121). Properties: a state,
+// torque or timing frame re-encodes, from the decoded values put back into a ControlOutput /
+// LoopTiming, to the very frame (the int16 scaling is exact in float); status and link
+// frames decode -> encode -> decode to the same values; decoded values are finite.
 #include <cmath>
 
 #include "firmware/protocol/telemetry_frames.hpp"
@@ -34,5 +35,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (const auto d = protocol::decode_telemetry_timing(f); d.ok())
     TWIP_FUZZ_CHECK(protocol::encode_telemetry_timing(d.value) == f);
+  if (const auto d = protocol::decode_telemetry_status(f); d.ok()) {
+    const protocol::TelemetryStatus& a = d.value;
+    TWIP_FUZZ_CHECK(std::isfinite(a.heading_rad) && std::isfinite(a.yaw_rate_radps) && std::isfinite(a.yaw_rate_ref_radps));
+    const auto again = protocol::decode_telemetry_status(protocol::encode_telemetry_status(a));
+    TWIP_FUZZ_CHECK(again.ok());
+    const protocol::TelemetryStatus& b = again.value;
+    TWIP_FUZZ_CHECK(a.heading_rad == b.heading_rad && a.yaw_rate_radps == b.yaw_rate_radps &&
+                    a.yaw_rate_ref_radps == b.yaw_rate_ref_radps && a.disarming == b.disarming &&
+                    a.arm_ready == b.arm_ready && a.link_fresh == b.link_fresh && a.config_error == b.config_error);
+  }
+  if (const auto d = protocol::decode_telemetry_link(f); d.ok()) {
+    const protocol::TelemetryLink& a = d.value;
+    const auto again = protocol::decode_telemetry_link(protocol::encode_telemetry_link(a));
+    TWIP_FUZZ_CHECK(again.ok());
+    const protocol::TelemetryLink& b = again.value;
+    TWIP_FUZZ_CHECK(a.bad_checksum == b.bad_checksum && a.out_of_range == b.out_of_range &&
+                    a.bad_format == b.bad_format && a.repeated_counter == b.repeated_counter &&
+                    a.skipped_counter == b.skipped_counter);
+  }
   return 0;
 }

@@ -1,6 +1,7 @@
 // The CANSimple wheel-motor adapter over a fake hal::CanBus.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -78,4 +79,21 @@ TEST_CASE("GIVEN a torque command WHEN written THEN each node gets SetInputTorqu
   c.enable = false;
   m.write(c);
   CHECK(od::decode_set_input_torque(bus.sent[2], 1).value.torque_nm == 0.0f);
+}
+
+TEST_CASE("GIVEN an encoder estimate finite in turns/s but not in rad/s WHEN accepted THEN it is malformed, counted, and the last rate stays") {
+  // Found by fuzz_cansimple_motors (tests/fuzz/crashes/cansimple_motors/): 3e38 turns/s x 2 pi
+  // overflowed to inf in the WheelSample handed to the loop.
+  FakeBus bus;
+  CanSimpleMotors<FakeBus> m(bus, CanSimpleMotorsParams{});
+  bus.inbox.push_back(od::encode(1, od::EncoderEstimates{0.0f, 2.0f}));
+  bus.inbox.push_back(od::encode(1, od::EncoderCount{100, 100}));
+  const float rate = m.read()[0].velocity_radps;
+  CHECK(rate == doctest::Approx(2.0 * 2.0 * 3.14159265358979).epsilon(1e-6));
+  CHECK(m.accept(od::encode(1, od::EncoderEstimates{0.0f, 3e38f})) == app::FrameUse::kMalformed);
+  CHECK(m.malformed_frames() == 1u);
+  bus.inbox.push_back(od::encode(1, od::EncoderCount{101, 101}));
+  const WheelSample s = m.read()[0];
+  CHECK(std::isfinite(s.velocity_radps));
+  CHECK(s.velocity_radps == rate);
 }
