@@ -36,6 +36,15 @@ float wrap_pi(float a) {
   return w < kPi ? w : -kPi;
 }
 
+// One turn is [-kHeadingHalfTurn, kHeadingHalfTurn) counts: +pi rounds to the count of -pi, so
+// every heading has one code and a decoded heading re-encodes to its own code.
+constexpr int16_t kHeadingHalfTurn = 31416;  // pi / 1e-4 rad, rounded
+
+int16_t heading_counts(float heading_rad) {
+  const int16_t c = quantise(wrap_pi(heading_rad), kTelemetryAngleLsbRad);
+  return c >= kHeadingHalfTurn ? static_cast<int16_t>(-kHeadingHalfTurn) : c;
+}
+
 hal::CanFrame make_frame(uint32_t id) {
   hal::CanFrame f;
   f.id = id;
@@ -86,7 +95,7 @@ hal::CanFrame encode_telemetry_timing(const hal::LoopTiming& timing) {
 
 hal::CanFrame encode_telemetry_status(const TelemetryStatus& st) {
   hal::CanFrame f = make_frame(kTelemetryStatusId);
-  put_i16_le(&f.data[0], quantise(wrap_pi(st.heading_rad), kTelemetryAngleLsbRad));
+  put_i16_le(&f.data[0], heading_counts(st.heading_rad));
   put_i16_le(&f.data[2], quantise(st.yaw_rate_radps, kTelemetryYawRateLsbRadps));
   put_i16_le(&f.data[4], quantise(st.yaw_rate_ref_radps, kTelemetryYawRateLsbRadps));
   f.data[6] = static_cast<uint8_t>((st.disarming ? kStatusDisarming : 0u) | (st.arm_ready ? kStatusArmReady : 0u) |
@@ -164,6 +173,10 @@ Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
       !read_scaled(frame, 2, kTelemetryYawRateLsbRadps, s.yaw_rate_radps) ||
       !read_scaled(frame, 4, kTelemetryYawRateLsbRadps, s.yaw_rate_ref_radps)) {
     return decode_failure<TelemetryStatus>(DecodeError::kNonFinite);
+  }
+  const int16_t heading = get_i16_le(&frame.data[0]);
+  if (heading != kTelemetryNotAvailable && (heading < -kHeadingHalfTurn || heading >= kHeadingHalfTurn)) {
+    return decode_failure<TelemetryStatus>(DecodeError::kOutOfRange);
   }
   s.disarming = (flags & kStatusDisarming) != 0;
   s.arm_ready = (flags & kStatusArmReady) != 0;

@@ -151,3 +151,19 @@ TEST_CASE("the status decoder rejects stray flags and a config error without its
   f.dlc = 7;
   CHECK(decode_telemetry_status(f).error == DecodeError::kWrongLength);
 }
+
+TEST_CASE("a status heading has one code per angle: +pi sends the code of -pi, a code past a half turn is rejected") {
+  // Found by fuzz_telemetry_frames (tests/fuzz/crashes/telemetry_frames/): a heading of
+  // 32264 counts decoded to 3.2264 rad, which re-encoded as -3.0568 rad.
+  TelemetryStatus st;
+  st.heading_rad = 3.14159f;
+  const hal::CanFrame f = encode_telemetry_status(st);
+  CHECK(static_cast<int16_t>(f.data[0] | (f.data[1] << 8)) == -31416);
+  const auto d = decode_telemetry_status(f);
+  REQUIRE(d.ok());
+  CHECK(encode_telemetry_status(d.value) == f);
+  hal::CanFrame past = f;
+  past.data[0] = 0x08;  // 32264 counts = 3.2264 rad
+  past.data[1] = 0x7e;
+  CHECK(decode_telemetry_status(past).error == DecodeError::kOutOfRange);
+}
