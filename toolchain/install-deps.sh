@@ -5,7 +5,8 @@
 set -euo pipefail
 
 host_pkgs=(cmake g++ make pkg-config libeigen3-dev doctest-dev libtomlplusplus-dev
-           libbenchmark-dev python3-matplotlib python3-numpy)
+           libbenchmark-dev python3-matplotlib python3-numpy python3-pil
+           libmujoco-dev can-utils nodejs npm)
 cross_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm binutils-arm-none-eabi)
 # The fuzz preset (tests/fuzz): clang 14 with libFuzzer and the sanitizer runtimes.
@@ -21,6 +22,8 @@ esac
 
 missing=()
 for p in "${want[@]}"; do
+  # A nodejs build that bundles npm (e.g. NodeSource's) conflicts with Debian's npm package.
+  if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim_host/mujoco/sim_plant.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
@@ -62,9 +63,9 @@ TickController scenario_controller(const Scenario& scenario) {
 
 namespace {
 
-TwipPlant make_plant(const Scenario& s) {
+std::unique_ptr<SimPlant> make_plant(const Scenario& s) {
   try {
-    return TwipPlant(s.plant, s.initial.x_m, s.initial_state());
+    return make_sim_plant(s.plant, s.initial.x_m, s.initial_state());
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(s.path + ": " + e.what());
   }
@@ -75,7 +76,8 @@ TwipPlant make_plant(const Scenario& s) {
 RunResult run_scenario(const Scenario& s, const TickController& controller, RunLog* log, const RowSink& sink) {
   // The loader checked the file; overrides and the controller chosen since are checked here.
   if (const EnvelopeViolation v = envelope_violation(s); !v.ok()) throw ScenarioError(s.path + ": " + v.text());
-  TwipPlant plant = make_plant(s);
+  const std::unique_ptr<SimPlant> plant_ptr = make_plant(s);
+  SimPlant& plant = *plant_ptr;
   SensorSuite sensors(s.sensors, s.run.seed);
   const double r = s.plant.robot.r;
   const int ticks = static_cast<int>(std::llround(s.run.duration_s / s.plant.tick_s));

@@ -90,11 +90,13 @@ inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 
 // One candump -L line: time in us, id, data hex.
 struct DumpLine {
-  uint64_t time_us = 0;
+  uint64_t time_us = 0;  // simulated time: the line's stamp less the log's epoch base
   uint32_t id = 0;
   std::string data;
 };
 
+// A lockstep log is stamped epoch base + simulated time, the base a whole second
+// (candump_log.hpp); the first line is at simulated time 0, so the base is its second.
 inline std::vector<DumpLine> candump_lines(const std::string& text) {
   std::vector<DumpLine> out;
   std::istringstream in(text);
@@ -109,19 +111,23 @@ inline std::vector<DumpLine> candump_lines(const std::string& text) {
     d.data = m[4].str();
     out.push_back(d);
   }
+  if (!out.empty()) {
+    const uint64_t base = out.front().time_us / 1000000u * 1000000u;
+    for (DumpLine& d : out) d.time_us -= base;
+  }
   return out;
 }
 
 // An ODrive Set_Input_Torque payload of +0 or -0 Nm.
-inline bool zero_torque(const std::string& hex) { return hex == "00000000" || hex == "00000080"; }
+inline bool zero_torque(const std::string& hex) { return hex == "0000000000000000" || hex == "0000008000000000"; }
 
 // The last four frames are the firmware's stop: zero torque then IDLE, left (node 1) then
 // right (node 2).
 inline bool ends_with_zero_torque_and_idle(const std::vector<DumpLine>& lines) {
   if (lines.size() < 4) return false;
   const DumpLine* t = &lines[lines.size() - 4];
-  return t[0].id == 0x02E && zero_torque(t[0].data) && t[1].id == 0x027 && t[1].data == "01000000" &&
-         t[2].id == 0x04E && zero_torque(t[2].data) && t[3].id == 0x047 && t[3].data == "01000000";
+  return t[0].id == 0x02E && zero_torque(t[0].data) && t[1].id == 0x027 && t[1].data == "0100000000000000" &&
+         t[2].id == 0x04E && zero_torque(t[2].data) && t[3].id == 0x047 && t[3].data == "0100000000000000";
 }
 
 }  // namespace twip::test
