@@ -51,7 +51,7 @@ twip_add_fuzzer(fw_args SOURCES ${linux}/fw_args.cpp LIBS twip_platform_linux tw
 twip_add_fuzzer(plant_args SOURCES ${linux}/plant_args.cpp LIBS twip_platform_linux twip_sim)
 
 # The seed generator: valid frames of every decoder (make_seeds.cpp; tests/fuzz/README.md).
-add_executable(fuzz_make_seeds make_seeds.cpp ${stm32f4}/slcan_codec.cpp)
+add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE twip_platform_linux)
 target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR} ${twip_fuzz_dir})
 twip_warnings(fuzz_make_seeds)

@@ -50,7 +50,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Motors before = motors;
     const uint32_t malformed = motors.malformed_frames();
     const app::FrameUse use = motors.accept(f);
-    if (use != app::FrameUse::kTaken) {
+    namespace od = protocol::odrive;
+    // A heartbeat holding a value its generation does not define is the documented
+    // exception: the receiver refuses that driver (a wrong-generation driver), so it faults.
+    const bool refused = use == app::FrameUse::kMalformed && od::cmd_of(f.id) == static_cast<uint8_t>(od::Cmd::kHeartbeat) &&
+                         od::decode_heartbeat(f, od::node_of(f.id), app::CanSimpleMotorsParams{}.generation).error ==
+                             protocol::DecodeError::kBadValue;
+    if (refused) {
+      Motors after = motors;
+      const auto s = after.collect();
+      TWIP_FUZZ_CHECK(s[0].driver_fault || s[1].driver_fault);
+    } else if (use != app::FrameUse::kTaken) {
       TWIP_FUZZ_CHECK(same_state(before, motors));
       TWIP_FUZZ_CHECK(motors.malformed_frames() == malformed + (use == app::FrameUse::kMalformed ? 1u : 0u));
     } else {

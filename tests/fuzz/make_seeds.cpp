@@ -145,8 +145,8 @@ std::vector<hal::CanFrame> read_candump(const std::string& path) {
 std::vector<hal::CanFrame> valid_frames() {
   std::vector<hal::CanFrame> v;
   for (uint8_t node : {uint8_t{1}, uint8_t{2}}) {
-    v.push_back(od::encode(node, od::Heartbeat{0, od::AxisState::kClosedLoopControl, 0, true}));
-    v.push_back(od::encode(node, od::Heartbeat{0x10, od::AxisState::kIdle, 2, false}));
+    v.push_back(od::encode(node, od::Heartbeat{0, od::AxisState::kClosedLoopControl, 0, false, false, false, true}, od::Generation::k06));
+    v.push_back(od::encode(node, od::Heartbeat{0x10, od::AxisState::kIdle, 0, true, false, false, false}, od::Generation::k05));
     v.push_back(od::encode(node, od::Estop{}));
     v.push_back(od::encode(node, od::SetAxisState{od::AxisState::kClosedLoopControl}));
     v.push_back(od::encode(node, od::EncoderEstimates{12.5f, -3.25f}));

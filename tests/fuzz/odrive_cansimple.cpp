@@ -26,10 +26,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::FuzzInput in(data, size);
   const hal::CanFrame f = in.frame();
   const uint8_t node = od::node_of(f.id);
-  round_trip<od::Heartbeat>(f, node, od::decode_heartbeat, [](const od::Heartbeat& a, const od::Heartbeat& b) {
-    return a.axis_error == b.axis_error && a.axis_state == b.axis_state &&
-           a.procedure_result == b.procedure_result && a.trajectory_done == b.trajectory_done;
-  }, false);
+  for (const od::Generation g : {od::Generation::k05, od::Generation::k06}) {
+    const auto first = od::decode_heartbeat(f, node, g);
+    if (!first.ok()) continue;
+    const auto second = od::decode_heartbeat(od::encode(node, first.value, g), node, g);
+    TWIP_FUZZ_CHECK(second.ok());
+    const od::Heartbeat& a = first.value;
+    const od::Heartbeat& b = second.value;
+    TWIP_FUZZ_CHECK(a.axis_error == b.axis_error && a.axis_state == b.axis_state &&
+                    a.procedure_result == b.procedure_result && a.motor_error == b.motor_error &&
+                    a.encoder_error == b.encoder_error && a.controller_error == b.controller_error &&
+                    a.trajectory_done == b.trajectory_done);
+  }
   round_trip<od::Estop>(f, node, od::decode_estop, [](const od::Estop&, const od::Estop&) { return true; }, false);
   round_trip<od::SetAxisState>(f, node, od::decode_set_axis_state,
                                [](const od::SetAxisState& a, const od::SetAxisState& b) { return a.requested == b.requested; },
@@ -52,6 +60,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                  }, false);
   // A frame of another node never decodes as this node's.
   const uint8_t other = static_cast<uint8_t>((node + 1) & od::kMaxNodeId);
-  TWIP_FUZZ_CHECK(!od::decode_heartbeat(f, other).ok() && !od::decode_encoder_count(f, other).ok());
+  TWIP_FUZZ_CHECK(!od::decode_heartbeat(f, other, od::Generation::k06).ok() && !od::decode_encoder_count(f, other).ok());
   return 0;
 }
