@@ -17,6 +17,7 @@
 // tick (what read() does after draining).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -95,7 +96,10 @@ class CanSimpleMotors final : public hal::WheelMotors {
         case od::Cmd::kHeartbeat:
           return take_heartbeat(w, frame);
         case od::Cmd::kGetEncoderEstimates:
-          if (const auto est = od::decode_encoder_estimates(frame, m.node_id); est.ok()) {
+          // A finite motor rate can still overflow in wheel units (3e38 turns/s times 2 pi):
+          // the loop is never handed a rate it cannot use.
+          if (const auto est = od::decode_encoder_estimates(frame, m.node_id);
+              est.ok() && std::isfinite(protocol::wheel_rate_from_motor(m, est.value.vel_turns_per_s))) {
             motor_vel_turns_per_s_[w] = est.value.vel_turns_per_s;
             if (params_.generation == od::Generation::k06) {
               shadow_count_[w] = protocol::motor_count_from_pos_turns(m, est.value.pos_turns);

@@ -107,6 +107,7 @@ RunMetrics MetricsAccumulator::finish(const std::string& scenario, const std::st
     m.slope_settle_max_s = any_corner_ ? std::max(settle_max_s_, settling_ ? last_t_s_ - settle_start_s_ : 0.0) : 0.0;
   if (window_rows_ == 0) return m;
   const double n = static_cast<double>(window_rows_);
+  m.window_s = n * p_.tick_s;
   m.rms_pos_err_m = std::sqrt(sum_pos2_ / n);
   m.max_pos_err_m = max_pos_;
   m.rms_vel_err_mps = std::sqrt(sum_vel2_ / n);

@@ -54,6 +54,10 @@ struct RunMetrics {
   const char* ran_away_cause = "";
   double slope_hold_max_s = 0.0;
   double slope_settle_max_s = std::numeric_limits<double>::quiet_NaN();
+  // Simulated time inside the measurement window (after the start window). 0: the run ended
+  // inside the start window, no tracking metric was measured (summary.json writes them as
+  // null and twip-sim warns), which is not the same as zero error.
+  double window_s = 0.0;
   // Not in summary.json (DESIGN.md fixes its keys): for smc and smc-epe, the fraction of
   // ticks in the window at which the SMC's model inversion is guarded (eq 18, |c g-hat| below
   // its floor), evaluated at the logged pitch and the slope the law assumes; -1 otherwise.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace twip::sim {
 
@@ -36,7 +37,6 @@ void append_json_string(std::string& out, const std::string& s) {
   out.push_back('"');
 }
 
-
 std::string summary_json(const std::vector<RunMetrics>& runs) {
   std::string out = "{\"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -48,7 +48,7 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
     append_json_string(out, m.controller);
     out += ", \"fell\": ";
     out += m.fell ? "true" : "false";
-    const std::array<std::pair<const char*, double>, 10> fields{{
+    const std::array<std::pair<const char*, double>, 11> fields{{
         {"duration_s", m.duration_s},
         {"rms_pos_err_m", m.rms_pos_err_m},
         {"max_pos_err_m", m.max_pos_err_m},
@@ -59,12 +59,21 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
         {"torque_tv_nmps", m.torque_tv_nmps},
         {"sat_fraction", m.sat_fraction},
         {"rms_slope_err_rad", m.rms_slope_err_rad},
+        {"window_s", m.window_s},
     }};
     for (const auto& [key, v] : fields) {
       out += ", \"";
       out += key;
       out += "\": ";
-      append_json_number(out, v);
+      const std::string_view k = key;
+      if (m.window_s == 0.0 && k != "duration_s" && k != "max_abs_tilt_rad" && k != "window_s") {
+        out += "null";  // not measured: the run ended inside the start window
+      } else if (!std::isfinite(v)) {
+        throw std::runtime_error("summary.json: " + m.scenario + "/" + m.controller + ": metric " + key +
+                                 " is not finite; a diverged run is not a result (not written)");
+      } else {
+        append_json_number(out, v);
+      }
     }
     out += ", \"ran_away\": ";
     out += m.ran_away ? "true" : "false";

@@ -7,6 +7,10 @@
 
 namespace twip::sim {
 
+// `value` of `key` (read from `f`) inside its physical envelope (physical_envelope.hpp), or
+// a ScenarioError at the key's line.
+double enveloped(TomlFields& f, std::string_view key, double value);
+
 TerrainSpec read_terrain(TomlFields& terrain);
 void read_robot(TomlFields& robot, PlantRobotParams& params);
 // [plant_robot]: the [robot] keys plus payload_mass (kg) at payload_height (m, payload.hpp).

@@ -8,6 +8,7 @@
 
 #include "sim_host/mujoco/sim_plant.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
+#include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
@@ -82,6 +83,8 @@ std::unique_ptr<SimPlant> make_plant(const Scenario& s) {
 }  // namespace
 
 RunResult run_scenario(const Scenario& s, const TickController& controller, RunLog* log, const RowSink& sink) {
+  // The loader checked the file; overrides and the controller chosen since are checked here.
+  if (const EnvelopeViolation v = envelope_violation(s); !v.ok()) throw ScenarioError(s.path + ": " + v.text());
   const std::unique_ptr<SimPlant> plant_ptr = make_plant(s);
   SimPlant& plant = *plant_ptr;
   SensorSuite sensors(s.sensors, s.run.seed);

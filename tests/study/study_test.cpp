@@ -70,14 +70,14 @@ TEST_CASE("the default study runs every controller on every scenario and none fa
   }
 }
 
-TEST_CASE("summary.json has the DESIGN.md keys, in order, then issue 12's, for every run") {
+TEST_CASE("summary.json has the DESIGN.md keys, in order, then window_s and issue 12's, for every run") {
   const std::string json = slurp(study().out / "summary.json");
   REQUIRE(json.starts_with("{\"runs\": ["));
   const std::vector<std::string> keys = {"scenario", "controller", "fell", "duration_s", "rms_pos_err_m",
                                          "max_pos_err_m", "rms_vel_err_mps", "max_vel_err_mps",
                                          "max_abs_tilt_rad", "rms_torque_nm", "torque_tv_nmps", "sat_fraction",
-                                         "rms_slope_err_rad", "ran_away", "left_ground", "slope_hold_max_s",
-                                         "slope_settle_max_s"};
+                                         "rms_slope_err_rad", "window_s", "ran_away", "left_ground",
+                                         "slope_hold_max_s", "slope_settle_max_s"};
   std::istringstream lines(json);
   std::string line;
   int runs = 0;
