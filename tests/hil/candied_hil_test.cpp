@@ -136,6 +136,10 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
       return take(p::decode_trace_estimate(f), [](const p::TraceEstimate& t) {
         return Signals{{"Theta_B_Ref", d(t.theta_b_ref_rad)}, {"Alpha_Hat", d(t.alpha_hat_rad)}};
       });
+    case p::kTraceYawId:
+      return take(p::decode_trace_yaw(f), [](const p::TraceYaw& t) {
+        return Signals{{"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Yaw_Rate", d(t.yaw_rate_radps)}};
+      });
     case p::kTracePositionId:
       return take(p::decode_trace_position(f),
                   [](const p::TracePosition& t) { return Signals{{"Pos", d(t.pos_m)}, {"Vel", d(t.vel_mps)}}; });
