@@ -43,6 +43,8 @@ double enveloped(TomlFields& f, std::string_view key, double value) {
   return value;
 }
 
+namespace {
+
 void read_robot_fields(TomlFields& f, PlantRobotParams& p) {
   set_if(f, "m_w", Bound::kPositive, p.m_w);
   set_if(f, "m_b", Bound::kPositive, p.m_b);

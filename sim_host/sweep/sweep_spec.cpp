@@ -7,17 +7,12 @@
 #include <sstream>
 
 #include "sim_host/scenario/scenario_error.hpp"
+#include "sim_host/scenario/one_line.hpp"
 #include "sim_host/scenario/toml_fields.hpp"
 
 namespace twip::sim {
 
 namespace {
-
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
 
 // [lo, hi] with lo <= hi, both within [min, max].
 Range read_range(TomlFields& f, std::string_view key, double min, double max) {

@@ -120,7 +120,7 @@ TEST_CASE("a run that ends inside the start window says so: a warning, window_s 
   CHECK(o.err.find("warning: short/none: the run (1.5 s) ended inside the 2 s start window") != std::string::npos);
   const std::string json = slurp(dir / "short-out" / "summary.json");
   CHECK(json.find("\"rms_pos_err_m\": null") != std::string::npos);
-  CHECK(json.find("\"window_s\": 0}") != std::string::npos);
+  CHECK(json.find("\"window_s\": 0,") != std::string::npos);
   CHECK(json.find("\"duration_s\": 1.5") != std::string::npos);
   // AND a run past the window measures it and does not warn
   const Outcome longer = twip_sim("run '" + (dir / "short.toml").string() + "' --duration 3 --no-plots --out '" +

@@ -40,7 +40,10 @@ TEST_CASE("a run that ended inside the start window has window_s 0 and null trac
   CHECK(json.find("\"rms_slope_err_rad\": null") != std::string::npos);
   CHECK(json.find("\"max_abs_tilt_rad\": 0.2") != std::string::npos);  // measured over the whole run
   CHECK(json.find("\"duration_s\": 3") != std::string::npos);
-  CHECK(json.find("\"window_s\": 0}") != std::string::npos);
-  // a measured run has no null
-  CHECK(summary_json({measured()}).find("null") == std::string::npos);
+  CHECK(json.find("\"window_s\": 0,") != std::string::npos);
+  // a measured run has no null tracking metric (slope_settle_max_s is null off piecewise ground)
+  const std::string full = summary_json({measured()});
+  for (const char* key : {"rms_pos_err_m", "max_pos_err_m", "rms_vel_err_mps", "max_vel_err_mps", "rms_torque_nm",
+                          "torque_tv_nmps", "sat_fraction", "rms_slope_err_rad", "window_s"})
+    CHECK(full.find(std::string(key).append("\": null")) == std::string::npos);
 }
