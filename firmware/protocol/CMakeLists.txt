@@ -2,6 +2,7 @@
 # motor-space <-> wheel-space mapping. twip.dbc describes the same frames.
 target_sources(twip_firmware PRIVATE
   decode_result.cpp
+  drive_command.cpp
   imu_frames.cpp
   motor_mapping.cpp
   nmt_frame.cpp

@@ -5,6 +5,8 @@
 //                and leaves 0x000 free (CANopen NMT, which ODrive reserves).
 //   0x000        CANopen NMT from the lockstep time master (Stop all nodes: end of run)
 //   0x080        SYNC, as in CANopen: the lockstep time master's tick
+//   0x090        operator drive command (speed, yaw rate, request, counter, CRC): an
+//                e-stop wins arbitration over everything but the time master
 //   0x100-0x101  IMU sample (gyro, accel)
 //   0x110-0x112  firmware telemetry (state, torque, timing)
 //   0x113-0x116  full-resolution trace (lockstep host-in-the-loop only)
@@ -21,6 +23,7 @@ inline constexpr uint8_t kRightMotorNodeId = 2;
 
 inline constexpr uint32_t kNmtId = 0x000;
 inline constexpr uint32_t kSyncId = 0x080;
+inline constexpr uint32_t kDriveCommandId = 0x090;
 inline constexpr uint32_t kImuGyroId = 0x100;
 inline constexpr uint32_t kImuAccelId = 0x101;
 inline constexpr uint32_t kTelemetryStateId = 0x110;

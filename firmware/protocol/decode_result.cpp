@@ -10,6 +10,8 @@ const char* to_string(DecodeError error) {
     case DecodeError::kRemoteFrame: return "remote frame";
     case DecodeError::kNonFinite: return "non-finite value";
     case DecodeError::kBadValue: return "undefined enum value";
+    case DecodeError::kBadChecksum: return "bad checksum";
+    case DecodeError::kOutOfRange: return "value out of range";
   }
   return "unknown error";
 }

@@ -14,7 +14,9 @@ enum class DecodeError : uint8_t {
   kWrongLength = 2,   // dlc differs from the message's length
   kRemoteFrame = 3,   // a remote request where data was expected
   kNonFinite = 4,     // a float field is NaN or infinite
-  kBadValue = 5,      // an enumerated field holds a value the protocol does not define
+  kBadValue = 5,      // an enumerated field holds a value the protocol does not define, or reserved bits are set
+  kBadChecksum = 6,   // the frame's checksum does not match its id and payload
+  kOutOfRange = 7,    // a value lies outside the range the protocol allows
 };
 
 const char* to_string(DecodeError error);

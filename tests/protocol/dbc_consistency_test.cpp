@@ -9,6 +9,7 @@
 
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -55,6 +56,9 @@ std::vector<Sample> all_samples() {
   for (auto& s : odrive_samples(kRightMotorNodeId)) v.push_back(s);
 
   v.push_back({encode_sync(Sync{4000000000u}), {{"Tick", 4000000000.0}}});
+  // checksum from the Python reference implementation (see drive_command_test.cpp)
+  v.push_back({encode_drive_command(DriveCommand{-2.0f, 3.0f, OperatorRequest::kEstop, 15}),
+               {{"Speed_Target", -2.0}, {"Yaw_Rate_Target", 3.0}, {"Request", 3}, {"Counter", 15}, {"Checksum", 0xF0}}});
 
   ImuRaw imu;
   imu.gyro = {-32768, 123, 32767};
@@ -148,6 +152,10 @@ TEST_CASE("the DBC scale factors are the codecs' LSBs, in the project's units") 
   CHECK(factor(kTelemetryStateId, "Theta_B") == doctest::Approx(kTelemetryAngleLsbRad).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Torque_Left") == doctest::Approx(kTelemetryWheelTorqueLsbNm).epsilon(1e-7));
   CHECK(factor(kTelemetryTorqueId, "Tau_Cmd") == doctest::Approx(kTelemetryPlanarTorqueLsbNm).epsilon(1e-7));
+  CHECK(factor(kDriveCommandId, "Speed_Target") == doctest::Approx(kDriveSpeedLsbMps).epsilon(1e-7));
+  CHECK(factor(kDriveCommandId, "Yaw_Rate_Target") == doctest::Approx(kDriveYawRateLsbRadps).epsilon(1e-7));
+  CHECK(dbc.at(kDriveCommandId).find("Speed_Target")->unit == "m/s");
+  CHECK(dbc.at(kDriveCommandId).find("Yaw_Rate_Target")->unit == "rad/s");
   CHECK(dbc.at(kImuGyroId).find("Gyro_X")->unit == "rad/s");
   CHECK(dbc.at(kImuAccelId).find("Accel_X")->unit == "m/s^2");
   CHECK(dbc.at(kTelemetryStateId).find("Alpha_Hat")->unit == "rad");
