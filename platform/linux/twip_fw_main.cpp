@@ -61,8 +61,7 @@ Config configure(const FwArgs& a) {
       throw FwUsageError("--rate " + std::to_string(a.rate_hz) + " differs from the scenario's tick of " +
                          std::to_string(s.plant.tick_s) + " s");
     const auto p = sim::FirmwareInTheLoop::Params::for_scenario(s, kind);
-    c.app.loop = p.loop;
-    c.app.motors.motor = {p.motors.left, p.motors.right};
+    c.app = p.app(a.rate_hz);
     c.command = p.command;
   } else {
     c.command.controller = kind;
@@ -76,8 +75,7 @@ Config configure(const FwArgs& a) {
   }
   if (a.speed_mps) c.command.target_speed_mps = static_cast<float>(*a.speed_mps);
   c.command.controller = kind;
-  c.app.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, a.rate_hz * 3 / 10);  // 300 ms
-  c.app.telemetry.every_ticks = std::max<uint32_t>(1, a.rate_hz / 100);               // 100 Hz
+  sim::set_app_rate(c.app, a.rate_hz);
   c.app.telemetry.trace = a.trace;
   if (const char* bad = c.app.validate()) throw FwUsageError(std::string("firmware configuration rejected: ") + bad);
   return c;

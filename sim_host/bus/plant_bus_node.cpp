@@ -232,6 +232,7 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
 }
 
 void PlantBusNode::take(const hal::CanFrame& frame) {
+  if (tap_) tap_(frame);
   if (take_driver(frame) || take_trace(frame)) return;
   ++counters_.unknown_frames;
 }

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <utility>
 
 #include "firmware/loop/control_output.hpp"
@@ -71,6 +72,12 @@ class PlantBusNode {
   bool take_one(uint32_t timeout_us);
   // NMT Stop to all nodes: the run is over.
   void send_stop();
+  // A frame of another device the plant's side hosts (the operator's remote); a refused
+  // send is counted.
+  void send_frame(const hal::CanFrame& frame) { send(frame); }
+  // Every frame taken from the bus, before the emulated devices see it (twip-plant relays
+  // the firmware's telemetry to the operator's link with it).
+  void set_tap(std::function<void(const hal::CanFrame&)> tap) { tap_ = std::move(tap); }
 
   // Both axes in closed-loop torque control, as the firmware commanded.
   bool armed() const;
@@ -113,6 +120,7 @@ class PlantBusNode {
   FirmwareTrace trace_{};
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
+  std::function<void(const hal::CanFrame&)> tap_;
 };
 
 }  // namespace twip::sim

@@ -10,6 +10,7 @@
 #include "sim_host/plant/plant_config.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
+#include "sim_host/scenario/operator_timeline.hpp"
 
 namespace twip::sim {
 
@@ -47,6 +48,7 @@ struct Scenario {
   ControllerChoice controller = ControllerChoice::kNone;
   RunSpec run{};
   SensorSuite::Params sensors{};
+  OperatorTimeline commands = OperatorTimeline::arm_at_start();  // [[command]] entries
 
   // theta_w starts at 0, so the path position p = r theta_w starts at 0.
   PlantState initial_state() const;

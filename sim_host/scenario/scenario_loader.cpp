@@ -118,7 +118,8 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     read_sensors(sensors, s.sensors);
   }
   s.sensors.imu.gravity_mps2 = s.plant.robot.g;
-  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant, motor, sensors");
+  s.commands = read_operator_timeline(root);
+  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant, motor, sensors, command");
 
   check_terrain(root, terrain, s);
   // Per-key checks above cover these; the validators are the last word on combinations.

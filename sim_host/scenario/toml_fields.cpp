@@ -114,6 +114,14 @@ std::optional<std::string> TomlFields::optional_string(std::string_view key) {
   return string(key);
 }
 
+std::optional<bool> TomlFields::optional_boolean(std::string_view key) {
+  const toml::node* n = take(key, false);
+  if (!n) return std::nullopt;
+  const auto* b = n->as_boolean();
+  if (!b) fail_at(file_, n, key_path(key), expected("a boolean", *n));
+  return b->get();
+}
+
 const toml::array& TomlFields::array(std::string_view key) {
   const toml::node* n = take(key, true);
   const auto* a = n->as_array();

@@ -33,6 +33,7 @@ class TomlFields {
   std::optional<int64_t> optional_integer(std::string_view key, int64_t lo, int64_t hi);
   std::string string(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
+  std::optional<bool> optional_boolean(std::string_view key);
   const toml::array& array(std::string_view key);
   const toml::array* optional_array(std::string_view key);
   const toml::table& table(std::string_view key);

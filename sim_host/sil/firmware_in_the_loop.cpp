@@ -1,10 +1,17 @@
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "sim_host/scenario/scenario_error.hpp"
 
 namespace twip::sim {
+
+namespace {
+constexpr uint64_t kNoFaultsSeed = 0;  // the fault dice are never rolled in process
+}
 
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
@@ -44,20 +51,70 @@ const char* FirmwareInTheLoop::Params::validate() const {
   return nullptr;
 }
 
-FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params), drivers_(params.motors), loop_(params.loop), request_(params.command) {}
+void set_app_rate(app::FirmwareAppParams& a, uint32_t rate_hz) {
+  a.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms
+  a.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
+}
 
-FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame) {
-  SensorFrame frame = plant_frame;
-  frame.wheel = drivers_.report(plant_frame.wheel);
+app::FirmwareAppParams FirmwareInTheLoop::Params::app(uint32_t rate_hz) const {
+  app::FirmwareAppParams a;
+  a.loop = loop;
+  a.motors.motor = {motors.left, motors.right};
+  set_app_rate(a, rate_hz);
+  a.telemetry.trace = true;
+  return a;
+}
 
-  Tick t;
-  t.out = loop_.step(frame, request_.next());
-  request_.saw(t.out.telemetry.mode);
-  t.released = request_.released();
-  t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)
-                                            : std::array<double, kWheelCount>{};
-  return t;
+namespace {
+
+PlantBusNode::Params checked_node(const Scenario& s) {
+  const PlantBusNode::Params p = plant_node_params(s);
+  if (const char* bad = p.validate()) throw std::invalid_argument(std::string("bus node: bad ") + bad);
+  return p;
+}
+
+app::FirmwareAppParams checked_app(const FirmwareInTheLoop::Params& p) {
+  const auto rate_hz = static_cast<uint32_t>(std::lround(1.0 / static_cast<double>(p.loop.dt_s)));
+  app::FirmwareAppParams a = p.app(rate_hz);
+  if (const char* bad = a.validate()) throw std::invalid_argument(std::string("firmware app: bad ") + bad);
+  return a;
+}
+
+}  // namespace
+
+FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& params)
+    : params_(params),
+      app_(bus_.firmware(), checked_app(params)),
+      request_(params.command),
+      node_(bus_.plant(), checked_node(scenario), BusFaults{}, kNoFaultsSeed),
+      controller_(node_, options_, scenario) {
+  app_.start();
+  node_.drain();
+  if (!node_.armed()) throw std::logic_error("in-process firmware: the drivers were not armed at start");
+  bus_.plant().on_empty([this] { run_firmware(); });
+}
+
+void FirmwareInTheLoop::run_firmware() {
+  uint32_t tick = 0;
+  while (!stopped_) {
+    switch (app_.wait_sync(0, tick)) {
+      case app::SyncWait::kSync:
+        out_ = app_.step(request_.next(), hal::LoopTiming{}, false);
+        request_.saw(out_.telemetry.mode);
+        break;
+      case app::SyncWait::kStopped:
+        app_.stop();
+        stopped_ = true;
+        return;
+      case app::SyncWait::kTimeout:
+      case app::SyncWait::kBusError:
+        return;
+    }
+  }
+}
+
+TickDecision FirmwareInTheLoop::step(const SensorFrame& plant_frame, double t_s, const PlantState& plant) {
+  return controller_(plant_frame, t_s, plant);
 }
 
 }  // namespace twip::sim

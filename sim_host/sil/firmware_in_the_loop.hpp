@@ -1,26 +1,34 @@
 #pragma once
-// The firmware in the loop: the same ControlLoop::step the robot runs, fed in process with
-// the plant's sensor frames through the motor drivers' bus conversions (motor_drivers.hpp),
-// and its torques handed back through them. Nothing on the firmware side knows it is
-// simulated; the only simulation-side knowledge here is the boot protocol of a test stand:
+// The firmware in the loop, in process: the same FirmwareApp tick twip-fw and the board run,
+// on one end of an in-process CAN bus (sim_host/bus/in_process_bus.hpp), and on the other
+// end the same PlantBusNode and BusController twip-plant runs in lockstep. Sensor values,
+// torques and the firmware's trace all travel as the CAN frames a lockstep HIL run sends,
+// so the in-process log is the lockstep log by construction. Each step() is one lockstep
+// tick: the plant's frames and SYNC(k), the firmware's tick inside the plant's wait for its
+// two torques, the trace read back.
 //
-//   BOOT -> STANDBY (the supervisor has seen fresh sensors) -> request BALANCE once ->
-//   BALANCE: released. Until then the robot is held still (the caller does not step the
-//   plant), exactly as tests/closed_loop does and as a lockstep twip-plant must.
+// The only simulation-side knowledge on the firmware side is the boot protocol of a test
+// stand (app::BalanceRequest): BOOT -> STANDBY -> request BALANCE once. Until BALANCE the
+// robot is held still (the caller does not step the plant).
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
 // firmware models, the per-motor torque limit of its allocator (the scenario's motor limit,
 // the same number the plant saturates at), and the odometry's counts per wheel turn, which
 // is taken from the protocol MotorParams so that encoder model, driver and odometry cannot
-// disagree on the resolution.
+// disagree on the resolution. Params::app() is the FirmwareApp configuration twip-fw uses.
 
-#include <array>
+#include <cstdint>
 
 #include "firmware/app/balance_request.hpp"
+#include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
+#include "sim_host/bus/bus_controller.hpp"
+#include "sim_host/bus/in_process_bus.hpp"
+#include "sim_host/bus/plant_bus_node.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/motor_drivers.hpp"
+#include "sim_host/sil/scenario_run.hpp"
 
 namespace twip::sim {
 
@@ -36,27 +44,43 @@ class FirmwareInTheLoop {
     static Params for_scenario(const Scenario& scenario, ControllerKind kind);
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;
+    // The FirmwareApp around `loop` and `motors` at `rate_hz` (set_app_rate), trace frames
+    // on (the lockstep log is read from them).
+    app::FirmwareAppParams app(uint32_t rate_hz) const;
   };
 
-  struct Tick {
-    ControlOutput out;                         // the loop's output, telemetry included
-    std::array<double, kWheelCount> plant_torque_nm{};  // per-motor wheel torque for the plant
-    bool released = false;                     // the loop balances: the plant may move
-  };
+  // The emulated drivers are the scenario's (plant_node_params). Throws
+  // std::invalid_argument when the firmware or the drivers reject their parameters.
+  FirmwareInTheLoop(const Scenario& scenario, const Params& params);
+  FirmwareInTheLoop(const FirmwareInTheLoop&) = delete;
+  FirmwareInTheLoop& operator=(const FirmwareInTheLoop&) = delete;
 
-  explicit FirmwareInTheLoop(const Params& params);
+  // One control tick on the frame the plant's sensor models delivered (a TickController).
+  TickDecision step(const SensorFrame& plant_frame, double t_s, const PlantState& plant);
 
-  // One control tick on the frame the plant's sensor models delivered.
-  Tick step(const SensorFrame& plant_frame);
-
+  const ControlOutput& output() const { return out_; }  // the firmware's last tick
+  const PlantBusCounters& bus_counters() const { return node_.counters(); }
+  const app::FirmwareAppCounters& firmware_counters() const { return app_.counters(); }
   const Params& params() const { return params_; }
 
  private:
+  // The firmware's side: every tick whose SYNC is queued, until its queue is empty.
+  void run_firmware();
+
   Params params_;
-  MotorDrivers drivers_;
-  ControlLoop loop_;
+  InProcessBus bus_;
+  app::FirmwareApp app_;
   app::BalanceRequest request_;  // the test stand's boot protocol
+  PlantBusNode node_;
+  BusRunOptions options_{};      // lockstep, no faults
+  BusController controller_;
+  ControlOutput out_{};
+  bool stopped_ = false;
 };
+
+// The FirmwareApp settings that count ticks at `rate_hz`, shared by twip-fw and the
+// in-process run: 300 ms heartbeat timeout, telemetry at 100 Hz.
+void set_app_rate(app::FirmwareAppParams& app, uint32_t rate_hz);
 
 // The firmware's ControllerKind for a scenario's controller choice (false for kNone).
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind);

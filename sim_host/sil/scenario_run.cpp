@@ -45,18 +45,8 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
 TickController scenario_controller(const Scenario& scenario) {
   ControllerKind kind{};
   if (!firmware_kind(scenario.controller, kind)) return zero_torque_controller(scenario);
-  auto fw = std::make_shared<FirmwareInTheLoop>(FirmwareInTheLoop::Params::for_scenario(scenario, kind));
-  const double r = scenario.plant.robot.r;
-  auto offset_m = std::make_shared<double>(0.0);
-  return [fw, offset_m, r](const SensorFrame& frame, double, const PlantState& plant) {
-    const FirmwareInTheLoop::Tick t = fw->step(frame);
-    const Telemetry& tm = t.out.telemetry;
-    const FirmwareReport report{tm.mode,     tm.pos_m,           tm.tau_cmd_nm,     tm.pos_ref_m,
-                                tm.vel_ref_mps, tm.theta_b_ref_rad, tm.alpha_hat_rad};
-    TickDecision d = firmware_decision(report, t.released, r, plant, *offset_m);
-    d.tau_nm = t.plant_torque_nm;
-    return d;
-  };
+  auto fw = std::make_shared<FirmwareInTheLoop>(scenario, FirmwareInTheLoop::Params::for_scenario(scenario, kind));
+  return [fw](const SensorFrame& frame, double t_s, const PlantState& plant) { return fw->step(frame, t_s, plant); };
 }
 
 namespace {

@@ -74,7 +74,7 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
 // the log shows what a controller would have been asked to track.
 TickController zero_torque_controller(const Scenario& scenario);
 
-// The firmware's ControlLoop (firmware_in_the_loop.hpp) as a TickController; kNone gives
+// The firmware's FirmwareApp on an in-process bus (firmware_in_the_loop.hpp) as a TickController; kNone gives
 // zero_torque_controller. Throws ScenarioError when the firmware rejects the scenario.
 TickController scenario_controller(const Scenario& scenario);
 

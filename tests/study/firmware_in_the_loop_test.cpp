@@ -50,24 +50,30 @@ TEST_CASE("the scenario's encoder resolution and torque limit reach the firmware
 
 TEST_CASE("the robot is held until the supervisor enters BALANCE, then released for good") {
   const Scenario s = parse_scenario(kFlat, "flat.toml");
-  FirmwareInTheLoop fw{FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr)};
+  FirmwareInTheLoop fw{s, FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr)};
   TwipPlant plant(s.plant, s.initial.x_m, s.initial_state());
   SensorSuite sensors(s.sensors, 1);
   int held = 0;
-  FirmwareInTheLoop::Tick t{};
+  TickDecision d{};
   for (; held < 1000; ++held) {
-    t = fw.step(sensors.update(plant.state(), plant.kinematics()));
-    if (t.released) break;
+    d = fw.step(sensors.update(plant.state(), plant.kinematics()), 0.0, plant.state());
+    if (!d.hold) break;
     // THEN no torque while held
-    CHECK(t.plant_torque_nm[0] == 0.0);
-    CHECK(t.plant_torque_nm[1] == 0.0);
+    CHECK(d.tau_nm[0] == 0.0);
+    CHECK(d.tau_nm[1] == 0.0);
   }
-  REQUIRE(t.released);
+  REQUIRE_FALSE(d.hold);
   CHECK(held > 0);  // BOOT waits for fresh sensors first
-  CHECK(t.out.telemetry.mode == twip::Mode::kBalance);
+  CHECK(fw.output().telemetry.mode == twip::Mode::kBalance);
+  CHECK(d.mode == "balance");
   // AND the first balancing torque catches the 0.2 rad forward lean (drive forward)
-  CHECK(t.plant_torque_nm[0] > 0.0);
-  CHECK(t.plant_torque_nm[0] == t.plant_torque_nm[1]);
+  CHECK(d.tau_nm[0] > 0.0);
+  CHECK(d.tau_nm[0] == d.tau_nm[1]);
+  // AND every tick went over the bus: frames taken, none dropped or malformed on either side
+  CHECK(fw.firmware_counters().ticks == static_cast<uint32_t>(held + 1));
+  CHECK(fw.firmware_counters().malformed_frames == 0);
+  CHECK(fw.bus_counters().malformed_frames == 0);
+  CHECK(fw.bus_counters().unknown_frames == 0);
 }
 
 TEST_CASE("a scenario run logs from release: LQR balances 3 s on flat ground from 0.2 rad") {

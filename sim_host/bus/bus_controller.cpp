@@ -1,0 +1,76 @@
+#include "sim_host/bus/bus_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+namespace twip::sim {
+
+namespace {
+constexpr uint32_t kStartPollUs = 50000;
+}
+
+PlantBusNode::Params plant_node_params(const Scenario& s) {
+  PlantBusNode::Params p;
+  p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
+  const double beats_per_s = 10.0;  // ODrive's default heartbeat rate
+  p.heartbeat_every_ticks = static_cast<uint32_t>(std::max(1.0, 1.0 / (beats_per_s * s.plant.tick_s)));
+  return p;
+}
+
+void wait_armed(PlantBusNode& node, uint32_t timeout_us) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(timeout_us);
+  while (!node.armed()) {
+    if (std::chrono::steady_clock::now() >= deadline)
+      throw FirmwareLost("no firmware: the drivers were not armed (closed-loop torque control) within " +
+                         std::to_string(timeout_us / 1000) + " ms");
+    node.take_one(kStartPollUs);
+  }
+}
+
+BusController::BusController(PlantBusNode& node, const BusRunOptions& options, const Scenario& scenario)
+    : node_(node), options_(options), r_(scenario.plant.robot.r) {
+  if (options.play_timeline) operator_.emplace(scenario.commands, scenario.plant.tick_s);
+}
+
+TickDecision BusController::operator()(const SensorFrame& frame, double t_s, const PlantState& plant) {
+  const BusRunOptions& opt = options_;
+  const bool lockstep = !opt.pace;
+  const bool faults_active = released_ && t_s >= opt.fault_at_s;
+  node_.set_faults_active(faults_active);
+  if (opt.on_tick) opt.on_tick(tick_, faults_active);
+  if (!lockstep) {
+    opt.pace();
+    node_.drain();
+  }
+  if (operator_) {
+    if (const auto f = operator_->frame_for(tick_)) node_.send_frame(*f);
+  }
+  node_.publish(tick_, frame, lockstep);
+  if (lockstep) {
+    switch (node_.wait_torques(opt.firmware_timeout_us)) {
+      case PlantBusNode::Wait::kTorques:
+        break;
+      case PlantBusNode::Wait::kTimeout:
+        throw FirmwareLost("lost the firmware: no torque command for tick " + std::to_string(tick_) + " within " +
+                           std::to_string(opt.firmware_timeout_us / 1000) + " ms");
+      case PlantBusNode::Wait::kBusError:
+        throw FirmwareLost("lost the firmware: the bus failed at tick " + std::to_string(tick_));
+    }
+    if (!node_.trace().complete)
+      throw FirmwareLost("the firmware sent no trace frames for tick " + std::to_string(tick_) +
+                         " (twip-fw must not run with --no-trace in lockstep)");
+  }
+  ++tick_;
+  const FirmwareTrace& tr = node_.trace();
+  released_ = released_ || tr.command.mode == Mode::kBalance;
+  const FirmwareReport report{tr.command.mode,        tr.position.pos_m,        tr.command.tau_cmd_nm,
+                              tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,
+                              tr.estimate.alpha_hat_rad};
+  TickDecision d = firmware_decision(report, released_, r_, plant, offset_m_);
+  // A disabled loop sends +0 and -0 Nm (mirrored motor): the plant gets exact zeros, as in process.
+  if (tr.command.enable) d.tau_nm = node_.drivers().wheel_torque(node_.motor_torque_nm());
+  return d;
+}
+
+}  // namespace twip::sim

@@ -1,0 +1,67 @@
+#pragma once
+// The plant's side of a tick with the firmware across a CAN bus, as run_scenario's
+// TickController: before the tick's frames the caller's hooks run; in lockstep the node
+// publishes the sensor frames and SYNC(k), waits for both Set_Input_Torque and reads the
+// firmware's trace frames; free-running it publishes on the caller's clock and uses what
+// arrived. The log's view of the tick is firmware_decision() of the trace, so whatever
+// carries the frames (UDP to twip-fw, SocketCAN, the in-process bus of twip-sim) logs the
+// same bytes.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+
+#include "sim_host/bus/bus_faults.hpp"
+#include "sim_host/bus/plant_bus_node.hpp"
+#include "sim_host/bus/timeline_player.hpp"
+#include "sim_host/scenario/scenario.hpp"
+#include "sim_host/sil/scenario_run.hpp"
+
+namespace twip::sim {
+
+// The firmware stopped answering (or never armed the drivers): one line, for exit code 3.
+class FirmwareLost : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BusRunOptions {
+  BusFaults faults{};
+  double fault_at_s = 0.0;                 // s of simulated time after release when faults start
+  uint32_t firmware_timeout_us = 1000000;  // silence after SYNC that means the firmware is lost
+  uint32_t start_timeout_us = 10000000;    // wait for the firmware to arm both drivers
+  std::function<void()> pace;              // free-running: wait for the next tick; empty = lockstep
+  // Before each tick's frames (log clocks, transport-level faults such as garbage datagrams).
+  std::function<void(uint32_t tick, bool faults_active)> on_tick;
+  // Play the scenario's [[command]] timeline as the operator's drive frames; false when
+  // the operator is another node on the bus (twip-teleop).
+  bool play_timeline = true;
+};
+
+// The emulated drivers of a scenario: its encoder resolution, ODrive's 10 Hz heartbeat.
+PlantBusNode::Params plant_node_params(const Scenario& scenario);
+
+// Takes frames until the firmware has armed both drivers; throws FirmwareLost after `timeout_us`.
+void wait_armed(PlantBusNode& node, uint32_t timeout_us);
+
+class BusController {
+ public:
+  // Keeps references to `node` and `options`.
+  BusController(PlantBusNode& node, const BusRunOptions& options, const Scenario& scenario);
+
+  TickDecision operator()(const SensorFrame& frame, double t_s, const PlantState& plant);
+
+  uint32_t ticks() const { return tick_; }  // ticks published, held ones included
+
+ private:
+  PlantBusNode& node_;
+  const BusRunOptions& options_;
+  double r_;
+  std::optional<TimelinePlayer> operator_;
+  bool released_ = false;
+  double offset_m_ = 0.0;
+  uint32_t tick_ = 0;
+};
+
+}  // namespace twip::sim

@@ -1,0 +1,26 @@
+#include "sim_host/bus/timeline_player.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace twip::sim {
+
+TimelinePlayer::TimelinePlayer(const OperatorTimeline& timeline, double tick_s)
+    : timeline_(timeline), tick_s_(tick_s), period_ticks_(1) {
+  if (!(tick_s > 0.0) || !std::isfinite(tick_s)) throw std::invalid_argument("timeline player: tick must be positive");
+  period_ticks_ = static_cast<uint32_t>(std::max(1.0, std::round(kDriveCommandPeriod_s / tick_s)));
+}
+
+std::optional<hal::CanFrame> TimelinePlayer::frame_for(uint32_t tick) {
+  if (tick % period_ticks_ != 0) return std::nullopt;
+  const OperatorStep* step = timeline_.at(static_cast<double>(tick) * tick_s_);
+  if (step == nullptr || step->silent) return std::nullopt;
+  protocol::DriveCommand c;
+  c.speed_mps = static_cast<float>(step->speed_mps);
+  c.yaw_rate_radps = static_cast<float>(step->yaw_rate_radps);
+  c.request = step->request;
+  return sender_.next(c);
+}
+
+}  // namespace twip::sim
