@@ -1,0 +1,34 @@
+#pragma once
+// The teleop's one live status line, from the firmware's telemetry on the bus: mode, speed
+// (from the trace's velocity when the bus carries it), tilt, slope estimate and the last
+// fault seen, next to what the remote is sending. A field never received shows "--".
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "firmware/loop/control_output.hpp"
+#include "firmware/protocol/drive_command.hpp"
+#include "hal/can_frame.hpp"
+
+namespace twip::platform {
+
+class StatusLine {
+ public:
+  // A frame from the bus; true when it was telemetry this line shows.
+  bool accept(const hal::CanFrame& frame);
+
+  std::string format(const protocol::DriveCommand& sending) const;
+
+  std::optional<Mode> mode() const { return mode_; }
+  FaultCode last_fault() const { return last_fault_; }
+
+ private:
+  std::optional<Mode> mode_;
+  std::optional<float> speed_mps_;
+  std::optional<float> tilt_rad_;
+  std::optional<float> slope_rad_;
+  FaultCode last_fault_ = FaultCode::kNone;
+};
+
+}  // namespace twip::platform
