@@ -219,6 +219,12 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
     case protocol::kTelemetryTimingId:
       ok = protocol::decode_telemetry_timing(frame).ok();
       break;
+    case protocol::kTelemetryStatusId:
+      ok = protocol::decode_telemetry_status(frame).ok();
+      break;
+    case protocol::kTelemetryLinkId:
+      ok = protocol::decode_telemetry_link(frame).ok();
+      break;
     default:
       return false;
   }

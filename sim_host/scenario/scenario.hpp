@@ -49,6 +49,7 @@ struct Scenario {
   RunSpec run{};
   SensorSuite::Params sensors{};
   OperatorTimeline commands = OperatorTimeline::arm_at_start();  // [[command]] entries
+  bool commands_given = false;  // the file has [[command]]: the operator drives (kRemote)
 
   // theta_w starts at 0, so the path position p = r theta_w starts at 0.
   PlantState initial_state() const;

@@ -118,6 +118,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     read_sensors(sensors, s.sensors);
   }
   s.sensors.imu.gravity_mps2 = s.plant.robot.g;
+  s.commands_given = root.node("command") != nullptr;
   s.commands = read_operator_timeline(root);
   root.reject_unknown("terrain, initial, reference, controller, run, robot, plant, motor, sensors, command");
 

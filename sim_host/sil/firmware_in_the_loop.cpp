@@ -33,7 +33,9 @@ FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario
     throw ScenarioError(s.path + ": key 'sensors.counts_per_rev': the motor drivers reject it (" + bad + ")");
   p.loop.odometry.counts_per_rev = MotorDrivers(p.motors).wheel_counts_per_rev();
   p.command.controller = kind;
-  if (s.reference.position_m) {
+  if (s.commands_given) {
+    p.command.reference = ReferenceMode::kRemote;
+  } else if (s.reference.position_m) {
     p.command.reference = ReferenceMode::kPosition;
     p.command.target_pos_m = static_cast<float>(*s.reference.position_m);
   } else {
@@ -60,6 +62,7 @@ app::FirmwareAppParams FirmwareInTheLoop::Params::app(uint32_t rate_hz) const {
   app::FirmwareAppParams a;
   a.loop = loop;
   a.motors.motor = {motors.left, motors.right};
+  a.drive = command;
   set_app_rate(a, rate_hz);
   a.telemetry.trace = true;
   return a;
@@ -85,7 +88,6 @@ app::FirmwareAppParams checked_app(const FirmwareInTheLoop::Params& p) {
 FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& params)
     : params_(params),
       app_(bus_.firmware(), checked_app(params)),
-      request_(params.command),
       node_(bus_.plant(), checked_node(scenario), BusFaults{}, kNoFaultsSeed),
       controller_(node_, options_, scenario) {
   app_.start();
@@ -99,8 +101,7 @@ void FirmwareInTheLoop::run_firmware() {
   while (!stopped_) {
     switch (app_.wait_sync(0, tick)) {
       case app::SyncWait::kSync:
-        out_ = app_.step(request_.next(), hal::LoopTiming{}, false);
-        request_.saw(out_.telemetry.mode);
+        out_ = app_.step(hal::LoopTiming{}, false);
         break;
       case app::SyncWait::kStopped:
         app_.stop();

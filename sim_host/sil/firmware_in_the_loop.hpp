@@ -7,9 +7,10 @@
 // tick: the plant's frames and SYNC(k), the firmware's tick inside the plant's wait for its
 // two torques, the trace read back.
 //
-// The only simulation-side knowledge on the firmware side is the boot protocol of a test
-// stand (app::BalanceRequest): BOOT -> STANDBY -> request BALANCE once. Until BALANCE the
-// robot is held still (the caller does not step the plant).
+// Nothing on either side knows it is in process. The operator is the scenario's [[command]]
+// timeline, played as drive frames by the BusController (TimelinePlayer); the default
+// timeline presses arm at once. Until the firmware reports BALANCE the robot is held still
+// (the caller does not step the plant).
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
 // firmware models, the per-motor torque limit of its allocator (the scenario's motor limit,
@@ -19,7 +20,6 @@
 
 #include <cstdint>
 
-#include "firmware/app/balance_request.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
@@ -37,15 +37,18 @@ class FirmwareInTheLoop {
   struct Params {
     ControlLoop::Params loop = ControlLoop::Params::for_robot(RobotParams{});
     MotorDrivers::Params motors{};
-    Command command{};  // controller and reference; `request` is driven by the boot protocol
+    // Controller and reference. kRemote (follow the operator's speed and yaw rate) when the
+    // scenario has a [[command]] timeline, else its [reference]; the request always comes
+    // from the operator's drive frames.
+    Command command{};
 
     // Throws ScenarioError when the scenario's sensors count a turn in a way the motor
     // drivers cannot (e.g. a resolution beyond int32).
     static Params for_scenario(const Scenario& scenario, ControllerKind kind);
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;
-    // The FirmwareApp around `loop` and `motors` at `rate_hz` (set_app_rate), trace frames
-    // on (the lockstep log is read from them).
+    // The FirmwareApp around `loop`, `motors` and `command` at `rate_hz` (set_app_rate),
+    // trace frames on (the lockstep log is read from them).
     app::FirmwareAppParams app(uint32_t rate_hz) const;
   };
 
@@ -61,6 +64,7 @@ class FirmwareInTheLoop {
   const ControlOutput& output() const { return out_; }  // the firmware's last tick
   const PlantBusCounters& bus_counters() const { return node_.counters(); }
   const app::FirmwareAppCounters& firmware_counters() const { return app_.counters(); }
+  const app::OperatorLinkCounters& link_counters() const { return app_.link().counters(); }
   const Params& params() const { return params_; }
 
  private:
@@ -70,7 +74,6 @@ class FirmwareInTheLoop {
   Params params_;
   InProcessBus bus_;
   app::FirmwareApp app_;
-  app::BalanceRequest request_;  // the test stand's boot protocol
   PlantBusNode node_;
   BusRunOptions options_{};      // lockstep, no faults
   BusController controller_;
