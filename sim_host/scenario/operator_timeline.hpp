@@ -35,16 +35,17 @@ struct OperatorStep {
 struct OperatorTimeline {
   std::vector<OperatorStep> steps;  // t_s strictly increasing
 
-  // The timeline of a file without [[command]]: the operator releases (none) at t = 0 and
-  // presses arm from kDefaultArmAt_s on, one frame later, so the firmware sees the arm as
-  // an edge and the robot balances as soon as it can, at rest (speed and yaw rate 0).
+  // The timeline of a file without [[command]]: the operator sends none from t = 0 and
+  // presses arm from kDefaultArmAt_s on, so the firmware, in STANDBY by then (10 ticks of
+  // fresh sensors), sees the arm as an edge and the robot balances at rest (speed and yaw
+  // rate 0). The 0.1 s leave a real-time firmware that boots late time to see the release.
   static OperatorTimeline arm_at_start();
 
   // The step holding at `t_s`; nullptr before the first one.
   const OperatorStep* at(double t_s) const;
 };
 
-inline constexpr double kDefaultArmAt_s = 0.02;
+inline constexpr double kDefaultArmAt_s = 0.1;  // s since power-up
 
 // "none", "arm", ... as in the drive frame (protocol::to_string); false if unknown.
 bool operator_request_from_name(const std::string& name, protocol::OperatorRequest& request);

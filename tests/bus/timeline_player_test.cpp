@@ -54,18 +54,18 @@ TEST_CASE("the remote's counter runs +1 mod 16 from 0, one per frame") {
   }
 }
 
-TEST_CASE("the default timeline at 1 kHz: a frame every 20 ticks, none at tick 0, arm from tick 20 on") {
-  const auto sent = play(OperatorTimeline::arm_at_start(), 0.001, 101);
-  REQUIRE(sent.size() == 6);  // ticks 0, 20, ..., 100: 50 Hz
+TEST_CASE("the default timeline at 1 kHz: a frame every 20 ticks, none until tick 100, arm from tick 100 on") {
+  const auto sent = play(OperatorTimeline::arm_at_start(), 0.001, 121);
+  REQUIRE(sent.size() == 7);  // ticks 0, 20, ..., 120: 50 Hz
   for (size_t i = 0; i < sent.size(); ++i) {
     CHECK(sent[i].tick == 20 * i);
     CHECK(sent[i].command.counter == i);
     CHECK(sent[i].command.speed_mps == 0.0f);
     CHECK(sent[i].command.yaw_rate_radps == 0.0f);
   }
-  CHECK(sent[0].command.request == OperatorRequest::kNone);
-  CHECK(sent[1].command.request == OperatorRequest::kArm);
+  for (size_t i = 0; i < 5; ++i) CHECK(sent[i].command.request == OperatorRequest::kNone);
   CHECK(sent[5].command.request == OperatorRequest::kArm);
+  CHECK(sent[6].command.request == OperatorRequest::kArm);
 }
 
 TEST_CASE("targets, requests and silence follow the timeline; the counter does not skip over a silence") {

@@ -43,7 +43,7 @@ int lines_of(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("a scenario without [[command]] arms at t = 0: none first, then arm one frame later, at rest") {
+TEST_CASE("a scenario without [[command]] arms at once: none from t = 0, arm from 0.1 s, at rest") {
   const Scenario s = load_scenario(write_file("default.toml", kGoodScenario));
   REQUIRE(s.commands.steps.size() == 2);
   CHECK(s.commands.steps[0].t_s == 0.0);

@@ -73,10 +73,10 @@ TEST_CASE("the robot is held until the supervisor enters BALANCE, then released 
   CHECK(fw.firmware_counters().ticks == static_cast<uint32_t>(held + 1));
   CHECK(fw.firmware_counters().malformed_frames == 0);
   CHECK(fw.firmware_counters().unknown_frames == 0);
-  // AND it was armed by the default timeline's drive frames (none at tick 0, arm at tick 20),
-  // every one applied by the operator link
-  CHECK(held == 20);
-  CHECK(fw.link_counters().applied == 2);
+  // AND it was armed by the default timeline's drive frames (none from tick 0, arm at tick
+  // 100), every one applied by the operator link
+  CHECK(held == 100);
+  CHECK(fw.link_counters().applied == 6);
   CHECK(fw.link_counters().bad_checksum + fw.link_counters().bad_format + fw.link_counters().out_of_range +
             fw.link_counters().repeated_counter + fw.link_counters().skipped_counter ==
         0);
