@@ -25,9 +25,14 @@ const char* plant_usage() {
          "                  [--seed N] [--duration S] [--timeout-ms MS] [--start-timeout-ms MS]\n"
          "                  [--drop-sensor PCT] [--drop-torque PCT] [--latency TICKS] [--heartbeat-error]\n"
          "                  [--heartbeat-missing] [--garbage-every TICKS] [--fault-at S] [--priority N]\n"
+         "                  [--operator URL] [--no-timeline] [--pace]\n"
          "  emulates the two ODrive drivers and the IMU of the scenario's robot on the bus;\n"
          "  --lockstep makes it the time master (SYNC each tick, waits for the torques)\n"
          "  faults start --fault-at seconds after the firmware released the robot (default 0)\n"
+         "  the scenario's [[command]] timeline (default: arm at once) is played as drive frames\n"
+         "  unless --no-timeline; --operator URL relays another bus (twip-teleop's) to the firmware:\n"
+         "  its frames go out at the start of the next tick, the firmware's telemetry comes back;\n"
+         "  --pace runs the lockstep ticks at wall-clock speed, for a person or a script to drive\n"
          "exit: 0 run complete, 2 bad input, 3 lost the firmware\n";
 }
 
@@ -74,6 +79,12 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
     } else if (f == "--fault-at") {
       a.fault_at_s = number(f, value());
       if (a.fault_at_s < 0.0) throw PlantUsageError("--fault-at: expected seconds >= 0");
+    } else if (f == "--operator") {
+      a.operator_bus = value();
+    } else if (f == "--no-timeline") {
+      a.play_timeline = false;
+    } else if (f == "--pace") {
+      a.pace = true;
     } else if (f == "--priority") {
       a.priority = static_cast<int>(whole(f, value(), 1, 99));
     } else if (!f.empty() && f[0] != '-' && a.scenario_file.empty()) {
@@ -83,6 +94,7 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
     }
   }
   if (!a.help && a.scenario_file.empty()) throw PlantUsageError("no scenario file (try --help)");
+  if (a.pace && !a.lockstep) throw PlantUsageError("--pace needs --lockstep (free-running is paced already)");
   return a;
 }
 

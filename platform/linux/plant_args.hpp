@@ -31,6 +31,9 @@ struct PlantArgs {
                                                // --heartbeat-error --heartbeat-missing --garbage-every TICKS
   double fault_at_s = 0.0;                     // --fault-at S: faults start S after release
   int priority = 80;                           // --priority: SCHED_FIFO (real time)
+  std::string operator_bus;                    // --operator URL: relay the operator's remote (twip-teleop)
+  bool play_timeline = true;                   // --no-timeline: the scenario's [[command]] is not played
+  bool pace = false;                           // --pace: lockstep at wall-clock speed (a person drives)
   bool help = false;
 };
 

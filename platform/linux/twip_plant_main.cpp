@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/protocol/can_id_map.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
@@ -54,9 +55,15 @@ int run(const PlantArgs& a) {
     tap = t.get();
     bus = std::move(t);
   }
-  // First line on stdout: where the firmware must point its --bus peer (port 0 = chosen now).
-  std::printf("twip-plant: bus %s%s\n", bus->describe().c_str(),
-              udp ? (" port " + std::to_string(udp->local_port())).c_str() : "");
+  std::unique_ptr<CanBackend> operator_bus;
+  if (!a.operator_bus.empty()) operator_bus = open_can_bus(a.operator_bus);
+  auto* operator_udp = dynamic_cast<UdpCanBus*>(operator_bus.get());
+  // First line on stdout: where the firmware must point its --bus peer (port 0 = chosen now),
+  // then where the operator's remote must send.
+  std::printf("twip-plant: bus %s%s%s%s%s\n", bus->describe().c_str(),
+              udp ? (" port " + std::to_string(udp->local_port())).c_str() : "",
+              operator_bus ? "; operator " : "", operator_bus ? operator_bus->describe().c_str() : "",
+              operator_udp ? (" operator port " + std::to_string(operator_udp->local_port())).c_str() : "");
   std::fflush(stdout);
 
   std::optional<sim::RunLog> log;
@@ -68,8 +75,33 @@ int run(const PlantArgs& a) {
   opt.firmware_timeout_us = a.timeout_ms * 1000u;
   opt.start_timeout_us = a.start_timeout_ms * 1000u;
   const uint64_t tick_us = static_cast<uint64_t>(s.plant.tick_s * 1e6 + 0.5);
+  opt.play_timeline = a.play_timeline;
+  MonotonicClock pace_clock;
+  std::optional<RtTicker> pace_ticker;
+  if (a.pace) pace_ticker.emplace(static_cast<uint32_t>(s.plant.tick_s * 1e9 + 0.5), pace_clock);
+  uint64_t operator_frames = 0;
+  if (operator_bus) {
+    // The firmware's telemetry back to the operator (the trace's position for the speed).
+    opt.tap = [&](const hal::CanFrame& f) {
+      const bool telemetry = !f.extended && ((f.id >= protocol::kTelemetryStateId && f.id <= protocol::kTelemetryTimingId) ||
+                                             f.id == protocol::kTracePositionId || f.id == protocol::kTelemetryStatusId ||
+                                             f.id == protocol::kTelemetryLinkId);
+      if (telemetry) operator_bus->send(f);
+    };
+  }
   opt.on_tick = [&](uint32_t tick, bool faults_active) {
     if (g_stop) throw std::runtime_error("stopped by signal");
+    if (pace_ticker) {
+      bool overran = false;
+      pace_ticker->wait_next(overran);
+    }
+    if (operator_bus) {
+      hal::CanFrame f;
+      while (operator_bus->receive(f, 0) == hal::CanResult::kOk) {
+        bus->send(f);  // as received: the firmware judges it
+        ++operator_frames;
+      }
+    }
     sim_time_us = tick * tick_us;
     if (udp && faults_active && a.faults.garbage_every_ticks > 0 && tick % a.faults.garbage_every_ticks == 0)
       udp->send_raw_datagram(kGarbage, sizeof kGarbage);
@@ -97,6 +129,7 @@ int run(const PlantArgs& a) {
                 static_cast<unsigned long long>(b.sensor_dropped), static_cast<unsigned long long>(b.torque_dropped),
                 static_cast<unsigned long long>(b.malformed_frames), static_cast<unsigned long long>(b.unknown_frames),
                 r.firmware_idled ? "idled the drivers" : "did NOT idle the drivers");
+    if (operator_bus) std::printf("twip-plant: relayed %llu operator frames\n", static_cast<unsigned long long>(operator_frames));
   } catch (const sim::FirmwareLost& e) {
     std::cerr << "twip-plant: " << e.what() << "\n";
     code = kExitPeerLost;

@@ -37,6 +37,8 @@ struct BusRunOptions {
   // Play the scenario's [[command]] timeline as the operator's drive frames; false when
   // the operator is another node on the bus (twip-teleop).
   bool play_timeline = true;
+  // Every frame the plant's node takes from the bus (twip-plant relays telemetry with it).
+  std::function<void(const hal::CanFrame&)> tap;
 };
 
 // The emulated drivers of a scenario: its encoder resolution, ODrive's 10 Hz heartbeat.
