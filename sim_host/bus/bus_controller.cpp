@@ -29,7 +29,10 @@ void wait_armed(PlantBusNode& node, uint32_t timeout_us) {
 }
 
 BusController::BusController(PlantBusNode& node, const BusRunOptions& options, const Scenario& scenario)
-    : node_(node), options_(options), r_(scenario.plant.robot.r) {
+    : node_(node),
+      options_(options),
+      r_(scenario.plant.robot.r),
+      reference_speed_mps_(static_cast<float>(scenario.reference.speed_mps)) {
   if (options.play_timeline) operator_.emplace(scenario.commands, scenario.plant.tick_s);
 }
 
@@ -43,9 +46,16 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
     opt.pace();
     node_.drain();
   }
-  if (operator_) {
-    if (const auto f = operator_->frame_for(tick_)) node_.send_frame(*f);
+  std::optional<protocol::DriveCommand> drive;
+  if (operator_) drive = operator_->command_for(tick_);
+  if (released_ && opt.estop_at_s >= 0.0 && t_s >= opt.estop_at_s) {
+    drive = protocol::DriveCommand{0.0f, 0.0f, protocol::OperatorRequest::kEstop, 0};
+  } else if (released_ && opt.drive_every_ticks > 0) {
+    drive.reset();
+    if (tick_ % opt.drive_every_ticks == 0)
+      drive = protocol::DriveCommand{reference_speed_mps_, 0.0f, protocol::OperatorRequest::kNone, 0};
   }
+  if (drive) node_.send_frame(remote_.next(*drive));
   node_.publish(tick_, frame, lockstep);
   if (lockstep) {
     switch (node_.wait_torques(opt.firmware_timeout_us)) {

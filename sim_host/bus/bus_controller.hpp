@@ -32,6 +32,12 @@ struct BusRunOptions {
   uint32_t firmware_timeout_us = 1000000;  // silence after SYNC that means the firmware is lost
   uint32_t start_timeout_us = 10000000;    // wait for the firmware to arm both drivers
   std::function<void()> pace;              // free-running: wait for the next tick; empty = lockstep
+  // > 0: from release on, the operator sends the scenario's reference speed in a drive frame
+  // every this many ticks instead of the timeline (for a firmware that follows the remote
+  // reference, the PIL image).
+  uint32_t drive_every_ticks = 0;
+  // >= 0: s of simulated time after release when the operator presses e-stop (held to the end).
+  double estop_at_s = -1.0;
   // Before each tick's frames (log clocks, transport-level faults such as garbage datagrams).
   std::function<void(uint32_t tick, bool faults_active)> on_tick;
   // Play the scenario's [[command]] timeline as the operator's drive frames; false when
@@ -60,7 +66,9 @@ class BusController {
   PlantBusNode& node_;
   const BusRunOptions& options_;
   double r_;
+  float reference_speed_mps_;
   std::optional<TimelinePlayer> operator_;
+  DriveCommandSender remote_;  // one counter for every drive frame the plant's side sends
   bool released_ = false;
   double offset_m_ = 0.0;
   uint32_t tick_ = 0;

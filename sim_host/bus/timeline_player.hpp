@@ -19,7 +19,9 @@ class TimelinePlayer {
   // Throws std::invalid_argument for a tick that is not positive and finite.
   TimelinePlayer(const OperatorTimeline& timeline, double tick_s);
 
-  // The frame to send at `tick`, if any.
+  // The command the remote sends at `tick`, if any (the counter is the sender's).
+  std::optional<protocol::DriveCommand> command_for(uint32_t tick) const;
+  // The same as a frame from this player's own sender.
   std::optional<hal::CanFrame> frame_for(uint32_t tick);
 
   uint32_t period_ticks() const { return period_ticks_; }
