@@ -91,6 +91,10 @@ void report(const app::FirmwareApp& app, const hal::CanBus& bus, const Outcome& 
               c.malformed_frames + app.motors().malformed_frames() + app.imu().malformed_frames(),
               app.motors().malformed_frames(), app.imu().malformed_frames(), c.unknown_frames,
               bus.error_status().rx_dropped, c.lost_sync_ticks);
+  const auto& l = app.link().counters();
+  std::printf("twip-fw: operator link: applied %u; rejected: bad checksum %u, out of range %u, bad format %u, "
+              "repeated counter %u, skipped counter %u\n",
+              l.applied, l.bad_checksum, l.out_of_range, l.bad_format, l.repeated_counter, l.skipped_counter);
 }
 
 int run(const FwArgs& a) {

@@ -13,3 +13,11 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
   target_include_directories(hil_realtime_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hil_realtime_test twip-fw twip-plant)
 endif()
+if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-teleop)
+  twip_add_test(hil_teleop_test LABEL hil SOURCES teleop_hil_test.cpp LIBS twip_platform_linux TIMEOUT 120)
+  target_compile_definitions(hil_teleop_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>"
+    TWIP_TELEOP_BIN="$<TARGET_FILE:twip-teleop>")
+  target_include_directories(hil_teleop_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_teleop_test twip-fw twip-plant twip-teleop)
+endif()
