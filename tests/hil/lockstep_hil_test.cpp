@@ -115,9 +115,9 @@ TEST_CASE("GIVEN power-up in lockstep WHEN the operator has not pressed arm THEN
       nonzero_after += zero_torque(d.data) ? 0 : 1;
     }
   }
-  CHECK(torques_before >= 20);  // BOOT and STANDBY ticks, two motors each
+  CHECK(torques_before >= 200);  // BOOT and STANDBY ticks until the default timeline's arm at 0.1 s, two motors each
   CHECK(nonzero_before == 0);
-  CHECK(arm_frames == 1);       // one press: the firmware arms on it
+  CHECK(arm_frames >= 1);        // the timeline holds arm as a level at 50 Hz; the first press arms
   CHECK(nonzero_after > 0);     // and then balances
   std::filesystem::remove_all(dir);
 }
