@@ -62,9 +62,7 @@ Config configure(const FwArgs& a) {
       throw FwUsageError(a.scenario_file + ": reference.yaw_rate_from is a time line twip-fw cannot follow "
                          "(it runs one constant command); run the scenario with twip-sim");
     const auto p = sim::FirmwareInTheLoop::Params::for_scenario(s, kind);
-    c.app.loop = p.loop;
-    c.app.motors.motor = {p.motors.left, p.motors.right};
-    c.app.drive = p.command;
+    c.app = p.app(a.rate_hz);
   } else {
     c.app.drive.controller = kind;
     c.app.drive.reference = ReferenceMode::kVelocity;
@@ -78,8 +76,7 @@ Config configure(const FwArgs& a) {
   if (a.speed_mps) c.app.drive.target_speed_mps = static_cast<float>(*a.speed_mps);
   c.app.drive.controller = kind;
   c.app.motors.generation = a.odrive;
-  c.app.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, a.rate_hz * 3 / 10);  // 300 ms
-  c.app.telemetry.every_ticks = std::max<uint32_t>(1, a.rate_hz / 100);               // 100 Hz
+  sim::set_app_rate(c.app, a.rate_hz);
   c.app.telemetry.trace = a.trace;
   if (const char* bad = c.app.validate()) throw FwUsageError(std::string("firmware configuration rejected: ") + bad);
   return c;
@@ -93,14 +90,15 @@ struct Outcome {
 void report(const app::FirmwareApp& app, const hal::CanBus& bus, const Outcome& o, Mode mode, FaultCode fault) {
   const auto& c = app.counters();
   std::printf("twip-fw: %s after %u ticks; mode %s fault %u; frames dropped: malformed %u (motors %u, imu %u) "
-              "unknown %u, bus rx dropped %u; lost sync ticks %u; drive frames applied %u, rejected: checksum %u "
-              "range %u format %u repeated %u skipped %u\n",
+              "unknown %u, bus rx dropped %u; lost sync ticks %u\n",
               o.why.c_str(), c.ticks, twip::sim::mode_name(mode), static_cast<unsigned>(fault),
               c.malformed_frames + app.motors().malformed_frames() + app.imu().malformed_frames(),
               app.motors().malformed_frames(), app.imu().malformed_frames(), c.unknown_frames,
-              bus.error_status().rx_dropped, c.lost_sync_ticks, app.link().counters().applied,
-              app.link().counters().bad_checksum, app.link().counters().out_of_range, app.link().counters().bad_format,
-              app.link().counters().repeated_counter, app.link().counters().skipped_counter);
+              bus.error_status().rx_dropped, c.lost_sync_ticks);
+  const auto& l = app.link().counters();
+  std::printf("twip-fw: operator link: applied %u; rejected: bad checksum %u, out of range %u, bad format %u, "
+              "repeated counter %u, skipped counter %u\n",
+              l.applied, l.bad_checksum, l.out_of_range, l.bad_format, l.repeated_counter, l.skipped_counter);
 }
 
 // A driver whose heartbeat does not fit the configured ODrive generation is never driven:

@@ -18,9 +18,9 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <utility>
 
-#include "firmware/loop/command.hpp"
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -76,9 +76,12 @@ class PlantBusNode {
   bool take_one(uint32_t timeout_us);
   // NMT Stop to all nodes: the run is over.
   void send_stop();
-  // The operator's drive command with the request level held this tick; the rolling counter
-  // is the node's (+1 per frame). Send before publish() so it lands before the tick's SYNC.
-  void send_operator(ModeRequest request, float speed_mps = 0.0f, float yaw_rate_radps = 0.0f);
+  // A frame of another device the plant's side hosts (the operator's remote); a refused
+  // send is counted.
+  void send_frame(const hal::CanFrame& frame) { send(frame); }
+  // Every frame taken from the bus, before the emulated devices see it (twip-plant relays
+  // the firmware's telemetry to the operator's link with it).
+  void set_tap(std::function<void(const hal::CanFrame&)> tap) { tap_ = std::move(tap); }
 
   // Both axes in closed-loop torque control, as the firmware commanded.
   bool armed() const;
@@ -124,7 +127,7 @@ class PlantBusNode {
   FirmwareTrace trace_{};
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
-  uint8_t operator_counter_ = 0;
+  std::function<void(const hal::CanFrame&)> tap_;
 };
 
 }  // namespace twip::sim

@@ -110,7 +110,7 @@ std::optional<bool> TomlFields::optional_bool(std::string_view key) {
   const toml::node* n = take(key, false);
   if (!n) return std::nullopt;
   const auto* b = n->as_boolean();
-  if (!b) fail_at(file_, n, key_path(key), expected("true or false", *n));
+  if (!b) fail_at(file_, n, key_path(key), expected("a boolean", *n));
   return b->get();
 }
 

@@ -1,28 +1,35 @@
 #pragma once
-// The firmware in the loop: the same ControlLoop::step the robot runs, fed in process with
-// the plant's sensor frames through the motor drivers' bus conversions (motor_drivers.hpp),
-// and its torques handed back through them. Nothing on the firmware side knows it is
-// simulated; the only simulation-side knowledge here is the boot protocol of a test stand:
+// The firmware in the loop, in process: the same FirmwareApp tick twip-fw and the board run,
+// on one end of an in-process CAN bus (sim_host/bus/in_process_bus.hpp), and on the other
+// end the same PlantBusNode and BusController twip-plant runs in lockstep. Sensor values,
+// torques and the firmware's trace all travel as the CAN frames a lockstep HIL run sends,
+// so the in-process log is the lockstep log by construction. Each step() is one lockstep
+// tick: the plant's frames and SYNC(k), the firmware's tick inside the plant's wait for its
+// two torques, the trace read back.
 //
-//   BOOT -> STANDBY (the supervisor has seen fresh sensors) -> the operator presses arm
-//   (TestStandArm, a request edge) -> BALANCE: released. Until then the robot is held still (the caller does not step the
-//   plant), exactly as tests/closed_loop does and as a lockstep twip-plant must.
+// Nothing on either side knows it is in process. The operator is the scenario's [[command]]
+// timeline, played as drive frames by the BusController (TimelinePlayer); the default
+// timeline presses arm at once. Until the firmware reports BALANCE the robot is held still
+// (the caller does not step the plant).
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
 // firmware models (Scenario::firmware_robot: [robot]; the plant's may differ: [plant_robot]),
 // the per-motor torque limit of its allocator (the scenario's motor limit,
 // the same number the plant saturates at), and the odometry's counts per wheel turn, which
 // is taken from the protocol MotorParams so that encoder model, driver and odometry cannot
-// disagree on the resolution.
+// disagree on the resolution. Params::app() is the FirmwareApp configuration twip-fw uses.
 
-#include <array>
-#include <optional>
+#include <cstdint>
 
+#include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
+#include "sim_host/bus/bus_controller.hpp"
+#include "sim_host/bus/in_process_bus.hpp"
+#include "sim_host/bus/plant_bus_node.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sil/motor_drivers.hpp"
-#include "sim_host/sil/test_stand_arm.hpp"
+#include "sim_host/sil/scenario_run.hpp"
 
 namespace twip::sim {
 
@@ -31,38 +38,59 @@ class FirmwareInTheLoop {
   struct Params {
     ControlLoop::Params loop = ControlLoop::Params::for_robot(RobotParams{});
     MotorDrivers::Params motors{};
-    Command command{};  // controller and reference; `request` is driven by the boot protocol
+    // Controller and reference. kRemote (follow the operator's speed and yaw rate) when the
+    // scenario has a [[command]] timeline, else its [reference]; the request always comes
+    // from the operator's drive frames.
+    Command command{};
 
     // Throws ScenarioError when the scenario's sensors count a turn in a way the motor
     // drivers cannot (e.g. a resolution beyond int32).
     static Params for_scenario(const Scenario& scenario, ControllerKind kind);
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;
+    // The FirmwareApp around `loop`, `motors` and `command` at `rate_hz` (set_app_rate),
+    // trace frames on (the lockstep log is read from them).
+    app::FirmwareAppParams app(uint32_t rate_hz) const;
   };
 
-  struct Tick {
-    ControlOutput out;                         // the loop's output, telemetry included
-    std::array<double, kWheelCount> plant_torque_nm{};  // per-motor wheel torque for the plant
-    bool released = false;                     // the loop balances: the plant may move
-  };
+  // The emulated drivers are the scenario's (plant_node_params). Throws
+  // std::invalid_argument when the firmware or the drivers reject their parameters.
+  FirmwareInTheLoop(const Scenario& scenario, const Params& params);
+  FirmwareInTheLoop(const FirmwareInTheLoop&) = delete;
+  FirmwareInTheLoop& operator=(const FirmwareInTheLoop&) = delete;
 
-  explicit FirmwareInTheLoop(const Params& params);
+  // One control tick on the frame the plant's sensor models delivered (a TickController).
+  // Before it the firmware's configured command takes the scenario's yaw-rate target at
+  // `t_s` (ReferenceSpec::yaw_rate_at) and, with the oracle-slope diagnostic
+  // (Scenario::oracle_slope), the true slope under the wheel, kin.alpha_rad, in place of
+  // the firmware's estimate.
+  TickDecision step(const SensorFrame& plant_frame, double t_s, const PlantState& plant, const PlantKinematics& kin);
 
-  // One control tick on the frame the plant's sensor models delivered. `oracle_slope_rad`
-  // (the oracle-slope diagnostic only) replaces the firmware's slope estimate with the truth.
-  Tick step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad = std::nullopt);
-  // The yaw-rate target of the following ticks (a scenario's yaw_rate_from step).
-  void set_yaw_rate_target(float radps) { command_.target_yaw_rate_radps = radps; }
-
+  const ControlOutput& output() const { return out_; }  // the firmware's last tick
+  const PlantBusCounters& bus_counters() const { return node_.counters(); }
+  const app::FirmwareAppCounters& firmware_counters() const { return app_.counters(); }
+  const app::OperatorLinkCounters& link_counters() const { return app_.link().counters(); }
   const Params& params() const { return params_; }
 
  private:
+  // The firmware's side: every tick whose SYNC is queued, until its queue is empty.
+  void run_firmware();
+
   Params params_;
-  MotorDrivers drivers_;
-  ControlLoop loop_;
-  Command command_;      // params.command with the test stand's request
-  TestStandArm arm_;     // the test stand's operator
+  ReferenceSpec reference_;
+  bool oracle_slope_;
+  InProcessBus bus_;
+  app::FirmwareApp app_;
+  PlantBusNode node_;
+  BusRunOptions options_{};      // lockstep, no faults
+  BusController controller_;
+  ControlOutput out_{};
+  bool stopped_ = false;
 };
+
+// The FirmwareApp settings that count ticks at `rate_hz`, shared by twip-fw and the
+// in-process run: 300 ms heartbeat timeout, telemetry at 100 Hz.
+void set_app_rate(app::FirmwareAppParams& app, uint32_t rate_hz);
 
 // The firmware's ControllerKind for a scenario's controller choice (false for kNone).
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind);

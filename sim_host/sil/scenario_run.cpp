@@ -49,23 +49,9 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
 TickController scenario_controller(const Scenario& scenario) {
   ControllerKind kind{};
   if (!firmware_kind(scenario.controller, kind)) return zero_torque_controller(scenario);
-  auto fw = std::make_shared<FirmwareInTheLoop>(FirmwareInTheLoop::Params::for_scenario(scenario, kind));
-  const double r = scenario.plant.robot.r;
-  const ReferenceSpec ref = scenario.reference;
-  auto offset_m = std::make_shared<double>(0.0);
-  const bool oracle = scenario.oracle_slope;
-  return [fw, offset_m, r, ref, oracle](const SensorFrame& frame, double t_s, const PlantState& plant,
-                                        const PlantKinematics& kin) {
-    fw->set_yaw_rate_target(static_cast<float>(ref.yaw_rate_at(t_s)));
-    const FirmwareInTheLoop::Tick t =
-        fw->step(frame, oracle ? std::optional<float>(static_cast<float>(kin.alpha_rad)) : std::nullopt);
-    const Telemetry& tm = t.out.telemetry;
-    const FirmwareReport report{tm.mode,           tm.pos_m,          tm.tau_cmd_nm,
-                                tm.pos_ref_m,      tm.vel_ref_mps,    tm.theta_b_ref_rad,
-                                tm.alpha_hat_rad,  tm.yaw_rate_ref_radps};
-    TickDecision d = firmware_decision(report, t.released, r, plant, *offset_m);
-    d.tau_nm = t.plant_torque_nm;
-    return d;
+  auto fw = std::make_shared<FirmwareInTheLoop>(scenario, FirmwareInTheLoop::Params::for_scenario(scenario, kind));
+  return [fw](const SensorFrame& frame, double t_s, const PlantState& plant, const PlantKinematics& kin) {
+    return fw->step(frame, t_s, plant, kin);
   };
 }
 
