@@ -161,6 +161,10 @@ class FirmwareAppT {
     return out;
   }
 
+  // The configured part of the following ticks' Command (FirmwareAppParams::drive), for a
+  // simulator's scripted yaw-rate target and oracle slope; the board keeps the one it started with.
+  void set_drive(const Command& drive) { params_.drive = drive; }
+
   // Consecutive ticks before which no frame at all arrived (a silent bus: the peer is gone).
   uint32_t silent_ticks() const { return silent_ticks_; }
 

@@ -1,10 +1,17 @@
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "sim_host/scenario/scenario_error.hpp"
 
 namespace twip::sim {
+
+namespace {
+constexpr uint64_t kNoFaultsSeed = 0;  // the fault dice are never rolled in process
+}
 
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
@@ -26,7 +33,9 @@ FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario
     throw ScenarioError(s.path + ": key 'sensors.counts_per_rev': the motor drivers reject it (" + bad + ")");
   p.loop.odometry.counts_per_rev = MotorDrivers(p.motors).wheel_counts_per_rev();
   p.command.controller = kind;
-  if (s.reference.position_m) {
+  if (s.commands_given) {
+    p.command.reference = ReferenceMode::kRemote;
+  } else if (s.reference.position_m) {
     p.command.reference = ReferenceMode::kPosition;
     p.command.target_pos_m = static_cast<float>(*s.reference.position_m);
   } else {
@@ -45,23 +54,78 @@ const char* FirmwareInTheLoop::Params::validate() const {
   return nullptr;
 }
 
-FirmwareInTheLoop::FirmwareInTheLoop(const Params& params)
-    : params_(params), drivers_(params.motors), loop_(params.loop), command_(params.command) {}
+void set_app_rate(app::FirmwareAppParams& a, uint32_t rate_hz) {
+  a.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms
+  a.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
+}
 
-FirmwareInTheLoop::Tick FirmwareInTheLoop::step(const SensorFrame& plant_frame, std::optional<float> oracle_slope_rad) {
-  SensorFrame frame = plant_frame;
-  frame.wheel = drivers_.report(plant_frame.wheel);
+app::FirmwareAppParams FirmwareInTheLoop::Params::app(uint32_t rate_hz) const {
+  app::FirmwareAppParams a;
+  a.loop = loop;
+  a.motors.motor = {motors.left, motors.right};
+  a.drive = command;
+  set_app_rate(a, rate_hz);
+  a.telemetry.trace = true;
+  return a;
+}
 
-  command_.request = arm_.next();
-  command_.slope_override = oracle_slope_rad.has_value();
-  command_.slope_override_rad = oracle_slope_rad.value_or(0.0f);
-  Tick t;
-  t.out = loop_.step(frame, command_);
-  arm_.saw(t.out.telemetry.mode);
-  t.released = arm_.released();
-  t.plant_torque_nm = t.out.actuator.enable ? drivers_.apply(t.out.actuator.torque_nm)
-                                            : std::array<double, kWheelCount>{};
-  return t;
+namespace {
+
+PlantBusNode::Params checked_node(const Scenario& s) {
+  // The emulated drivers run the generation the firmware's drivers are configured for (app()).
+  const PlantBusNode::Params p = plant_node_params(s, app::CanSimpleMotorsParams{}.generation);
+  if (const char* bad = p.validate()) throw std::invalid_argument(std::string("bus node: bad ") + bad);
+  return p;
+}
+
+app::FirmwareAppParams checked_app(const FirmwareInTheLoop::Params& p) {
+  const auto rate_hz = static_cast<uint32_t>(std::lround(1.0 / static_cast<double>(p.loop.dt_s)));
+  app::FirmwareAppParams a = p.app(rate_hz);
+  if (const char* bad = a.validate()) throw std::invalid_argument(std::string("firmware app: bad ") + bad);
+  return a;
+}
+
+}  // namespace
+
+FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& params)
+    : params_(params),
+      reference_(scenario.reference),
+      oracle_slope_(scenario.oracle_slope),
+      app_(bus_.firmware(), checked_app(params)),
+      node_(bus_.plant(), checked_node(scenario), BusFaults{}, kNoFaultsSeed),
+      controller_(node_, options_, scenario) {
+  app_.start();
+  node_.drain();
+  if (!node_.armed()) throw std::logic_error("in-process firmware: the drivers were not armed at start");
+  bus_.plant().on_empty([this] { run_firmware(); });
+}
+
+void FirmwareInTheLoop::run_firmware() {
+  uint32_t tick = 0;
+  while (!stopped_) {
+    switch (app_.wait_sync(0, tick)) {
+      case app::SyncWait::kSync:
+        out_ = app_.step(hal::LoopTiming{}, false);
+        break;
+      case app::SyncWait::kStopped:
+        app_.stop();
+        stopped_ = true;
+        return;
+      case app::SyncWait::kTimeout:
+      case app::SyncWait::kBusError:
+        return;
+    }
+  }
+}
+
+TickDecision FirmwareInTheLoop::step(const SensorFrame& plant_frame, double t_s, const PlantState& plant,
+                                     const PlantKinematics& kin) {
+  Command drive = params_.command;
+  drive.target_yaw_rate_radps = static_cast<float>(reference_.yaw_rate_at(t_s));
+  drive.slope_override = oracle_slope_;
+  drive.slope_override_rad = oracle_slope_ ? static_cast<float>(kin.alpha_rad) : 0.0f;
+  app_.set_drive(drive);
+  return controller_(plant_frame, t_s, plant, kin);
 }
 
 }  // namespace twip::sim

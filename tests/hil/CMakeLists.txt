@@ -26,3 +26,11 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
   set_tests_properties(hil_candied_test PROPERTIES LABELS "hil" TIMEOUT 600 SKIP_RETURN_CODE 77
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-teleop)
+  twip_add_test(hil_teleop_test LABEL hil SOURCES teleop_hil_test.cpp LIBS twip_platform_linux TIMEOUT 120)
+  target_compile_definitions(hil_teleop_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>"
+    TWIP_TELEOP_BIN="$<TARGET_FILE:twip-teleop>")
+  target_include_directories(hil_teleop_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_teleop_test twip-fw twip-plant twip-teleop)
+endif()
