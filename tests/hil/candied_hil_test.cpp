@@ -143,10 +143,6 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
     case p::kTracePositionId:
       return take(p::decode_trace_position(f),
                   [](const p::TracePosition& t) { return Signals{{"Pos", d(t.pos_m)}, {"Vel", d(t.vel_mps)}}; });
-    case p::kTraceYawId:
-      return take(p::decode_trace_yaw(f), [](const p::TraceYaw& t) {
-        return Signals{{"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Yaw_Rate", d(t.yaw_rate_radps)}};
-      });
     case p::kTraceCommandId:
       return take(p::decode_trace_command(f), [](const p::TraceCommand& t) {
         return Signals{{"Tau_Cmd", d(t.tau_cmd_nm)}, {"Mode", static_cast<double>(t.mode)},
