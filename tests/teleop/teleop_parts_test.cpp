@@ -104,6 +104,14 @@ TEST_CASE("the status line shows the telemetry it has seen, '--' for what it has
   out.telemetry.fault = twip::FaultCode::kNone;
   s.accept(twip::protocol::encode_telemetry_state(out));
   CHECK(s.format(sending).find("last fault 1") != std::string::npos);
+  CHECK(s.format(sending).find("yaw rate -- rad/s") != std::string::npos);
+  // AND the status frame brings the measured yaw rate and heading
+  twip::protocol::TelemetryStatus status;
+  status.yaw_rate_radps = 0.5f;
+  status.heading_rad = -1.25f;
+  CHECK(s.accept(twip::protocol::encode_telemetry_status(status)));
+  CHECK(s.format(sending).find("yaw rate +0.500 rad/s") != std::string::npos);
+  CHECK(s.format(sending).find("heading -1.250 rad") != std::string::npos);
   CHECK_FALSE(s.accept(twip::hal::CanFrame{}));
 }
 

@@ -27,6 +27,11 @@ bool StatusLine::accept(const hal::CanFrame& frame) {
     if (s.value.fault != FaultCode::kNone) last_fault_ = s.value.fault;
     return true;
   }
+  if (const auto st = protocol::decode_telemetry_status(frame); st.ok()) {
+    yaw_rate_radps_ = st.value.yaw_rate_radps;
+    heading_rad_ = st.value.heading_rad;
+    return true;
+  }
   if (const auto p = protocol::decode_trace_position(frame); p.ok()) {
     speed_mps_ = p.value.vel_mps;
     return true;
@@ -35,10 +40,13 @@ bool StatusLine::accept(const hal::CanFrame& frame) {
 }
 
 std::string StatusLine::format(const protocol::DriveCommand& sending) const {
-  char b[256];
-  std::snprintf(b, sizeof b, "mode %s | speed %s (cmd %+.2f) | yaw rate cmd %+.2f rad/s | tilt %s | slope %s | last fault %u | sending %s",
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "mode %s | speed %s (cmd %+.2f) | yaw rate %s (cmd %+.2f) | heading %s | tilt %s | slope %s | "
+                "last fault %u | sending %s",
                 mode_ ? sim::mode_name(*mode_) : "--", field(speed_mps_, " m/s").c_str(),
-                static_cast<double>(sending.speed_mps), static_cast<double>(sending.yaw_rate_radps),
+                static_cast<double>(sending.speed_mps), field(yaw_rate_radps_, " rad/s").c_str(),
+                static_cast<double>(sending.yaw_rate_radps), field(heading_rad_, " rad").c_str(),
                 field(tilt_rad_, " rad").c_str(), field(slope_rad_, " rad").c_str(),
                 static_cast<unsigned>(last_fault_), protocol::to_string(sending.request));
   return b;

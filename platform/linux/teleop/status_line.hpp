@@ -1,7 +1,8 @@
 #pragma once
 // The teleop's one live status line, from the firmware's telemetry on the bus: mode, speed
-// (from the trace's velocity when the bus carries it), tilt, slope estimate and the last
-// fault seen, next to what the remote is sending. A field never received shows "--".
+// (from the trace's velocity when the bus carries it), yaw rate and heading (status frame),
+// tilt, slope estimate and the last fault seen, next to what the remote is sending. A field
+// never received shows "--".
 
 #include <cstdint>
 #include <optional>
@@ -26,6 +27,8 @@ class StatusLine {
  private:
   std::optional<Mode> mode_;
   std::optional<float> speed_mps_;
+  std::optional<float> yaw_rate_radps_;
+  std::optional<float> heading_rad_;
   std::optional<float> tilt_rad_;
   std::optional<float> slope_rad_;
   FaultCode last_fault_ = FaultCode::kNone;
