@@ -23,6 +23,7 @@ using namespace twip::test;
 namespace {
 
 constexpr size_t kTauApplied = 9, kVelRef = 13, kMode = 16;
+constexpr size_t kYawRate = 18, kYawRateRef = 19;  // dpsi_radps, dpsi_ref_radps (steering columns)
 
 // Flat ground, a small lean, LQR; the [[command]] entries make the firmware follow the
 // operator (kRemote). The plant does not play them (--no-timeline): the teleop does.
@@ -123,6 +124,16 @@ TEST_CASE("GIVEN twip-teleop --script in lockstep WHEN it arms, drives, turns, g
     }
   }
   CHECK(max_ref == doctest::Approx(0.3).epsilon(0.01));
+  // AND the turn: the yaw-rate reference follows the operator's 0.5 rad/s, never more, and the
+  // robot's true yaw rate follows it
+  double max_yaw_ref = 0.0, max_yaw = 0.0;
+  for (const auto& row : rows) {
+    max_yaw_ref = std::max(max_yaw_ref, std::stod(row[kYawRateRef]));
+    max_yaw = std::max(max_yaw, std::stod(row[kYawRate]));
+  }
+  CHECK(max_yaw_ref == doctest::Approx(0.5).epsilon(0.01));
+  CHECK(max_yaw > 0.45);
+  CHECK(std::stod(rows.front()[kYawRateRef]) == 0.0);
   // AND the silent link (command loss) ramps it to zero while the robot keeps balancing
   size_t lost = at_max;
   while (lost < rows.size() && !(std::stod(rows[lost][kVelRef]) < 1e-3 && rows[lost][kMode] == "balance")) ++lost;
