@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "scenario_errors.hpp"
 #include "scenario_files.hpp"
 #include "sim_host/plant/terrain.hpp"
 #include "sim_host/scenario/physical_envelope.hpp"
@@ -9,6 +10,8 @@
 
 using namespace twip::sim;
 using twip::test::kGoodScenario;
+using twip::test::check_names;
+using twip::test::error_of;
 using twip::test::write_file;
 
 namespace {
@@ -21,28 +24,6 @@ std::string edited(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
-// what() of the ScenarioError that loading `text` throws, or "" when it loads.
-std::string error_of(const std::string& name, const std::string& text, std::string* path = nullptr) {
-  const std::string p = write_file(name, text);
-  if (path) *path = p;
-  try {
-    load_scenario(p);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// The message is one line that starts "FILE:LINE: key 'KEY': " and contains `reason`.
-void check_names(const std::string& name, const std::string& text, int line, const std::string& key,
-                 const std::string& reason) {
-  std::string path;
-  const std::string msg = error_of(name, text, &path);
-  INFO("message: " << msg);
-  CHECK(msg.rfind(path + ":" + std::to_string(line) + ": key '" + key + "': ", 0) == 0);
-  CHECK(msg.find(reason) != std::string::npos);
-  CHECK(msg.find('\n') == std::string::npos);
-}
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "scenario_errors.hpp"
 #include "scenario_files.hpp"
 #include "sim_host/scenario/operator_timeline.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
@@ -9,31 +10,11 @@
 using namespace twip::sim;
 using twip::protocol::OperatorRequest;
 using twip::test::kGoodScenario;
+using twip::test::check_names;
+using twip::test::error_of;
 using twip::test::write_file;
 
 namespace {
-
-std::string error_of(const std::string& name, const std::string& text, std::string* path = nullptr) {
-  const std::string p = write_file(name, text);
-  if (path) *path = p;
-  try {
-    load_scenario(p);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// One line "FILE:LINE: key 'KEY': ..." containing `reason`.
-void check_names(const std::string& name, const std::string& text, int line, const std::string& key,
-                 const std::string& reason) {
-  std::string path;
-  const std::string msg = error_of(name, text, &path);
-  INFO("message: " << msg);
-  CHECK(msg.rfind(path + ":" + std::to_string(line) + ": key '" + key + "': ", 0) == 0);
-  CHECK(msg.find(reason) != std::string::npos);
-  CHECK(msg.find('\n') == std::string::npos);
-}
 
 int lines_of(const std::string& s) {
   int n = 0;
