@@ -5,24 +5,10 @@
 
 #include "sim_host/plant/twip_plant.hpp"
 #include "sim_host/tools/plant_convergence/study_setup.hpp"
+#include "tests/plant/energy_drift.hpp"
 
 using namespace twip::sim;
-
-namespace {
-
-// Max |E(t) - E(0)| / |E(0)| over `ticks` ticks with no torque.
-double relative_energy_drift(const PlantConfig& c, double x0, const PlantState& s0, int ticks) {
-  TwipPlant plant(c, x0, s0);
-  const double e0 = plant.energy_j();
-  double worst = 0.0;
-  for (int i = 0; i < ticks; ++i) {
-    plant.step({0.0, 0.0});
-    worst = std::max(worst, std::fabs(plant.energy_j() - e0));
-  }
-  return worst / std::fabs(e0);
-}
-
-}  // namespace
+using twip::test::relative_energy_drift;
 
 TEST_CASE("plant conserves energy with no torque and no damping on flat ground") {
   // GIVEN level ground, c_w = 0, tau = 0 and the body released at theta_b = 0.3 rad

@@ -8,26 +8,16 @@
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/plant/twip_plant.hpp"
 #include "sim_host/tools/plant_convergence/study_setup.hpp"
+#include "tests/plant/energy_drift.hpp"
 
 using namespace twip::sim;
+using twip::test::relative_energy_drift;
 
 namespace {
 
 double yaw_inertia(const PlantConfig& c, double theta_b) {
   const auto y = twip::YawTermsT<double>::from(c.robot);
   return y.j0 + y.j_pitch * std::sin(theta_b) * std::sin(theta_b);
-}
-
-// Max |E(t) - E(0)| / |E(0)| over `ticks` ticks with no torque.
-double relative_energy_drift(const PlantConfig& c, double x0, const PlantState& s0, int ticks) {
-  TwipPlant plant(c, x0, s0);
-  const double e0 = plant.energy_j();
-  double worst = 0.0;
-  for (int i = 0; i < ticks; ++i) {
-    plant.step({0.0, 0.0});
-    worst = std::max(worst, std::fabs(plant.energy_j() - e0));
-  }
-  return worst / std::fabs(e0);
 }
 
 }  // namespace
