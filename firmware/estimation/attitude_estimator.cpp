@@ -50,6 +50,7 @@ void AttitudeEstimator::reset() {
   startup_left_s_ = 0.0f;
   last_rate_radps_ = 0.0f;
   initialised_ = false;
+  bias_calibrated_ = false;
   rejected_ = 0;
 }
 
@@ -72,6 +73,12 @@ AttitudeEstimator::AccelReading AttitudeEstimator::accel_pitch(const Input& in) 
   const float excess = std::fabs(std::sqrt(gx * gx + gz * gz) - params_.g_mps2);
   return {std::atan2(-gx, gz), excess,
           std::clamp(1.0f - excess / params_.accel_norm_tol_mps2, 0.0f, 1.0f)};
+}
+
+void AttitudeEstimator::set_gyro_bias(float bias_radps) {
+  if (!std::isfinite(bias_radps)) return;
+  est_.gyro_bias_radps = std::clamp(bias_radps, -params_.max_bias_radps, params_.max_bias_radps);
+  bias_calibrated_ = true;
 }
 
 AttitudeEstimate AttitudeEstimator::update(const Input& in) {
@@ -108,7 +115,8 @@ AttitudeEstimate AttitudeEstimator::update(const Input& in) {
   const bool starting = startup_left_s_ > 0.0f;
   startup_left_s_ = std::max(startup_left_s_ - dt, 0.0f);
   const float kp = (at_rest || starting) ? params_.kp_rest_radps : params_.kp_radps;
-  const float ki = at_rest ? params_.ki_rest_radps2 : starting ? 0.0f : params_.ki_radps2;
+  const float ki_rest = bias_calibrated_ ? 0.0f : params_.ki_rest_radps2;
+  const float ki = at_rest ? ki_rest : starting ? 0.0f : params_.ki_radps2;
 
   const float err = acc.weight * std::clamp(wrap_pi(acc.theta_rad - est_.theta_b_rad),
                                             -params_.max_error_rad, params_.max_error_rad);

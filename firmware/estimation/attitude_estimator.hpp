@@ -78,6 +78,11 @@ class AttitudeEstimator {
   explicit AttitudeEstimator(const Params& params);
   void reset();
   AttitudeEstimate update(const Input& in);
+  // A standstill calibration's gyro bias (pitch axis) replaces the integral term's estimate,
+  // clamped like it, and ends bias learning at rest until reset(): the window average is the
+  // better estimate there, and the rest loop's integral would fold the pitch error left at
+  // this instant into the bias (1 rad/s^2 x 7.6 mrad x 0.5 s = 3.8 mrad/s at 0.02 rad/s).
+  void set_gyro_bias(float bias_radps);
   uint32_t rejected_count() const { return rejected_; }  // non-finite samples since reset
 
  private:
@@ -96,6 +101,7 @@ class AttitudeEstimator {
   float startup_left_s_ = 0.0f;
   float last_rate_radps_ = 0.0f;
   bool initialised_ = false;
+  bool bias_calibrated_ = false;  // set_gyro_bias() was called since reset()
   uint32_t rejected_ = 0;
 };
 

@@ -19,6 +19,8 @@ Command rest_command(const Command& command) {
 ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, float dt_s) {
   Params p;
   p.dt_s = dt_s;
+  p.calibration.dt_s = dt_s;
+  p.calibration.g_mps2 = robot.g;
   p.attitude.dt_s = dt_s;
   p.attitude.g_mps2 = robot.g;
   p.odometry.dt_s = dt_s;
@@ -42,6 +44,8 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
 
 const char* ControlLoop::Params::validate() const {
   if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (calibration.validate() != nullptr) return "calibration";
+  if (calibration.dt_s != dt_s) return "calibration.dt_s";
   if (attitude.validate() != nullptr) return "attitude";
   if (attitude.dt_s != dt_s) return "attitude.dt_s";
   if (odometry.validate() != nullptr) return "odometry";
@@ -70,6 +74,7 @@ const char* ControlLoop::Params::validate() const {
 ControlLoop::ControlLoop(const Params& params)
     : params_(params),
       wheel_radius_m_(params.slope.robot.r),
+      calibration_(params.calibration),
       attitude_(params.attitude),
       odometry_(params.odometry),
       heading_(params.heading),
@@ -87,6 +92,7 @@ ControlLoop::ControlLoop(const Params& params)
 }
 
 void ControlLoop::reset() {
+  calibration_.reset();
   attitude_.reset();
   odometry_.reset();
   heading_.reset();
@@ -125,6 +131,11 @@ void ControlLoop::hold_valid_wheels(const SensorFrame& frame) {
 ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command) {
   const Mode before = supervisor_.mode();
 
+  // The first passed standstill window's gyro bias replaces the attitude estimator's before this
+  // tick's sample is integrated.
+  const ImuCalibrationResult& cal = calibration_.update(frame.imu, before != Mode::kBalance);
+  if (cal.window_done && cal.passed_windows == 1u) attitude_.set_gyro_bias(cal.gyro_bias_radps[1]);
+
   // Estimation. The accelerations come from the previous tick: the attitude estimator
   // runs first because every other estimate needs this tick's pitch.
   AttitudeEstimator::Input att_in;
@@ -156,6 +167,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   sup_in.dtheta_b_radps = att.dtheta_b_radps;
   sup_in.speed_mps = wheel_radius_m_ * wheel_.dtheta_w_radps;
   sup_in.reference_at_rest = reference_at_rest_;
+  sup_in.imu_calibrated = cal.armable;
   const Mode mode = supervisor_.update(frame, sup_in, command.request);
   const bool balancing = mode == Mode::kBalance;
   const float pos_m = wheel_radius_m_ * wheel_.theta_w_rad;

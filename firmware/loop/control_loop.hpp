@@ -1,10 +1,10 @@
 #pragma once
 // ControlLoop: one control tick, SensorFrame + Command -> ControlOutput (DESIGN.md section 1).
 // Owns the whole chain by value, so its owner allocates it statically:
-//   attitude -> wheel odometry -> heading -> rate differentiators -> supervisor -> slope EKF ->
-//   EPE -> wheel disturbance observer -> reference -> controller (LQR | SMC | SMC+EPE |
-//   SMC+EPE+, Command::controller) + yaw-rate controller -> torque allocation (balance
-//   first) -> supervisor gate.
+//   IMU standstill calibration (arming waits for it) -> attitude -> wheel odometry -> heading ->
+//   rate differentiators -> supervisor -> slope EKF -> EPE -> wheel disturbance observer ->
+//   reference -> controller (LQR | SMC | SMC+EPE | SMC+EPE+, Command::controller) + yaw-rate
+//   controller -> torque allocation (balance first) -> supervisor gate.
 //
 //   static twip::ControlLoop loop{twip::ControlLoop::Params{}};  // params.validate() == nullptr
 //   const twip::ControlOutput out = loop.step(frame, command);   // every dt_s
@@ -24,6 +24,7 @@
 #include "firmware/estimation/attitude_estimator.hpp"
 #include "firmware/estimation/equilibrium_point_estimator.hpp"
 #include "firmware/estimation/heading_estimator.hpp"
+#include "firmware/estimation/imu_calibration.hpp"
 #include "firmware/estimation/rate_differentiator.hpp"
 #include "firmware/estimation/slope_ekf.hpp"
 #include "firmware/estimation/wheel_odometry.hpp"
@@ -41,6 +42,8 @@ class ControlLoop {
 
   struct Params {
     float dt_s = kDefaultDt;  // s, the fixed tick; every component's dt_s must equal it
+    // Arming waits for one still, plausible window; its gyro bias seeds the attitude estimator.
+    ImuCalibration::Params calibration{};
     AttitudeEstimator::Params attitude{};
     WheelOdometry::Params odometry{};
     HeadingEstimator::Params heading{};
@@ -71,12 +74,14 @@ class ControlLoop {
 
   const Params& params() const { return params_; }
   const SlopeEstimate& slope_estimate() const { return slope_; }
+  const ImuCalibrationResult& calibration() const { return calibration_.result(); }
 
  private:
   void hold_valid_wheels(const SensorFrame& frame);
 
   Params params_;
   float wheel_radius_m_;
+  ImuCalibration calibration_;
   AttitudeEstimator attitude_;
   WheelOdometry odometry_;
   HeadingEstimator heading_;

@@ -94,7 +94,7 @@ bool Supervisor::all_fresh(const SensorFrame& frame) const {
 }
 
 bool Supervisor::upright_and_still(const SensorFrame& frame, const Input& in) const {
-  return all_fresh(frame) && std::fabs(in.theta_b_rad) <= params_.balance_entry_rad &&
+  return all_fresh(frame) && in.imu_calibrated && std::fabs(in.theta_b_rad) <= params_.balance_entry_rad &&
          std::fabs(in.dtheta_b_radps) <= params_.arm_max_pitch_rate_radps &&
          std::fabs(in.speed_mps) <= params_.arm_max_speed_mps;
 }

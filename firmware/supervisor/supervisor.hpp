@@ -2,7 +2,8 @@
 // The safety and arming state machine (DESIGN.md section 7):
 //
 //   BOOT --fresh, healthy sensors--> STANDBY (torque off)
-//   STANDBY --arm press (a kNone -> kArm edge seen in STANDBY), upright and still--> BALANCE
+//   STANDBY --arm press (a kNone -> kArm edge seen in STANDBY), upright, still and the IMU
+//           calibrated--> BALANCE
 //   BALANCE --disarm--> disarming: the reference ramps to rest, is held disarm_hold_s,
 //                       then STANDBY (torque off: the operator catches the robot)
 //   any --e-stop--> FAULT (kEstop)    any --fault cause--> FAULT (latched, torque off)
@@ -46,6 +47,8 @@ class Supervisor {
     float dtheta_b_radps = 0.0f;     // estimated pitch rate
     float speed_mps = 0.0f;          // estimated path speed
     bool reference_at_rest = false;  // the reference's speed was zero at the end of the previous tick
+    bool imu_calibrated = false;     // the IMU's standstill calibration holds a passed window
+                                     // (ImuCalibration): arming needs it, balancing never ends on it
   };
 
   Supervisor();
@@ -67,7 +70,8 @@ class Supervisor {
   FaultCode fault() const { return fault_; }  // the latched cause; kNone outside FAULT
   // BALANCE after a disarm: the reference must go to rest (the loop overrides the command).
   bool disarming() const { return disarming_; }
-  // STANDBY with the arm button released and the body upright and still: a press arms.
+  // STANDBY with the arm button released, the body upright and still and the IMU calibrated:
+  // a press arms.
   bool arm_ready() const { return arm_ready_; }
   const Params& params() const { return params_; }
 

@@ -22,12 +22,15 @@ app::FirmwareAppParams board_app_params() {
   return p;
 }
 
-Board::Board(const BoardRegs& regs, const app::FirmwareAppParams& params)
+Board::Board(const BoardRegs& regs, const app::FirmwareAppParams& params) : Board(regs, bmi088, params) {}
+
+Board::Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams& params)
     : console(regs.console),
       spi(regs.spi),
       can(regs.can),
-      app(can, params, spi, ChipSelect{regs.accel_cs_port, board::kAccelCs.pin},
-          ChipSelect{regs.gyro_cs_port, board::kGyroCs.pin}, bmi088::MountingParams{}),
+      bmi088(spi, ChipSelect{regs.accel_cs_port, board::kAccelCs.pin}, ChipSelect{regs.gyro_cs_port, board::kGyroCs.pin},
+             bmi088::MountingParams{}),
+      app(can, params, imu),
       timer(regs.timer),
       watchdog(regs.watchdog),
       loop_error_(params.loop.validate()) {}
@@ -53,7 +56,7 @@ bool Board::bring_up(const ClockTreeParams& clocks, const CycleDelay& delay, boo
   report_config();
 
   spi.init(board::kSpiBrCode);
-  const bool imu_ok = app.imu().init(delay);
+  const bool imu_ok = bmi088.init(delay);
   report("bmi088", imu_ok);
 
   BxCanParams can_params;

@@ -41,9 +41,14 @@ app::FirmwareAppParams board_app_params();
 
 class Board {
  public:
-  using App = app::FirmwareAppT<BxCan, Bmi088Imu>;
+  // The app reads its IMU through hal::Imu (one virtual call per tick): the board's BMI088,
+  // or the sensor a host test stands in for it (a still, level one: the BMI088 on the fake
+  // SPI block reads zeros, which the IMU calibration rightly refuses).
+  using App = app::FirmwareAppT<BxCan, hal::Imu&>;
 
   explicit Board(const BoardRegs& regs, const app::FirmwareAppParams& params = board_app_params());
+  // `imu` stands in for the BMI088 as the app's sensor; bring_up still initialises the chip.
+  Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams& params = board_app_params());
 
   // Peripheral bring-up after the clock tree, each step reported on the console; then the
   // drivers are put in closed loop (zero torque) and TIM2 starts. False if any step failed.
@@ -56,6 +61,7 @@ class Board {
   Usart console;
   SpiMaster spi;
   BxCan can;
+  Bmi088Imu bmi088;
   App app;
   ControlTimer timer;
   Iwdg watchdog;

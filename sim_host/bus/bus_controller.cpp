@@ -49,7 +49,10 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
     node_.drain();
   }
   std::optional<protocol::DriveCommand> drive;
-  if (operator_) drive = operator_->command_for(tick_);
+  if (operator_) {
+    operator_->observe_arm_ready(node_.status().arm_ready);
+    drive = operator_->command_for(tick_);
+  }
   if (released_ && opt.estop_at_s >= 0.0 && t_s >= opt.estop_at_s) {
     drive = protocol::DriveCommand{0.0f, 0.0f, protocol::OperatorRequest::kEstop, 0};
   } else if (released_ && opt.drive_every_ticks > 0) {

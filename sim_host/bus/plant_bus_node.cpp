@@ -249,9 +249,11 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
     case protocol::kTelemetryTimingId:
       ok = protocol::decode_telemetry_timing(frame).ok();
       break;
-    case protocol::kTelemetryStatusId:
-      ok = protocol::decode_telemetry_status(frame).ok();
+    case protocol::kTelemetryStatusId: {
+      const auto m = protocol::decode_telemetry_status(frame);
+      if ((ok = m.ok())) status_ = m.value;
       break;
+    }
     case protocol::kTelemetryLinkId:
       ok = protocol::decode_telemetry_link(frame).ok();
       break;

@@ -24,6 +24,7 @@
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
 #include "hal/can_bus.hpp"
 #include "sim_host/bus/bus_faults.hpp"
@@ -90,6 +91,8 @@ class PlantBusNode {
   // Motor torque each driver applies now: its held input in closed loop, else zero.
   std::array<float, kWheelCount> motor_torque_nm() const;
   const FirmwareTrace& trace() const { return trace_; }
+  // The firmware's last Telemetry_Status (its arm_ready is the operator's ready light).
+  const protocol::TelemetryStatus& status() const { return status_; }
   const PlantBusCounters& counters() const { return counters_; }
   const MotorDrivers& drivers() const { return drivers_; }
   protocol::odrive::Generation generation() const { return drivers_.params().generation; }
@@ -125,6 +128,7 @@ class PlantBusNode {
   std::array<MotorFeedback, kWheelCount> feedback_{};       // latest, for remote requests
   std::deque<std::pair<uint32_t, hal::CanFrame>> delayed_;  // (due tick, frame)
   FirmwareTrace trace_{};
+  protocol::TelemetryStatus status_{};
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
   std::function<void(const hal::CanFrame&)> tap_;

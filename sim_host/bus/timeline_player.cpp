@@ -7,19 +7,15 @@
 namespace twip::sim {
 
 TimelinePlayer::TimelinePlayer(const OperatorTimeline& timeline, double tick_s)
-    : timeline_(timeline), tick_s_(tick_s), period_ticks_(1) {
+    : operator_(timeline), tick_s_(tick_s), period_ticks_(1) {
   if (!(tick_s > 0.0) || !std::isfinite(tick_s)) throw std::invalid_argument("timeline player: tick must be positive");
   period_ticks_ = static_cast<uint32_t>(std::max(1.0, std::round(kDriveCommandPeriod_s / tick_s)));
 }
 
-std::optional<protocol::DriveCommand> TimelinePlayer::command_for(uint32_t tick) const {
+std::optional<protocol::DriveCommand> TimelinePlayer::command_for(uint32_t tick) {
+  // The operator watches the ready light every tick, not only when a frame is due.
+  const auto c = operator_.command_at(static_cast<double>(tick) * tick_s_, arm_ready_);
   if (tick % period_ticks_ != 0) return std::nullopt;
-  const OperatorStep* step = timeline_.at(static_cast<double>(tick) * tick_s_);
-  if (step == nullptr || step->silent) return std::nullopt;
-  protocol::DriveCommand c;
-  c.speed_mps = static_cast<float>(step->speed_mps);
-  c.yaw_rate_radps = static_cast<float>(step->yaw_rate_radps);
-  c.request = step->request;
   return c;
 }
 

@@ -28,7 +28,11 @@ OperatorStep read_step(TomlFields& f) {
       f.fail("request", "unknown request '" + *name + "' (expected none, arm, disarm, estop or reset)");
   }
   s.silent = f.optional_bool("silent").value_or(false);
-  f.reject_unknown("time, speed, yaw_rate, request, silent");
+  s.when_ready = f.optional_bool("when_ready").value_or(false);
+  if (s.when_ready && s.request != protocol::OperatorRequest::kArm)
+    f.fail("when_ready", "applies to request = \"arm\" only (an operator waits for the ready light to arm)");
+  if (s.when_ready && s.silent) f.fail("when_ready", "a silent entry sends nothing, so it cannot wait to press");
+  f.reject_unknown("time, speed, yaw_rate, request, silent, when_ready");
   return s;
 }
 
@@ -36,10 +40,9 @@ OperatorStep read_step(TomlFields& f) {
 
 OperatorTimeline OperatorTimeline::arm_at_start() {
   OperatorTimeline t;
-  t.steps.push_back(OperatorStep{});
   OperatorStep arm;
-  arm.t_s = kDefaultArmAt_s;
   arm.request = protocol::OperatorRequest::kArm;
+  arm.when_ready = true;
   t.steps.push_back(arm);
   return t;
 }
@@ -51,6 +54,18 @@ const OperatorStep* OperatorTimeline::at(double t_s) const {
     held = &s;
   }
   return held;
+}
+
+std::optional<protocol::DriveCommand> ReadyWatcher::command_at(double t_s, bool arm_ready) {
+  const OperatorStep* step = timeline_.at(t_s);
+  if (step == nullptr) return std::nullopt;
+  if (step->when_ready && arm_ready) ready_step_ = step;
+  if (step->silent) return std::nullopt;
+  protocol::DriveCommand c;
+  c.speed_mps = static_cast<float>(step->speed_mps);
+  c.yaw_rate_radps = static_cast<float>(step->yaw_rate_radps);
+  c.request = (!step->when_ready || ready_step_ == step) ? step->request : protocol::OperatorRequest::kNone;
+  return c;
 }
 
 bool operator_request_from_name(const std::string& name, protocol::OperatorRequest& request) {

@@ -11,9 +11,13 @@
 //   yaw_rate = 0.0      # rad/s, left positive, |yaw_rate| <= 3; default 0
 //   request = "arm"     # "none" | "arm" | "disarm" | "estop" | "reset"; default "none"
 //   silent = false      # true: nothing is sent until the next entry; default false
+//   when_ready = false  # true (request = "arm" only): like an operator watching the ready
+//                       # light, the remote sends "none" until the firmware's status frame
+//                       # says arm_ready (upright, still, IMU calibrated), then presses
 //
 // Before the first entry the remote sends nothing.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,22 +34,36 @@ struct OperatorStep {
   double yaw_rate_radps = 0.0;  // yaw-rate target, left positive
   protocol::OperatorRequest request = protocol::OperatorRequest::kNone;
   bool silent = false;          // no frame at all while this step holds
+  bool when_ready = false;      // the request waits for the firmware's arm_ready (kArm only)
 };
 
 struct OperatorTimeline {
   std::vector<OperatorStep> steps;  // t_s strictly increasing
 
-  // The timeline of a file without [[command]]: the operator sends none from t = 0 and
-  // presses arm from kDefaultArmAt_s on, so the firmware, in STANDBY by then (10 ticks of
-  // fresh sensors), sees the arm as an edge and the robot balances at rest (speed and yaw
-  // rate 0). The 0.1 s leave a real-time firmware that boots late time to see the release.
+  // The timeline of a file without [[command]]: from t = 0 the operator sends none until the
+  // firmware says arm_ready (STANDBY, upright, still, the IMU's standstill calibration done:
+  // about 2 s after power-up), then presses arm, so the firmware sees the arm as an edge and
+  // the robot balances at rest (speed and yaw rate 0).
   static OperatorTimeline arm_at_start();
 
   // The step holding at `t_s`; nullptr before the first one.
   const OperatorStep* at(double t_s) const;
 };
 
-inline constexpr double kDefaultArmAt_s = 0.1;  // s since power-up
+// Plays the steps for an operator who watches the firmware's ready light: the drive command
+// for the step holding at `t_s` (nullopt before the first step and while a silent one
+// holds). A when_ready step's request is sent only once arm_ready has been observed while
+// that step holds; until then the remote sends "none". twip-sim and twip-plant feed it the
+// simulated tick's time (TimelinePlayer), twip-teleop --script its wall clock.
+class ReadyWatcher {
+ public:
+  explicit ReadyWatcher(const OperatorTimeline& timeline) : timeline_(timeline) {}
+  std::optional<protocol::DriveCommand> command_at(double t_s, bool arm_ready);
+
+ private:
+  OperatorTimeline timeline_;
+  const OperatorStep* ready_step_ = nullptr;  // the when_ready step that has seen arm_ready
+};
 
 // "none", "arm", ... as in the drive frame (protocol::to_string); false if unknown.
 bool operator_request_from_name(const std::string& name, protocol::OperatorRequest& request);

@@ -190,27 +190,37 @@ hal::CanFrame operator_frame(uint8_t counter, protocol::OperatorRequest r) {
   return protocol::encode_drive_command(protocol::DriveCommand{0.0f, 0.0f, r, counter});
 }
 
+// Ticks without an operator until the loop says a press arms (the IMU calibration, ~2 s).
+ControlOutput until_ready(Stand& st) {
+  ControlOutput out;
+  for (int i = 0; i < 3000 && !out.telemetry.arm_ready; ++i) out = st.tick();
+  REQUIRE(out.telemetry.mode == Mode::kStandby);
+  REQUIRE(out.telemetry.arm_ready);
+  return out;
+}
+
 }  // namespace
 
-TEST_CASE("GIVEN power-up with no operator WHEN 2 s of ticks run THEN the loop waits in STANDBY and every torque the drivers hold is zero") {
+TEST_CASE("GIVEN power-up with no operator WHEN 2.1 s of ticks run THEN the loop waits in STANDBY, every torque the drivers hold is zero, and the status says ready once the IMU calibration is done") {
   Stand st(app::FirmwareAppParams{});
   ControlOutput out;
-  for (int i = 0; i < 2000; ++i) {
+  int ready_at = -1;
+  for (int i = 0; i < 2100; ++i) {
     out = st.tick();
+    if (ready_at < 0 && out.telemetry.arm_ready) ready_at = i;
     REQUIRE_FALSE(out.actuator.enable);
     REQUIRE(st.node.motor_torque_nm()[0] == 0.0f);
     REQUIRE(st.node.motor_torque_nm()[1] == 0.0f);
   }
   CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK(ready_at == 1999);  // two 1 s windows of still IMU samples from the first tick
   CHECK(st.status.arm_ready);
   CHECK_FALSE(st.status.link_fresh);
 }
 
 TEST_CASE("GIVEN STANDBY WHEN the operator presses arm in a drive frame THEN that tick balances; WHEN e-stop THEN that very tick has zero torque and both drivers go idle") {
   Stand st(app::FirmwareAppParams{});
-  ControlOutput out;
-  for (int i = 0; i < 20; ++i) out = st.tick();
-  REQUIRE(out.telemetry.mode == Mode::kStandby);
+  ControlOutput out = until_ready(st);
   const hal::CanFrame arm = operator_frame(0, protocol::OperatorRequest::kArm);
   out = st.tick(&arm);
   CHECK(out.telemetry.mode == Mode::kBalance);
@@ -234,7 +244,7 @@ TEST_CASE("GIVEN STANDBY WHEN the operator presses arm in a drive frame THEN tha
 
 TEST_CASE("GIVEN e-stop latched WHEN reset, released and arm pressed THEN the drivers are back in closed loop and the robot balances") {
   Stand st(app::FirmwareAppParams{});
-  for (int i = 0; i < 20; ++i) st.tick();
+  until_ready(st);
   uint8_t n = 0;
   const auto send = [&](protocol::OperatorRequest r) {
     const hal::CanFrame f = operator_frame(n, r);
@@ -253,7 +263,7 @@ TEST_CASE("GIVEN e-stop latched WHEN reset, released and arm pressed THEN the dr
 
 TEST_CASE("GIVEN bad drive frames WHEN taken THEN they are counted by reason, shown in the link frame, and never arm") {
   Stand st(app::FirmwareAppParams{});
-  for (int i = 0; i < 20; ++i) st.tick();
+  until_ready(st);
   hal::CanFrame bad = operator_frame(0, protocol::OperatorRequest::kArm);
   bad.data[7] ^= 0xFF;
   CHECK_FALSE(st.tick(&bad).actuator.enable);
@@ -277,7 +287,7 @@ TEST_CASE("GIVEN parameters that fail validation WHEN run and armed THEN the app
   Stand st(bad);
   CHECK(std::string(st.fw.config_error()) == "loop");
   CHECK_FALSE(st.node.armed());  // start() did not put the drivers in closed loop
-  for (int i = 0; i < 20; ++i) st.tick();
+  for (int i = 0; i < 2100; ++i) st.tick();  // past the IMU calibration a valid set would pass
   const hal::CanFrame none = operator_frame(0, protocol::OperatorRequest::kNone);
   st.tick(&none);
   const hal::CanFrame arm = operator_frame(1, protocol::OperatorRequest::kArm);
@@ -294,7 +304,7 @@ TEST_CASE("GIVEN the robot driven by drive frames WHEN the frames stop THEN the 
   app::FirmwareAppParams params;
   params.drive.reference = ReferenceMode::kRemote;
   Stand st(params);
-  for (int i = 0; i < 20; ++i) st.tick();
+  until_ready(st);
   uint8_t n = 0;
   const auto frame = [&](protocol::OperatorRequest r, float speed) {
     const hal::CanFrame f = protocol::encode_drive_command(protocol::DriveCommand{speed, 0.0f, r, n});

@@ -54,9 +54,19 @@ TEST_CASE("the remote's counter runs +1 mod 16 from 0, one per frame") {
   }
 }
 
-TEST_CASE("the default timeline at 1 kHz: a frame every 20 ticks, none until tick 100, arm from tick 100 on") {
-  const auto sent = play(OperatorTimeline::arm_at_start(), 0.001, 121);
-  REQUIRE(sent.size() == 7);  // ticks 0, 20, ..., 120: 50 Hz
+TEST_CASE("GIVEN the default timeline at 1 kHz WHEN the firmware says arm_ready at tick 95 THEN the remote sends "
+          "none every 20 ticks until then and arm from the next frame on") {
+  TimelinePlayer p(OperatorTimeline::arm_at_start(), 0.001);
+  std::vector<Sent> sent;
+  for (uint32_t k = 0; k < 141; ++k) {
+    p.observe_arm_ready(k >= 95);
+    if (const auto f = p.frame_for(k)) {
+      const auto d = decode_drive_command(*f);
+      REQUIRE(d.ok());
+      sent.push_back({k, d.value});
+    }
+  }
+  REQUIRE(sent.size() == 8);  // ticks 0, 20, ..., 140: 50 Hz
   for (size_t i = 0; i < sent.size(); ++i) {
     CHECK(sent[i].tick == 20 * i);
     CHECK(sent[i].command.counter == i);
@@ -66,6 +76,18 @@ TEST_CASE("the default timeline at 1 kHz: a frame every 20 ticks, none until tic
   for (size_t i = 0; i < 5; ++i) CHECK(sent[i].command.request == OperatorRequest::kNone);
   CHECK(sent[5].command.request == OperatorRequest::kArm);
   CHECK(sent[6].command.request == OperatorRequest::kArm);
+  CHECK(sent[7].command.request == OperatorRequest::kArm);
+}
+
+TEST_CASE("GIVEN a when_ready arm WHEN the ready light flickers off after the press THEN the operator keeps the button "
+          "held; a firmware that never gets ready is never sent arm") {
+  TimelinePlayer held(OperatorTimeline::arm_at_start(), 0.001);
+  held.observe_arm_ready(true);
+  REQUIRE(held.command_for(0)->request == OperatorRequest::kArm);
+  held.observe_arm_ready(false);  // armed: STANDBY's ready flag drops
+  CHECK(held.command_for(20)->request == OperatorRequest::kArm);
+  TimelinePlayer never(OperatorTimeline::arm_at_start(), 0.001);
+  for (uint32_t k = 0; k < 10000; k += 20) REQUIRE(never.command_for(k)->request == OperatorRequest::kNone);
 }
 
 TEST_CASE("targets, requests and silence follow the timeline; the counter does not skip over a silence") {

@@ -42,6 +42,10 @@ struct ClosedLoop {
     command.controller = kind;
     for (int i = 0; i < 200 && out.telemetry.mode != Mode::kStandby; ++i) tick_held();
     REQUIRE(out.telemetry.mode == Mode::kStandby);
+    // Arming waits for the IMU's standstill calibration (two 1 s windows): the operator
+    // presses once the status says a press arms.
+    for (int i = 0; i < 3000 && !out.telemetry.arm_ready; ++i) tick_held();
+    REQUIRE(out.telemetry.arm_ready);
     command.request = ModeRequest::kArm;
     tick_held();
     REQUIRE(out.telemetry.mode == Mode::kBalance);

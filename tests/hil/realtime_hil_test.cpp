@@ -26,9 +26,10 @@ TEST_CASE("GIVEN twip-fw and twip-plant both in real time WHEN twip-fw gets SIGT
   ChildProcess fw({TWIP_FW_BIN, "--scenario", scenario, "--bus",
                    "udp:127.0.0.1:0,peer=127.0.0.1:" + std::to_string(port), "--log", dir + "/fw.csv",
                    "--candump", dir + "/fw.candump"});
-  // The loop runs 1.5 s from its first tick, however long the start-up (mlockall) took.
+  // The loop runs 3 s from its first tick, however long the start-up (mlockall) took: the
+  // IMU calibration holds the robot in STANDBY for about 2 s.
   REQUIRE(fw.err_has("twip-fw: real time at 1000 Hz", 10s));
-  std::this_thread::sleep_for(1500ms);
+  std::this_thread::sleep_for(3000ms);
   fw.signal(SIGTERM);
   const auto rc = fw.wait(5s);
   INFO("twip-fw: " << fw.out() << fw.err());

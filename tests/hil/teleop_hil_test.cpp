@@ -98,20 +98,19 @@ TEST_CASE("GIVEN twip-teleop --script in lockstep WHEN it arms, drives, turns, g
   const std::string dir = scratch_dir("teleop_drive");
   const std::string scenario = write_scenario(dir,
                                               "[[command]]\ntime = 0\n\n"
-                                              "[[command]]\ntime = 0.5\nrequest = \"arm\"\n\n"
-                                              "[[command]]\ntime = 1.0\nspeed = 0.3\n\n"
-                                              "[[command]]\ntime = 2.0\nspeed = 0.3\nyaw_rate = 0.5\n\n"
-                                              "[[command]]\ntime = 2.5\nsilent = true\n\n"
-                                              "[[command]]\ntime = 3.5\nspeed = 0.2\n\n"
-                                              "[[command]]\ntime = 4.5\nrequest = \"disarm\"\n");
-  Run r = start(dir, scenario, 5.0, 5.5);
+                                              "[[command]]\ntime = 0.5\nrequest = \"arm\"\nwhen_ready = true\n\n"
+                                              "[[command]]\ntime = 3.0\nspeed = 0.3\n\n"
+                                              "[[command]]\ntime = 4.0\nspeed = 0.3\nyaw_rate = 0.5\n\n"
+                                              "[[command]]\ntime = 4.5\nsilent = true\n\n"
+                                              "[[command]]\ntime = 5.5\nspeed = 0.2\n\n"
+                                              "[[command]]\ntime = 6.5\nrequest = \"disarm\"\n");
+  Run r = start(dir, scenario, 7.0, 7.5);
   finish(r);
   const auto rows = csv_rows(read_file(dir + "/plant.csv"));
   REQUIRE(rows.size() > 1000);
-  // THEN no release before the arm press at 0.5 s of the teleop's clock (the plant held the
-  // robot, torque off); that clock starts before the plant's first tick, by the firmware's
-  // start-up (~0.1 s here), so the press lands after tick 200 at the earliest
-  CHECK(held_ticks(r.plant->out()) >= 200);
+  // THEN no release before the operator saw the ready light and pressed: the plant held the
+  // robot (torque off) through the IMU calibration's two 1 s windows from the first tick
+  CHECK(held_ticks(r.plant->out()) >= 2000);
   CHECK(rows.front()[kMode] == "balance");
   // AND the reference follows the operator's 0.3 m/s, never more
   double max_ref = 0.0;
@@ -161,12 +160,12 @@ TEST_CASE("GIVEN twip-teleop --script in lockstep WHEN bad drive frames arrive a
   const std::string dir = scratch_dir("teleop_estop");
   const std::string scenario = write_scenario(dir,
                                               "[[command]]\ntime = 0\n\n"
-                                              "[[command]]\ntime = 0.5\nrequest = \"arm\"\n\n"
-                                              "[[command]]\ntime = 1.0\nspeed = 0.3\n\n"
-                                              "[[command]]\ntime = 2.5\nrequest = \"estop\"\n");
-  Run r = start(dir, scenario, 3.5, 3.0);
+                                              "[[command]]\ntime = 0.5\nrequest = \"arm\"\nwhen_ready = true\n\n"
+                                              "[[command]]\ntime = 3.0\nspeed = 0.3\n\n"
+                                              "[[command]]\ntime = 4.5\nrequest = \"estop\"\n");
+  Run r = start(dir, scenario, 5.5, 5.0);
   // WHEN, while driving, frames with a bad checksum and an out-of-range speed arrive on the link
-  std::this_thread::sleep_for(1300ms);
+  std::this_thread::sleep_for(3300ms);
   twip::platform::UdpCanParams intruder_params;
   intruder_params.local = twip::platform::UdpEndpoint{"127.0.0.1", 0};
   intruder_params.peer = twip::platform::UdpEndpoint{"127.0.0.1", r.operator_port};

@@ -41,9 +41,13 @@ Command request(ModeRequest r, ControllerKind kind = ControllerKind::kSmcEpe) {
   return c;
 }
 
-// Boots on still frames and asks for BALANCE; returns once balancing.
+// Boots on still frames, asks for BALANCE until the IMU calibration lets the robot arm;
+// returns once balancing.
 void start_balancing(ControlLoop& loop, const SensorFrame& f, ControllerKind kind) {
   for (int i = 0; i < 50; ++i) loop.step(f, request(ModeRequest::kNone, kind));
+  ControlOutput out{};
+  for (int i = 0; i < 3000 && !out.telemetry.arm_ready; ++i) out = loop.step(f, request(ModeRequest::kNone, kind));
+  REQUIRE(out.telemetry.arm_ready);
   REQUIRE(loop.step(f, request(ModeRequest::kArm, kind)).telemetry.mode == Mode::kBalance);
 }
 
@@ -85,7 +89,8 @@ struct Stream {
     return f;
   }
   Command command(int k) const {
-    Command c = request(k == 100 ? ModeRequest::kArm : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
+    // Calibration (two 1 s windows of fresh IMU samples) is done by k = 2500.
+    Command c = request(k == 2500 ? ModeRequest::kArm : ModeRequest::kNone, kKinds[(k / 1000) % 3]);
     c.target_speed_mps = 0.2f;
     return c;
   }
@@ -93,9 +98,17 @@ struct Stream {
 
 }  // namespace
 
+// The swaying stream's spread would read as motion to the IMU calibration: accept it.
+ControlLoop::Params swaying_params() {
+  ControlLoop::Params p;
+  p.calibration.max_gyro_spread_radps = 1.0f;
+  p.calibration.max_accel_spread_mps2 = 1.0f;
+  return p;
+}
+
 TEST_CASE("two loops fed the same frames and commands give bitwise identical outputs, and so does reset()") {
-  ControlLoop a{ControlLoop::Params{}};
-  ControlLoop b{ControlLoop::Params{}};
+  ControlLoop a{swaying_params()};
+  ControlLoop b{swaying_params()};
   Stream sa, sb;
   int differing = 0;
   bool balanced = false;
@@ -109,10 +122,10 @@ TEST_CASE("two loops fed the same frames and commands give bitwise identical out
   CHECK(differing == 0);
   // WHEN one loop is reset and replayed THEN it repeats the other's first run exactly
   a.reset();
-  ControlLoop c{ControlLoop::Params{}};
+  ControlLoop c{swaying_params()};
   Stream s1, s2;
   differing = 0;
-  for (int k = 0; k < 1500; ++k) {
+  for (int k = 0; k < 3000; ++k) {
     if (!identical(a.step(s1.frame(k), s1.command(k)), c.step(s2.frame(k), s2.command(k)))) ++differing;
   }
   CHECK(differing == 0);
@@ -186,8 +199,9 @@ TEST_CASE("a NaN sample puts the loop in FAULT with zero torque in the same tick
   // AND the NaN never reached the estimators: the fault resets and balancing resumes cleanly
   CHECK(std::isfinite(out.telemetry.theta_b_rad));
   REQUIRE(loop.step(still_frame(0.0f), request(ModeRequest::kReset)).telemetry.mode == Mode::kStandby);
-  loop.step(still_frame(0.0f), request(ModeRequest::kNone));  // the operator releases reset, then presses arm
-  ControlOutput again = loop.step(still_frame(0.0f), request(ModeRequest::kArm, ControllerKind::kLqr));
+  // (re-arming waits for a fresh standstill calibration; start_balancing releases, then presses)
+  start_balancing(loop, still_frame(0.05f), ControllerKind::kLqr);
+  ControlOutput again{};
   for (int i = 0; i < 30; ++i) again = loop.step(still_frame(0.05f), request(ModeRequest::kNone, ControllerKind::kLqr));
   CHECK(again.actuator.enable);
   CHECK(std::isfinite(again.actuator.torque_nm[0]));
@@ -299,4 +313,50 @@ TEST_CASE("a disarm while driving ramps the reference to rest at the acceleratio
   CHECK(held == doctest::Approx(200).epsilon(0.01));
   CHECK(out.telemetry.mode == Mode::kStandby);
   CHECK_FALSE(out.telemetry.disarming);
+}
+
+TEST_CASE("GIVEN a robot standing still from power-up WHEN the operator waits THEN a press arms only once the IMU "
+          "calibration has passed two 1 s windows; an earlier press is refused; a rocked robot never gets ready") {
+  SUBCASE("still") {
+    ControlLoop loop{ControlLoop::Params{}};
+    int ready_at = -1;
+    for (int k = 0; k < 3000 && ready_at < 0; ++k) {
+      const ControlOutput out = loop.step(still_frame(0.1f), request(ModeRequest::kNone, ControllerKind::kLqr));
+      if (out.telemetry.arm_ready) ready_at = k;
+      // THEN no torque before calibration
+      CHECK_FALSE(out.actuator.enable);
+    }
+    CHECK(ready_at == 1999);  // the 2000th sample closes the second window
+    CHECK(loop.calibration().valid());
+    CHECK(loop.step(still_frame(0.1f), request(ModeRequest::kArm, ControllerKind::kLqr)).telemetry.mode == Mode::kBalance);
+  }
+  SUBCASE("pressed before the calibration is done") {
+    ControlLoop loop{ControlLoop::Params{}};
+    ControlOutput out{};
+    for (int k = 0; k < 1000; ++k) out = loop.step(still_frame(0.1f), request(ModeRequest::kNone, ControllerKind::kLqr));
+    REQUIRE(out.telemetry.mode == Mode::kStandby);
+    CHECK_FALSE(out.telemetry.arm_ready);
+    // WHEN the operator presses and holds arm through the rest of the calibration
+    for (int k = 0; k < 2000; ++k) {
+      out = loop.step(still_frame(0.1f), request(ModeRequest::kArm, ControllerKind::kLqr));
+      CHECK_FALSE(out.actuator.enable);
+    }
+    // THEN the held press never arms (it was refused and consumed), and a new one does
+    CHECK(out.telemetry.mode == Mode::kStandby);
+    CHECK(loop.calibration().valid());
+    loop.step(still_frame(0.1f), request(ModeRequest::kNone, ControllerKind::kLqr));
+    CHECK(loop.step(still_frame(0.1f), request(ModeRequest::kArm, ControllerKind::kLqr)).telemetry.mode == Mode::kBalance);
+  }
+  SUBCASE("rocked on the stand") {
+    ControlLoop loop{ControlLoop::Params{}};
+    ControlOutput out{};
+    for (int k = 0; k < 5000; ++k) {
+      SensorFrame f = still_frame(0.1f);
+      f.imu.gyro_radps[1] = 0.1f * std::sin(0.01f * static_cast<float>(k));
+      out = loop.step(f, request(ModeRequest::kNone, ControllerKind::kLqr));
+      CHECK_FALSE(out.telemetry.arm_ready);
+    }
+    CHECK(out.telemetry.mode == Mode::kStandby);
+    CHECK(loop.calibration().status == twip::ImuCalibrationStatus::kMotion);
+  }
 }

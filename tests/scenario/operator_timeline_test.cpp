@@ -24,13 +24,12 @@ int lines_of(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("a scenario without [[command]] arms at once: none from t = 0, arm from 0.1 s, at rest") {
+TEST_CASE("a scenario without [[command]] arms as soon as the firmware is ready: from t = 0 an arm that waits for arm_ready, at rest") {
   const Scenario s = load_scenario(write_file("default.toml", kGoodScenario));
-  REQUIRE(s.commands.steps.size() == 2);
+  REQUIRE(s.commands.steps.size() == 1);
   CHECK(s.commands.steps[0].t_s == 0.0);
-  CHECK(s.commands.steps[0].request == OperatorRequest::kNone);
-  CHECK(s.commands.steps[1].t_s == kDefaultArmAt_s);
-  CHECK(s.commands.steps[1].request == OperatorRequest::kArm);
+  CHECK(s.commands.steps[0].request == OperatorRequest::kArm);
+  CHECK(s.commands.steps[0].when_ready);
   for (const auto& st : s.commands.steps) {
     CHECK(st.speed_mps == 0.0);
     CHECK(st.yaw_rate_radps == 0.0);

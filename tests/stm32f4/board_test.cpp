@@ -1,14 +1,17 @@
 // The board's composition (platform/stm32f4/board.hpp: the drivers main.cpp wires and the
 // tick it runs) on fake register blocks: CAN frames enter through bxCAN's FIFO0 registers
-// and its receive interrupt, the IMU is the BMI088 driver over a SPI block that always
-// reports TXE/RXNE (it echoes each byte, so the sensor reads zero: weightless and still).
-// Driven through power-up, an operator's arm, a drive command, and a driver fault.
+// and its receive interrupt. The BMI088 driver runs over a SPI block that always reports
+// TXE/RXNE and echoes each byte, so that sensor reads zero (weightless): the IMU calibration
+// refuses it and the board never gets ready to arm. For the rest a still, level sensor
+// stands in for it (Board's hal::Imu seam). Driven through power-up, an operator's arm, a
+// drive command, and a driver fault.
 #include <doctest/doctest.h>
 
 #include <string>
 
 #include "firmware/protocol/can_id_map.hpp"
 #include "firmware/protocol/drive_command.hpp"
+#include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "platform/stm32f4/board.hpp"
 
@@ -55,6 +58,18 @@ void drivers_report(FakeRegs& r, Board& b, uint32_t tick, uint32_t error = 0) {
   }
 }
 
+// A BMI088 standing level and still: gravity on z at the driver's resolution, a fresh sample
+// every read.
+class StillImu final : public hal::Imu {
+ public:
+  ImuSample read() override {
+    ImuSample s;
+    s.accel_mps2 = {accel_from_raw(0), accel_from_raw(0), accel_from_raw(5460)};
+    s.fresh = true;
+    return s;
+  }
+};
+
 hal::CanFrame drive_frame(uint8_t counter, protocol::OperatorRequest r, float speed_mps = 0.0f) {
   return protocol::encode_drive_command(protocol::DriveCommand{speed_mps, 0.0f, r, counter});
 }
@@ -63,7 +78,8 @@ hal::CanFrame drive_frame(uint8_t counter, protocol::OperatorRequest r, float sp
 
 TEST_CASE("GIVEN the board's composition on fake registers WHEN powered up, armed over CAN, driven and faulted THEN it runs the firmware app's tick through each step") {
   FakeRegs regs;
-  Board board(regs.board());
+  StillImu imu;
+  Board board(regs.board(), imu);
   REQUIRE(board.app.config_error() == nullptr);
   uint32_t updates = 0;
   ControlOutput out;
@@ -74,10 +90,15 @@ TEST_CASE("GIVEN the board's composition on fake registers WHEN powered up, arme
     return out;
   };
 
-  // WHEN powered up with no operator: BOOT, then STANDBY, never torque
-  for (int i = 0; i < 500; ++i) REQUIRE_FALSE(tick().actuator.enable);
+  // WHEN powered up with no operator: BOOT, then STANDBY, never torque; ready once the IMU
+  // calibration has passed two 1 s windows
+  int ready_at = -1;
+  for (int i = 0; i < 2500; ++i) {
+    REQUIRE_FALSE(tick().actuator.enable);
+    if (ready_at < 0 && out.telemetry.arm_ready) ready_at = i;
+  }
   CHECK(out.telemetry.mode == Mode::kStandby);
-  CHECK(out.telemetry.arm_ready);  // zero readings: level and still
+  CHECK(ready_at == static_cast<int>(2 * TWIP_CONTROL_RATE_HZ) - 1);
 
   // WHEN the operator presses arm (release first, then press) THEN it balances on the press
   uint8_t n = 0;
@@ -129,4 +150,24 @@ TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed
     REQUIRE_FALSE(out.actuator.enable);
     REQUIRE(out.telemetry.fault == FaultCode::kConfigInvalid);
   }
+}
+
+TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros WHEN powered up and armed THEN the IMU "
+          "calibration refuses the weightless reading: never ready, a press never balances") {
+  FakeRegs regs;
+  Board board(regs.board());
+  REQUIRE(board.app.config_error() == nullptr);
+  uint32_t updates = 0;
+  ControlOutput out;
+  for (uint32_t i = 0; i < 3000; ++i) {
+    drivers_report(regs, board, updates);
+    const hal::CanFrame f = drive_frame(static_cast<uint8_t>((i / 20) % 16),
+                                        (i / 20) % 2 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone);
+    if (i % 20 == 0) deliver(regs, board, f);
+    out = board.tick(++updates);
+    REQUIRE_FALSE(out.actuator.enable);
+    REQUIRE_FALSE(out.telemetry.arm_ready);
+  }
+  CHECK(out.telemetry.mode == Mode::kStandby);
+  CHECK(board.app.loop().calibration().status == ImuCalibrationStatus::kGravityImplausible);
 }

@@ -55,16 +55,18 @@ TEST_CASE("the robot is held until the supervisor enters BALANCE, then released 
   TwipPlant plant(s.plant, s.initial.x_m, s.initial_state());
   SensorSuite sensors(s.sensors, 1);
   int held = 0;
+  int ready_at = -1;  // the first tick whose output said a press arms
   TickDecision d{};
-  for (; held < 1000; ++held) {
+  for (; held < 3000; ++held) {
     d = fw.step(sensors.update(plant.state(), plant.kinematics()), 0.0, plant.state(), plant.kinematics());
+    if (ready_at < 0 && fw.output().telemetry.arm_ready) ready_at = held;
     if (!d.hold) break;
     // THEN no torque while held
     CHECK(d.tau_nm[0] == 0.0);
     CHECK(d.tau_nm[1] == 0.0);
   }
   REQUIRE_FALSE(d.hold);
-  CHECK(held > 0);  // BOOT waits for fresh sensors first
+  CHECK(held > 1900);  // BOOT waits for fresh sensors, arming for two 1 s calibration windows
   CHECK(fw.output().telemetry.mode == twip::Mode::kBalance);
   CHECK(d.mode == "balance");
   // AND the first balancing torque catches the 0.2 rad forward lean (drive forward)
@@ -74,10 +76,14 @@ TEST_CASE("the robot is held until the supervisor enters BALANCE, then released 
   CHECK(fw.firmware_counters().ticks == static_cast<uint32_t>(held + 1));
   CHECK(fw.firmware_counters().malformed_frames == 0);
   CHECK(fw.firmware_counters().unknown_frames == 0);
-  // AND it was armed by the default timeline's drive frames (none from tick 0, arm at tick
-  // 100), every one applied by the operator link
-  CHECK(held == 100);
-  CHECK(fw.link_counters().applied == 6);
+  // AND it was armed by the default timeline's drive frames: none from tick 0 until the
+  // status frame (every 10 ticks) said arm_ready, then arm on the next 50 Hz frame (every 20
+  // ticks); every frame applied by the operator link
+  REQUIRE(ready_at > 0);
+  CHECK(held > ready_at);
+  CHECK(held <= ready_at + 10 + 20 + 1);
+  CHECK(held % 20 == 0);
+  CHECK(fw.link_counters().applied == static_cast<uint32_t>(held / 20 + 1));
   CHECK(fw.link_counters().bad_checksum + fw.link_counters().bad_format + fw.link_counters().out_of_range +
             fw.link_counters().repeated_counter + fw.link_counters().skipped_counter ==
         0);

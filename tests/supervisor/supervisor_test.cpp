@@ -32,6 +32,7 @@ ActuatorCommand tick(Supervisor& s, const SensorFrame& f, float theta_b = 0.0f,
   Supervisor::Input in;
   in.theta_b_rad = theta_b;
   in.reference_at_rest = true;
+  in.imu_calibrated = true;
   s.update(f, in, r);
   return s.gate(torque, demand);
 }
@@ -107,6 +108,7 @@ TEST_CASE("an arm press is refused while the body swings or the wheels roll (lim
     Supervisor::Input in;
     in.dtheta_b_radps = dtheta_b;
     in.speed_mps = speed;
+    in.imu_calibrated = true;
     s.update(fresh_frame(), in, ModeRequest::kNone);
     s.update(fresh_frame(), in, ModeRequest::kArm);
     return s.mode();
@@ -116,6 +118,25 @@ TEST_CASE("an arm press is refused while the body swings or the wheels roll (lim
   CHECK(press(1.01f * rate, 0.0f) == Mode::kStandby);
   CHECK(press(0.0f, -1.01f * speed) == Mode::kStandby);
   CHECK(press(0.99f * rate, 0.99f * speed) == Mode::kBalance);
+}
+
+TEST_CASE("GIVEN an upright, still robot in STANDBY WHEN the IMU calibration has not passed THEN it is not ready "
+          "and a press is refused; once calibrated a new press arms, and losing calibration never ends BALANCE") {
+  Supervisor s;
+  boot(s);
+  Supervisor::Input uncalibrated;
+  s.update(fresh_frame(), uncalibrated, ModeRequest::kNone);
+  CHECK_FALSE(s.arm_ready());
+  s.update(fresh_frame(), uncalibrated, ModeRequest::kArm);
+  CHECK(s.mode() == Mode::kStandby);
+  Supervisor::Input calibrated;
+  calibrated.imu_calibrated = true;
+  s.update(fresh_frame(), calibrated, ModeRequest::kNone);
+  CHECK(s.arm_ready());
+  s.update(fresh_frame(), calibrated, ModeRequest::kArm);
+  REQUIRE(s.mode() == Mode::kBalance);
+  for (int i = 0; i < 100; ++i) s.update(fresh_frame(), uncalibrated, ModeRequest::kNone);
+  CHECK(s.mode() == Mode::kBalance);
 }
 
 TEST_CASE("a held arm is one press: a press refused, then the robot set upright, does not arm by itself") {

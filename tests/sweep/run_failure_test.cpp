@@ -15,21 +15,21 @@ Scenario shipped(const char* name) { return load_scenario(std::string(TWIP_SCENA
 
 }  // namespace
 
-TEST_CASE("issue 12 reproduction: paper-sine with a 0.05 rad/s gyro bias under smc runs away and leaves the ground") {
+TEST_CASE("issue 12: paper-sine with a 0.05 rad/s gyro bias under smc ran away (x = -109 m) before the IMU calibration; "
+          "now the standstill calibration takes the bias out at arming") {
   // GIVEN the pitch gyro reads 0.05 rad/s too much
   Scenario s = shipped("paper-sine");
   s.sensors.imu.gyro_bias_radps[1] = 0.05;
   s.controller = ControllerChoice::kSmc;
   // WHEN it runs with the firmware in the loop
   const RunMetrics m = measured_run(s, 2.0, nullptr);
-  // THEN it does not fall (the supervisor sees a corrupted tilt), but it is no upright run:
-  // it ran away, and it drove off the validated ground (x < -100 m) before the 30 s were up
+  MESSAGE("rms pos " << m.rms_pos_err_m << " m, duration " << m.duration_s << " s");
+  // THEN it is an upright run over the whole 30 s on the validated ground
   CHECK_FALSE(m.fell);
-  CHECK(m.ran_away);
-  CHECK(m.left_ground);
-  CHECK(m.duration_s < 30.0);
-  CHECK(std::string(m.ran_away_cause) != "");
-  CHECK(m.rms_pos_err_m > 10.0);
+  CHECK_FALSE(m.ran_away);
+  CHECK_FALSE(m.left_ground);
+  CHECK(m.duration_s == doctest::Approx(30.0));
+  CHECK(m.rms_pos_err_m < 0.5);
 }
 
 TEST_CASE("issue 12 reproduction: paper-piecewise at 1.0 m/s drives past the last corner and is flagged") {

@@ -1,6 +1,7 @@
 #pragma once
 // The teleop's one live status line, from the firmware's telemetry on the bus: mode, speed
-// (from the trace's velocity when the bus carries it), yaw rate and heading (status frame),
+// (from the trace's velocity when the bus carries it), ready to arm, yaw rate and heading
+// (status frame),
 // tilt, slope estimate and the last fault seen, next to what the remote is sending. A field
 // never received shows "--".
 
@@ -22,6 +23,8 @@ class StatusLine {
   std::string format(const protocol::DriveCommand& sending) const;
 
   std::optional<Mode> mode() const { return mode_; }
+  // The status frame's ready light: STANDBY, upright, still, IMU calibrated; a press arms.
+  bool arm_ready() const { return arm_ready_.value_or(false); }
   FaultCode last_fault() const { return last_fault_; }
 
  private:
@@ -29,6 +32,7 @@ class StatusLine {
   std::optional<float> speed_mps_;
   std::optional<float> yaw_rate_radps_;
   std::optional<float> heading_rad_;
+  std::optional<bool> arm_ready_;
   std::optional<float> tilt_rad_;
   std::optional<float> slope_rad_;
   FaultCode last_fault_ = FaultCode::kNone;

@@ -102,6 +102,8 @@ class Remote {
 int run(const TeleopArgs& a) {
   std::optional<sim::OperatorTimeline> script;
   if (a.input == TeleopInput::kScript) script = sim::load_operator_script(a.script);
+  std::optional<sim::ReadyWatcher> scripted;
+  if (script) scripted.emplace(*script);
   int input_fd = -1;
   if (a.input == TeleopInput::kJoystick) {
     input_fd = open(a.joystick.c_str(), O_RDONLY | O_NONBLOCK);
@@ -142,15 +144,8 @@ int run(const TeleopArgs& a) {
       break;
     }
     if (now >= next_frame) {
-      if (script) {
-        const sim::OperatorStep* step = script->at(t_s);
-        if (step != nullptr && !step->silent) {
-          protocol::DriveCommand c;
-          c.speed_mps = static_cast<float>(step->speed_mps);
-          c.yaw_rate_radps = static_cast<float>(step->yaw_rate_radps);
-          c.request = step->request;
-          remote.send(c);
-        }
+      if (scripted) {
+        if (const auto c = scripted->command_at(t_s, status.arm_ready())) remote.send(*c);
       } else {
         if (a.input == TeleopInput::kJoystick) {
           console.set_targets(-js.axis(a.axis_speed, a.dead_zone) * a.max_speed_mps,
