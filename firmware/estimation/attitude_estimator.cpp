@@ -126,6 +126,7 @@ AttitudeEstimate AttitudeEstimator::update(const Input& in) {
                                     params_.max_bias_radps);
   est_.dtheta_b_radps = imu.gyro_radps[1] - est_.gyro_bias_radps;
   est_.accel_weight = acc.weight;
+  est_.accel_theta_rad = acc.theta_rad;
   est_.at_rest = at_rest;
   est_.valid = true;
   return est_;

@@ -42,6 +42,7 @@ struct AttitudeEstimate {
   float dtheta_b_radps = 0.0f;   // pitch rate, bias corrected
   float gyro_bias_radps = 0.0f;  // estimated pitch-gyro bias
   float accel_weight = 0.0f;     // 0..1, how much the accelerometer was trusted this tick
+  float accel_theta_rad = 0.0f;  // the accelerometer's pitch, known acceleration removed (valid ticks)
   bool at_rest = false;          // standstill calibration gains were in use
   bool valid = false;            // false: this tick's sample was rejected or absent (held)
 };

@@ -39,6 +39,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.yaw.robot = robot;
   p.allocator.dt_s = dt_s;
   p.supervisor.dt_s = dt_s;
+  p.runaway.dt_s = dt_s;
   return p;
 }
 
@@ -68,6 +69,8 @@ const char* ControlLoop::Params::validate() const {
   if (allocator.dt_s != dt_s) return "allocator.dt_s";
   if (supervisor.validate() != nullptr) return "supervisor";
   if (supervisor.dt_s != dt_s) return "supervisor.dt_s";
+  if (runaway.validate() != nullptr) return "runaway";
+  if (runaway.dt_s != dt_s) return "runaway.dt_s";
   return nullptr;
 }
 
@@ -81,6 +84,7 @@ ControlLoop::ControlLoop(const Params& params)
       pitch_rate_(params.rate),
       wheel_rate_(params.rate),
       supervisor_(params.supervisor),
+      runaway_(params.runaway),
       slope_ekf_(params.slope),
       epe_(params.epe),
       reference_(params.reference),
@@ -99,6 +103,7 @@ void ControlLoop::reset() {
   pitch_rate_.reset();
   wheel_rate_.reset();
   supervisor_.reset();
+  runaway_.reset();
   slope_ekf_.reset();
   epe_.reset();
   reference_.reset(0.0f);
@@ -109,6 +114,7 @@ void ControlLoop::reset() {
   wheel_seen_ = {};
   wheel_ = WheelOdometryEstimate{};
   slope_ = SlopeEstimate{};
+  runaway_check_ = RunawayCheck{};
   disturbance_ = WheelDisturbance{};
   ddtheta_b_radps2_ = 0.0f;
   ddtheta_w_radps2_ = 0.0f;
@@ -174,6 +180,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   if (balancing && before != Mode::kBalance) {
     // A run starts where the robot stands: no position step for the controller.
     reference_.reset(pos_m);
+    runaway_.reset();
     controllers_.reset();
     yaw_.reset();
     allocator_.reset();
@@ -222,6 +229,9 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     const YawCommand turn = yaw_.update(YawRateController::Input{
         ref.yaw_rate_radps, ref.yaw_accel_radps2, head.yaw_rate_radps, att.theta_b_rad, yaw_clipped_});
     alloc = allocator_.update(ctl.tau_nm, turn.diff_torque_nm);
+    runaway_check_ = runaway_.update({wheel_radius_m_ * wheel_.dtheta_w_radps, ref.vel_mps, pos_m - ref.pos_m,
+                                      att.theta_b_rad, att.accel_theta_rad, att.valid});
+    if (runaway_check_.tripped()) supervisor_.report_fault(FaultCode::kRunaway);
   }
 
   // At rest means neither driving nor turning.

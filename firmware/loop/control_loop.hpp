@@ -4,7 +4,7 @@
 //   IMU standstill calibration (arming waits for it) -> attitude -> wheel odometry -> heading ->
 //   rate differentiators -> supervisor -> slope EKF -> EPE -> wheel disturbance observer ->
 //   reference -> controller (LQR | SMC | SMC+EPE | SMC+EPE+, Command::controller) + yaw-rate
-//   controller -> torque allocation (balance first) -> supervisor gate.
+//   controller -> torque allocation (balance first) -> runaway monitor -> supervisor gate.
 //
 //   static twip::ControlLoop loop{twip::ControlLoop::Params{}};  // params.validate() == nullptr
 //   const twip::ControlOutput out = loop.step(frame, command);   // every dt_s
@@ -32,6 +32,7 @@
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "firmware/model/robot_params.hpp"
+#include "firmware/supervisor/runaway_monitor.hpp"
 #include "firmware/supervisor/supervisor.hpp"
 
 namespace twip {
@@ -60,6 +61,7 @@ class ControlLoop {
     YawRateController::Params yaw{};
     TorqueAllocator::Params allocator{};
     Supervisor::Params supervisor{};
+    RunawayMonitor::Params runaway{};  // trips FAULT (kRunaway) on a robot that no longer tracks
 
     // Every model-based component set from one robot and one tick.
     static Params for_robot(const RobotParams& robot, float dt_s = kDefaultDt);
@@ -75,6 +77,7 @@ class ControlLoop {
   const Params& params() const { return params_; }
   const SlopeEstimate& slope_estimate() const { return slope_; }
   const ImuCalibrationResult& calibration() const { return calibration_.result(); }
+  const RunawayCheck& runaway() const { return runaway_check_; }  // the last balancing tick's
 
  private:
   void hold_valid_wheels(const SensorFrame& frame);
@@ -88,6 +91,7 @@ class ControlLoop {
   RateDifferentiator pitch_rate_;
   RateDifferentiator wheel_rate_;
   Supervisor supervisor_;
+  RunawayMonitor runaway_;
   SlopeEkf slope_ekf_;
   EquilibriumPointEstimator epe_;
   ReferenceGenerator reference_;
@@ -101,6 +105,7 @@ class ControlLoop {
   std::array<bool, kWheelCount> wheel_seen_{};         // a valid sample has arrived since reset
   WheelOdometryEstimate wheel_{};
   SlopeEstimate slope_{};
+  RunawayCheck runaway_check_{};
   WheelDisturbance disturbance_{};
   float ddtheta_b_radps2_ = 0.0f;  // previous tick's rate derivatives, for the attitude estimator
   float ddtheta_w_radps2_ = 0.0f;

@@ -21,6 +21,7 @@ enum class FaultCode : uint8_t {
   kOverrun = 7,          // the platform reports a loop overrun
   kEstop = 8,            // the operator's emergency stop
   kConfigInvalid = 9,    // the parameters failed validation at boot: the robot never arms
+  kRunaway = 10,         // balancing but not tracking: speed, tracking error or pitch estimate (RunawayMonitor)
 };
 
 struct ActuatorCommand {

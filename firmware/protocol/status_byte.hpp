@@ -9,7 +9,7 @@
 namespace twip::protocol {
 
 inline constexpr uint8_t kMaxModeByte = static_cast<uint8_t>(Mode::kFault);
-inline constexpr uint8_t kMaxFaultByte = static_cast<uint8_t>(FaultCode::kConfigInvalid);
+inline constexpr uint8_t kMaxFaultByte = static_cast<uint8_t>(FaultCode::kRunaway);
 inline constexpr uint8_t kFlagEnable = 1u << 0;     // the drivers are enabled
 inline constexpr uint8_t kFlagSaturated = 1u << 1;  // a motor torque was clipped
 

@@ -1,1 +1,1 @@
-target_sources(twip_firmware PRIVATE supervisor.cpp)
+target_sources(twip_firmware PRIVATE supervisor.cpp runaway_monitor.cpp)

@@ -60,6 +60,12 @@ class Supervisor {
   // only be produced in Mode::kBalance.
   Mode update(const SensorFrame& frame, const Input& in, ModeRequest request);
 
+  // A fault found outside the supervisor (the RunawayMonitor) while balancing: FAULT is
+  // latched and gate() zeroes this tick's torque. Ignored outside BALANCE.
+  void report_fault(FaultCode code) {
+    if (mode_ == Mode::kBalance && code != FaultCode::kNone) latch(code);
+  }
+
   // Passes torque_nm through (enable = true) in BALANCE; zero torque and enable = false in
   // every other mode. demand_nm is the controller's planar torque before allocation (the
   // allocator zeroes a non-finite demand, so it is checked here): a non-finite demand or

@@ -154,3 +154,44 @@ TEST_CASE("driving onto a 10 deg ramp, SMC+EPE's slope estimate is within 0.5 de
   CHECK(error_at_2s_deg < 0.5);
   CHECK(worst_deg < 0.5);
 }
+
+TEST_CASE("GIVEN SMC driving at 0.3 m/s on flat ground WHEN a 0.05 rad/s gyro offset appears after release THEN "
+          "the runaway monitor latches FAULT (kRunaway) and the torque goes off before the robot runs away") {
+  PlantConfig c;
+  PlantState s0;
+  ClosedLoop cl(c, 0.0, s0, ControllerKind::kSmc);
+  cl.command.target_speed_mps = 0.3f;
+  double max_speed = 0.0;
+  int fault_tick = -1;
+  for (int k = 1; k <= 30000 && fault_tick < 0; ++k) {
+    // A step of the gyro's offset at 1 s (a thermal shift the standstill calibration never saw).
+    cl.frame = cl.sensors.update(cl.plant.state(), cl.plant.kinematics());
+    if (k > 1000) cl.frame.imu.gyro_radps[1] += 0.05f;
+    cl.out = cl.loop.step(cl.frame, cl.command);
+    cl.plant.step({cl.out.actuator.torque_nm[0], cl.out.actuator.torque_nm[1]});
+    max_speed = std::fmax(max_speed, std::fabs(cl.speed_mps()));
+    if (cl.out.telemetry.mode == Mode::kFault) fault_tick = k;
+  }
+  std::printf("runaway: FAULT %d (cause %d, disagreement %.3f rad) at %.3f s, max |v| %.2f m/s, true tilt %.3f rad\n",
+              static_cast<int>(cl.out.telemetry.fault), static_cast<int>(cl.loop.runaway().cause),
+              cl.loop.runaway().attitude_disagreement_rad, 0.001 * fault_tick, max_speed, cl.plant.state().theta_b);
+  REQUIRE(fault_tick > 0);
+  CHECK(cl.out.telemetry.fault == twip::FaultCode::kRunaway);
+  CHECK(cl.loop.runaway().tripped());
+  CHECK_FALSE(cl.out.actuator.enable);
+  // AND it tripped while the robot was still upright (the tilt limit would never have: it reads the estimate)
+  CHECK(std::fabs(cl.plant.state().theta_b) < 0.3);
+  CHECK(max_speed < 2.0);  // the monitor's 1.5 m/s for 0.5 s, plus what builds up in that time
+}
+
+TEST_CASE("the runaway monitor stays quiet on a nominal run: SMC+EPE-plus 20 s at 1.0 m/s on flat ground") {
+  PlantConfig c;
+  PlantState s0;
+  ClosedLoop cl(c, 0.0, s0, ControllerKind::kSmcEpePlus);
+  cl.command.target_speed_mps = 1.0f;
+  for (int k = 1; k <= 20000; ++k) {
+    cl.tick();
+    REQUIRE(cl.out.telemetry.mode == Mode::kBalance);
+  }
+  CHECK(cl.speed_mps() == doctest::Approx(1.0).epsilon(0.05));
+}

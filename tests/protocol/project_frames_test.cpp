@@ -104,7 +104,7 @@ TEST_CASE("telemetry saturates out-of-range values and marks NaN as not availabl
 
 TEST_CASE("telemetry decoders reject undefined modes, stray flags and wrong lengths") {
   CHECK(decode_telemetry_state(frame(0x110, {4, 0, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);
-  CHECK(decode_telemetry_state(frame(0x110, {1, 10, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);
+  CHECK(decode_telemetry_state(frame(0x110, {1, 11, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);  // 10 is kRunaway, the last code
   CHECK(decode_telemetry_torque(frame(0x111, {0, 0, 0, 0, 0, 0, 0x04, 0})).error == DecodeError::kBadValue);
   CHECK(decode_telemetry_timing(frame(0x112, {0, 0, 0, 0, 0, 0, 0})).error == DecodeError::kWrongLength);
 }
