@@ -120,6 +120,7 @@ void ControlLoop::reset() {
   ddtheta_w_radps2_ = 0.0f;
   tau_applied_nm_ = 0.0f;
   saturated_ = false;
+  planar_clipped_ = false;
   yaw_clipped_ = false;
   reference_at_rest_ = false;
 }
@@ -187,14 +188,16 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   }
 
   // The EKF sees the torque that acted over the tick just ended; it freezes itself while
-  // not balancing or saturated.
+  // not balancing or clipped at the motors' limit. A slew-limited torque is exactly the one
+  // sent and applied, so it is no reason to discard a window: SMC's chattering meets the slew
+  // limit on 11-16 % of ticks on paper-sine, which froze the estimate for seconds.
   SlopeEkf::Input ekf_in;
   ekf_in.theta_b_rad = att.theta_b_rad;
   ekf_in.dtheta_b_radps = att.dtheta_b_radps;
   ekf_in.dtheta_w_radps = wheel_.dtheta_w_radps;
   ekf_in.tau_applied_nm = tau_applied_nm_;
   ekf_in.balancing = balancing;
-  ekf_in.saturated = saturated_;
+  ekf_in.saturated = planar_clipped_;
   slope_ = slope_ekf_.update(ekf_in);
   if (command.slope_override) slope_.alpha_rad = command.slope_override_rad;  // Command: sim only
   const EquilibriumPoint eq = epe_.update(slope_.alpha_rad);
@@ -242,12 +245,14 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   if (out.actuator.enable) {
     tau_applied_nm_ = out.actuator.torque_nm[kLeftWheel] + out.actuator.torque_nm[kRightWheel];
     saturated_ = alloc.planar_saturated();
+    planar_clipped_ = alloc.tau_clipped || alloc.nonfinite_input;
     yaw_clipped_ = alloc.yaw_clipped;
   } else {
     // Torque is off: the next run ramps up from zero.
     allocator_.reset();
     tau_applied_nm_ = 0.0f;
     saturated_ = false;
+    planar_clipped_ = false;
     yaw_clipped_ = false;
   }
 

@@ -111,6 +111,7 @@ class ControlLoop {
   float ddtheta_w_radps2_ = 0.0f;
   float tau_applied_nm_ = 0.0f;    // planar torque sent to the motors in the previous tick
   bool saturated_ = false;         // the previous tick's planar torque was clipped or slew limited
+  bool planar_clipped_ = false;    // the previous tick's planar torque was clipped at the motors' limit
   bool yaw_clipped_ = false;       // the previous tick's yaw difference was clipped
   bool reference_at_rest_ = false; // the previous tick's reference speed was zero (disarm hold)
 };
