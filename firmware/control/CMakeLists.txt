@@ -7,5 +7,6 @@ target_sources(twip_firmware PRIVATE
   reference_generator.cpp
   torque_allocator.cpp
   smc_epe_plus.cpp
+  lean_trim.cpp
   wheel_disturbance_observer.cpp
   yaw_rate_controller.cpp)

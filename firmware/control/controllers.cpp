@@ -25,7 +25,7 @@ void Controllers::reset() {
   smc_epe_plus_.reset();
 }
 
-ControllerOutput Controllers::update(ControllerKind kind, const ControllerInput& in) const {
+ControllerOutput Controllers::update(ControllerKind kind, const ControllerInput& in) {
   switch (kind) {
     case ControllerKind::kLqr:
       return lqr_.update(in);

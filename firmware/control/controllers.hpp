@@ -35,7 +35,7 @@ class Controllers {
   explicit Controllers(const Params& params)
       : lqr_(params.lqr), smc_(params.smc), smc_epe_(params.smc_epe), smc_epe_plus_(params.smc_epe_plus) {}
   void reset();
-  ControllerOutput update(ControllerKind kind, const ControllerInput& in) const;
+  ControllerOutput update(ControllerKind kind, const ControllerInput& in);
 
  private:
   Lqr lqr_;

@@ -23,16 +23,21 @@ const char* SmcEpePlus::Params::validate() const {
   if (!(position_gain_scale >= 0.0f) || !std::isfinite(position_gain_scale)) return "position_gain_scale";
   if (!(position_error_limit_m > 0.0f) || !std::isfinite(position_error_limit_m)) return "position_error_limit_m";
   if (!(lean_max_rad > 0.0f && lean_max_rad < 1.5f)) return "lean_max_rad";
+  if (trim.validate() != nullptr) return "trim";
   return nullptr;
 }
 
-SmcEpePlus::SmcEpePlus(const Params& params) : p_(params), n12_(InertiaTerms::from(params.robot).n12) {}
+SmcEpePlus::SmcEpePlus(const Params& params)
+    : p_(params), n12_(InertiaTerms::from(params.robot).n12), trim_(params.trim) {}
 
-ControllerOutput SmcEpePlus::update(const ControllerInput& in) const {
+ControllerOutput SmcEpePlus::update(const ControllerInput& in) {
   const float inv_r = 1.0f / p_.robot.r;
   const float d = in.wheel_disturbance_nm;
   const float s_max = std::sin(p_.lean_max_rad);
-  const float theta_ref = std::asin(clamp(d / n12_, s_max));  // eq (10) with d = n22 sin(a)
+  // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
+  // plus the attitude estimate's offset, which the trim learns
+  const float theta_eq = std::asin(clamp(d / n12_, s_max));
+  const float theta_ref = theta_eq + trim_.update(in.theta_b_rad - theta_eq, in.saturated);
   const float e_pos = clamp(in.pos_ref_m - p_.robot.r * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;
   out.tau_nm = d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -

@@ -8,7 +8,8 @@
 //                                                     // the WheelDisturbanceObserver
 //
 // Law, with d = input.wheel_disturbance_nm (n22 sin(alpha) on steady ground):
-//   theta_b_ref = asin(d / n12)                            equilibrium lean, eq (10) with d
+//   theta_b_ref = asin(d / n12) + trim                     equilibrium lean, eq (10) with d,
+//                                                          plus LeanTrim (lean_trim.hpp)
 //   e_p = clamp(pos_ref - r theta_w, +-position_error_limit_m)
 //   tau = d + k1 (th_b - th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
 // i.e. the slope torque fed forward, the body leaned for it, and the LQR gains (lqr_gains.hpp)
@@ -22,10 +23,13 @@
 // - a softer, clipped position term (k_p = 0.8, 4.5 cm): a corner costs every controller
 //   10-15 cm of path; recovering it at full stiffness spends more velocity error than LQR
 //   spends by never recovering it (LQR keeps the deficit as its slope offset).
+// - the lean trim: with the position term bounded, a false vertical (an accelerometer x
+//   offset of 0.3 m/s^2) drove the robot away at every seed; the trim learns that lean.
 
 #include <array>
 
 #include "firmware/control/controller_io.hpp"
+#include "firmware/control/lean_trim.hpp"
 #include "firmware/control/lqr_gains.hpp"
 #include "firmware/model/robot_params.hpp"
 
@@ -40,18 +44,21 @@ class SmcEpePlus {
     float position_gain_scale = 0.8f;     // -, k_p: the position gain is k_p * gain[2]
     float position_error_limit_m = 0.045f;  // m, |e_p| clip: bounds the catch-up speed
     float lean_max_rad = 0.6f;            // rad, |theta_b_ref| clamp (34 deg)
+    LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass)
 
     static Params for_robot(const RobotParams& robot);
     const char* validate() const;
   };
 
   explicit SmcEpePlus(const Params& params);
-  void reset() {}  // stateless: the observer belongs to the ControlLoop
-  ControllerOutput update(const ControllerInput& in) const;
+  void reset() { trim_.reset(); }  // at each release; the observer belongs to the ControlLoop
+  ControllerOutput update(const ControllerInput& in);
+  float trim_rad() const { return trim_.trim_rad(); }
 
  private:
   Params p_;
   float n12_;
+  LeanTrim trim_;
 };
 
 }  // namespace twip

@@ -23,7 +23,7 @@ using twip::stm32f4::TextLine;
 
 namespace {
 
-constexpr int kTicks = 1000;
+constexpr int kTicks = 3000;  // 2 s of IMU standstill calibration, then 1 s balancing
 constexpr float kLeanRad = 0.05f;
 
 // What the sensors of a robot standing still at pitch theta deliver, quantised like the
@@ -68,8 +68,8 @@ int main() {
     float first_tau = 0.0f;  // planar torque of the first tick with the drivers enabled
     bool enabled = false;
     for (int i = 0; i < kTicks; ++i) {
-      // The operator presses arm once the supervisor is in STANDBY (it arms on the press).
-      command.request = out.telemetry.mode == Mode::kStandby ? ModeRequest::kArm : ModeRequest::kNone;
+      // The operator presses arm once the loop says a press arms (STANDBY, IMU calibrated).
+      command.request = out.telemetry.arm_ready ? ModeRequest::kArm : ModeRequest::kNone;
       const uint32_t start = counter.now();
       out = core.step(frame, command);
       cost[static_cast<size_t>(i)] = counter.since(start);

@@ -27,7 +27,7 @@ Settling run(ControllerKind kind, double theta_b0, float speed_mps, double durat
              double alpha = 0.0) {
   const twip::RobotParams robot;
   const auto plant = robot.as<double>();
-  const twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
+  twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
   twip::ReferenceGenerator ref{twip::ReferenceGenerator::Params{}};
   twip::TorqueAllocator alloc{twip::TorqueAllocator::Params{}};
   ref.reset(0.0f);

@@ -31,7 +31,7 @@ TEST_CASE("LQR torque is +K (x - x_ref) with the generated gains (eq 29, tau = -
 }
 
 TEST_CASE("Controllers dispatches on ControllerKind and refuses unknown kinds with zero torque") {
-  const Controllers ctl{Controllers::Params{}};
+  Controllers ctl{Controllers::Params{}};
   ControllerInput in;
   in.theta_b_rad = 0.2f;
   in.alpha_hat_rad = 0.1f;

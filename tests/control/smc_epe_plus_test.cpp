@@ -16,7 +16,7 @@ TEST_CASE("at the equilibrium of a slope, smc-epe-plus asks exactly the slope to
   // the lean eq (10) gives for it, on its reference
   const InertiaTerms m = InertiaTerms::from(RobotParams{});
   const float d = m.n22 * std::sin(15.0f * 3.14159265f / 180.0f);
-  const SmcEpePlus plus{SmcEpePlus::Params{}};
+  SmcEpePlus plus{SmcEpePlus::Params{}};
   ControllerInput in;
   in.wheel_disturbance_nm = d;
   in.theta_b_rad = std::asin(d / m.n12);
@@ -27,9 +27,10 @@ TEST_CASE("at the equilibrium of a slope, smc-epe-plus asks exactly the slope to
   CHECK(out.tau_nm == doctest::Approx(d).epsilon(1e-5));
 }
 
-TEST_CASE("with no disturbance it is the LQR law with the softer, clipped position term") {
+TEST_CASE("with no disturbance its first tick is the LQR law with the softer, clipped position term and one tick of lean trim") {
   const SmcEpePlus::Params p;
-  const SmcEpePlus plus{p};
+  // each call on a robot just released: the trim has seen one tick of the 0.05 rad offset
+  const auto first_tick = [&p](const ControllerInput& in) { return SmcEpePlus{p}.update(in); };
   ControllerInput in;
   in.theta_b_rad = 0.05f;
   in.dtheta_b_radps = -0.1f;
@@ -38,20 +39,22 @@ TEST_CASE("with no disturbance it is the LQR law with the softer, clipped positi
   in.pos_ref_m = 0.02f;  // 2 cm ahead: inside the clip
   const float r = p.robot.r;
   const auto& k = p.gain;
-  const float expected = k[0] * 0.05f + k[1] * -0.1f - p.position_gain_scale * k[2] * 0.02f / r +
+  const float trim = 0.05f * p.trim.dt_s / p.trim.tau_s;
+  const float expected = k[0] * (0.05f - trim) + k[1] * -0.1f - p.position_gain_scale * k[2] * 0.02f / r +
                          k[3] * (2.0f - 0.3f / r);
-  CHECK(plus.update(in).tau_nm == doctest::Approx(expected).epsilon(1e-5));
+  CHECK(first_tick(in).tau_nm == doctest::Approx(expected).epsilon(1e-5));
+  CHECK(first_tick(in).theta_b_ref_rad == doctest::Approx(trim));
   // WHEN the robot is 1 m behind THEN the position term is that of the 4.5 cm clip
   ControllerInput far = in;
   far.pos_ref_m = 1.0f;
   ControllerInput clip = in;
   clip.pos_ref_m = p.position_error_limit_m;
-  CHECK(plus.update(far).tau_nm == doctest::Approx(plus.update(clip).tau_nm).epsilon(1e-6));
-  CHECK(plus.update(far).tau_nm < plus.update(in).tau_nm);  // behind: drive forward (less braking)
+  CHECK(first_tick(far).tau_nm == doctest::Approx(first_tick(clip).tau_nm).epsilon(1e-6));
+  CHECK(first_tick(far).tau_nm < first_tick(in).tau_nm);  // behind: drive forward (less braking)
 }
 
 TEST_CASE("Controllers dispatches kSmcEpePlus, and its params name the bad field") {
-  const twip::Controllers ctl{twip::Controllers::Params::for_robot(RobotParams{})};
+  twip::Controllers ctl{twip::Controllers::Params::for_robot(RobotParams{})};
   ControllerInput in;
   in.theta_b_rad = 0.1f;
   in.wheel_disturbance_nm = 3.0f;
@@ -64,4 +67,18 @@ TEST_CASE("Controllers dispatches kSmcEpePlus, and its params name the bad field
   p = SmcEpePlus::Params{};
   p.position_gain_scale = -1.0f;
   CHECK(std::string(p.validate()) == "position_gain_scale");
+}
+
+TEST_CASE("GIVEN the pitch estimate reads 31 mrad more than the ground's equilibrium (an accelerometer x offset) WHEN "
+          "it balances for 5 s THEN the lean reference has moved onto the offset, so the torque no longer fights it") {
+  SmcEpePlus plus{SmcEpePlus::Params{}};
+  ControllerInput in;
+  in.theta_b_rad = 0.3f / 9.8f;
+  twip::ControllerOutput out;
+  for (int k = 0; k < 5000; ++k) out = plus.update(in);
+  CHECK(out.theta_b_ref_rad == doctest::Approx(in.theta_b_rad).epsilon(0.01));
+  CHECK(std::fabs(out.tau_nm) < 0.01f * SmcEpePlus::Params{}.gain[0] * in.theta_b_rad);
+  // AND a release starts from no trim
+  plus.reset();
+  CHECK(plus.trim_rad() == 0.0f);
 }

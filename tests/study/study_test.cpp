@@ -171,22 +171,29 @@ TEST_CASE("the paper's law, smc-epe, beats lqr and smc on RMS position error on 
   }
 }
 
-TEST_CASE("smc-epe-plus beats the other three on RMS velocity error on every study with less torque "
-          "variation than smc-epe; on position it beats them on the piecewise and up-down grounds and ties smc-epe on the sines") {
+TEST_CASE("smc-epe-plus has the lowest RMS position error on the sines and the piecewise ground and ties smc-epe on "
+          "the up-down ramps; the lowest velocity error on the sines, within 8 % of LQR's on the two piecewise grounds; "
+          "less torque variation than smc-epe everywhere") {
+  // Seeds 1-8 (README): the lean trim that makes it hold an accelerometer x offset costs
+  // velocity on the ramps (slope-updown x1.07 of LQR's, was x0.96) and buys position on the sines.
   for (const std::string& sc : kScenarios) {
     INFO(sc);
     const RunMetrics& plus = run_of(sc, "smc-epe-plus");
     const RunMetrics& epe = run_of(sc, "smc-epe");
+    const RunMetrics& lqr = run_of(sc, "lqr");
     CHECK_FALSE(plus.fell);
-    for (const char* other : {"lqr", "smc", "smc-epe"}) CHECK(plus.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
     CHECK(plus.torque_tv_nmps < epe.torque_tv_nmps);
-    CHECK(plus.rms_pos_err_m < run_of(sc, "lqr").rms_pos_err_m);
+    CHECK(plus.rms_pos_err_m < lqr.rms_pos_err_m);
     CHECK(plus.rms_pos_err_m < run_of(sc, "smc").rms_pos_err_m);
-    if (sc == "paper-piecewise" || sc == "slope-updown") {
-      CHECK(beats_all(study().runs, sc, "smc-epe-plus", {"lqr", "smc", "smc-epe"}));
-    } else {
-      // paper-sine and turn-sine: within 3 % of smc-epe's position error (seeds 1-8: x0.99-1.02)
+    if (sc == "slope-updown") {
       CHECK(plus.rms_pos_err_m < 1.03 * epe.rms_pos_err_m);
+    } else {
+      CHECK(plus.rms_pos_err_m < epe.rms_pos_err_m);
+    }
+    if (sc == "paper-piecewise" || sc == "slope-updown") {
+      CHECK(plus.rms_vel_err_mps < 1.08 * lqr.rms_vel_err_mps);
+    } else {
+      for (const char* other : {"lqr", "smc", "smc-epe"}) CHECK(plus.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
     }
   }
 }
