@@ -3,6 +3,8 @@
 target_sources(twip_firmware PRIVATE
   lqr.cpp
   smc.cpp
+  sliding_surface.cpp
+  state_feedback_check.cpp
   controllers.cpp
   reference_generator.cpp
   torque_allocator.cpp

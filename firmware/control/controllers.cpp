@@ -4,18 +4,24 @@ namespace twip {
 
 Controllers::Params Controllers::Params::for_robot(const RobotParams& robot) {
   Params p;
-  p.lqr.wheel_radius_m = robot.r;
-  p.smc.robot = robot;
-  p.smc_epe.smc.robot = robot;
+  p.lqr.robot = robot;
+  p.smc = Smc::Params::for_robot(robot);
+  p.smc_epe = SmcEpe::Params::for_robot(robot);
   p.smc_epe_plus = SmcEpePlus::Params::for_robot(robot);
   return p;
 }
 
+void Controllers::Params::set_balance_gain(const std::array<float, 4>& gain) {
+  lqr.gain = gain;
+  smc_epe_plus.gain = gain;
+}
+
 const char* Controllers::Params::validate() const {
-  if (const char* bad = lqr.validate()) return bad;
-  if (const char* bad = smc.validate()) return bad;
-  if (const char* bad = smc_epe.validate()) return bad;
-  return smc_epe_plus.validate();
+  if (lqr.validate() != nullptr) return "lqr";
+  if (smc.validate() != nullptr) return "smc";
+  if (smc_epe.validate() != nullptr) return "smc_epe";
+  if (smc_epe_plus.validate() != nullptr) return "smc_epe_plus";
+  return nullptr;
 }
 
 void Controllers::reset() {

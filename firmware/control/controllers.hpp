@@ -27,8 +27,14 @@ class Controllers {
     SmcEpe::Params smc_epe{};
     SmcEpePlus::Params smc_epe_plus{};
 
-    // Every controller's model and wheel radius set from one robot description.
+    // Every controller's model and wheel radius set from one robot description, the sliding
+    // surfaces designed for it (Smc::Params::for_robot); the LQR gain set stays the
+    // compiled-in one (lqr_gains.hpp), which a host runner replaces by set_balance_gain().
     static Params for_robot(const RobotParams& robot);
+    // The state feedback of lqr and of smc-epe-plus (one CARE design serves both).
+    void set_balance_gain(const std::array<float, 4>& gain);
+    // nullptr, or the mode whose params are bad: "lqr", "smc", "smc_epe", "smc_epe_plus"
+    // (that mode's Params::validate() names the field).
     const char* validate() const;
   };
 

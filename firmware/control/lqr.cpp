@@ -2,17 +2,20 @@
 
 #include <cmath>
 
+#include "firmware/control/state_feedback_check.hpp"
+
 namespace twip {
 
 const char* Lqr::Params::validate() const {
+  if (const char* bad = robot.validate()) return bad;
   for (float k : gain)
     if (!std::isfinite(k)) return "gain";
-  if (!(wheel_radius_m > 0.0f) || !std::isfinite(wheel_radius_m)) return "wheel_radius_m";
+  if (!check_state_feedback(robot, gain).stable) return "gain";
   return nullptr;
 }
 
 ControllerOutput Lqr::update(const ControllerInput& in) const {
-  const float inv_r = 1.0f / p_.wheel_radius_m;
+  const float inv_r = 1.0f / p_.robot.r;
   const float e_wheel = in.theta_w_rad - in.pos_ref_m * inv_r;
   const float e_wheel_rate = in.dtheta_w_radps - in.vel_ref_mps * inv_r;
   ControllerOutput out;

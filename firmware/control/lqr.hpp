@@ -7,7 +7,8 @@
 //
 // tau = +K (x - x_ref) with x_ref = [0, 0, pos_ref / r, vel_ref / r]: with DESIGN.md's sign
 // convention the paper's u = -K x_err is u = -tau. The pitch reference is 0 (the baseline
-// knows no slope); the gains come from the host CARE tool, see lqr_gains.hpp.
+// knows no slope); the gains come from the host CARE tool, see lqr_gains.hpp, and validate()
+// checks that they stabilise `robot`.
 
 #include <array>
 
@@ -21,9 +22,12 @@ class Lqr {
  public:
   struct Params {
     // N m/rad, N m s/rad, N m/rad, N m s/rad: gains on [theta_b, dtheta_b, theta_w, dtheta_w]
+    // (the compiled-in set is for lqr_gains::kRobot; a host runner designs one for its robot)
     std::array<float, 4> gain = lqr_gains::kGain;
-    float wheel_radius_m = RobotParams{}.r;  // m, turns the path reference into theta_w
+    RobotParams robot{};  // the robot the gains run on: r turns the path into theta_w
 
+    // nullptr, or the robot's bad field, "gain" (not finite, or the closed loop on `robot`
+    // is unstable: state_feedback_check.hpp).
     const char* validate() const;
   };
 

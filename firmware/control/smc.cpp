@@ -7,11 +7,6 @@
 namespace twip {
 namespace {
 
-float upright_cg(const InertiaTerms& m, float c2) {
-  const float mbar = m.m11 * m.m22 - m.m12 * m.m12;
-  return ((m.m11 - c2 * m.m22) + (1.0f - c2) * m.m12) / mbar;
-}
-
 bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 }  // namespace
@@ -24,17 +19,26 @@ const char* Smc::Params::validate() const {
   if (!positive_finite(rho)) return "rho";
   if (!positive_finite(phi)) return "phi";
   if (!(min_cg_fraction > 0.0f && min_cg_fraction <= 1.0f)) return "min_cg_fraction";
-  // c2 = (m11 + m12) / (m22 + m12) (about 5.0 for the paper robot) makes eq (18) singular
-  // at upright: the surface cannot be steered there.
-  const InertiaTerms m = InertiaTerms::from(robot);
-  if (!(std::fabs(upright_cg(m, c2)) > 0.05f)) return "c2";
-  return nullptr;
+  if (!(min_singular_tilt_rad >= 0.0f && min_singular_tilt_rad <= 1.5708f)) return "min_singular_tilt_rad";
+  // c2 <= (m11 + m12) / (m22 + m12) (4.996 for the paper robot) makes eq (18) singular at
+  // upright and the zero dynamics unstable: the surface cannot be held there.
+  return surface_fault(check_surface(robot, surface()), surface(), min_singular_tilt_rad);
+}
+
+Smc::Params Smc::Params::for_robot(const RobotParams& robot) {
+  Params p;
+  p.robot = robot;
+  const SurfaceGains c = surface_for_robot(robot);
+  p.c1 = c.c1;
+  p.c2 = c.c2;
+  p.c3 = c.c3;
+  return p;
 }
 
 Smc::Smc(const Params& params)
     : p_(params),
       m_(InertiaTerms::from(params.robot)),
-      cg_floor_(upright_cg(m_, params.c2) * params.min_cg_fraction) {}
+      cg_floor_(check_surface(params.robot, params.surface()).cg_upright * params.min_cg_fraction) {}
 
 ControllerOutput Smc::law(const ControllerInput& in, float theta_b_ref, float theta_b_ref_rate,
                           float alpha_model) const {

@@ -18,9 +18,13 @@
 // crosses zero at |th_b + a| = 45.3 deg for c2 = 6; below min_cg_fraction of its upright
 // value the floor is used (same sign) and the status says kModelGuarded.
 // On s = 0 the linearised zero dynamics with the paper's c have eigenvalues
-// -5.946 +- 4.447i and -0.560 1/s (stable; independent of c_w).
+// -5.946 +- 4.447i and -0.560 1/s (stable; independent of c_w). They need c2 above
+// (m11 + m12) / (m22 + m12), which moves with the robot (sliding_surface.hpp): for_robot()
+// gives any robot the surface with these zero dynamics, validate() rejects a c that is not
+// stable on the robot or is singular inside min_singular_tilt_rad.
 
 #include "firmware/control/controller_io.hpp"
+#include "firmware/control/sliding_surface.hpp"
 #include "firmware/model/robot_params.hpp"
 
 namespace twip {
@@ -29,13 +33,20 @@ class Smc {
  public:
   struct Params {
     RobotParams robot{};   // the model f-hat, g-hat is built from (paper values, c_w incl.)
-    float c1 = 15.0f;      // 1/s, pitch-error weight of s (paper Sec IV)
-    float c2 = 6.0f;       // -, pitch-rate weight of s (paper Sec IV)
-    float c3 = 0.5f;       // 1/s, wheel-angle-error weight of s (paper Sec IV)
+    float c1 = SurfaceGains{}.c1;  // 1/s, pitch-error weight of s (paper Sec IV: 15)
+    float c2 = SurfaceGains{}.c2;  // -, pitch-rate weight of s (paper Sec IV: 6)
+    float c3 = SurfaceGains{}.c3;  // 1/s, wheel-angle-error weight of s (paper Sec IV: 0.5)
     float rho = 10.0f;     // rad/s^2, switching gain eq (20) (paper: 10 for plain SMC)
     float phi = 0.5f;      // rad/s, boundary-layer width: sat(s / phi) replaces sgn(s)
     float min_cg_fraction = 0.2f;  // -, floor of |c g-hat| as a fraction of its upright value
+    float min_singular_tilt_rad = 0.5236f;  // rad, 30 deg: c g-hat keeps its upright sign at
+                                            // least this far (the paper's surface: 45.3 deg)
 
+    // `robot` and the surface with the paper's zero dynamics on it (surface_for_robot).
+    static Params for_robot(const RobotParams& robot);
+    SurfaceGains surface() const { return SurfaceGains{c1, c2, c3}; }
+    // nullptr, or the first bad field: the robot's, "c1".."c3" (surface_fault: zero dynamics
+    // unstable on `robot`, or c g-hat singular inside min_singular_tilt_rad), "rho", ...
     const char* validate() const;
   };
 

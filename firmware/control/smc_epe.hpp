@@ -16,9 +16,17 @@ namespace twip {
 
 class SmcEpe {
  public:
+  static constexpr float kRho = 5.0f;  // rad/s^2, switching gain (paper Sec IV)
   struct Params {
-    Smc::Params smc{.rho = 5.0f};  // same surface and boundary layer; rho = 5 (paper Sec IV)
+    Smc::Params smc{.rho = kRho};  // same surface and boundary layer; rho = 5 (paper Sec IV)
 
+    // The surface for `robot` (Smc::Params::for_robot) with this mode's rho.
+    static Params for_robot(const RobotParams& robot) {
+      Params p;
+      p.smc = Smc::Params::for_robot(robot);
+      p.smc.rho = kRho;
+      return p;
+    }
     const char* validate() const { return smc.validate(); }
   };
 

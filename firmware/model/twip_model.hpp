@@ -55,4 +55,22 @@ TwipAffineT<T> twip_affine(const InertiaTermsT<T>& m, T c_w, T theta_b, T dtheta
 
 using TwipAffine = TwipAffineT<float>;
 
+// eq (1)-(2) linearised at upright rest on flat ground (theta_b = alpha = 0, zero rates):
+//   ddth_b = a_b th_b + g1 (tau - c_w phi_dot),  ddth_w = a_w th_b + g2 (tau - c_w phi_dot)
+// The damping enters with the torque (matched), so it moves no zero dynamics of a surface.
+template <typename T>
+struct UprightLinearT {
+  T mbar;  // kg^2 m^4, m11 m22 - m12^2
+  T a_b;   // 1/s^2, m22 n12 / Mbar: the body's gravity divergence
+  T a_w;   // 1/s^2, -m12 n12 / Mbar: the wheel's reaction to the body's tilt
+  T g1;    // rad/s^2 per N m, -(m22 + m12) / Mbar (eq 7 at upright)
+  T g2;    // rad/s^2 per N m, (m11 + m12) / Mbar (eq 9 at upright)
+
+  static UprightLinearT from(const InertiaTermsT<T>& m) {
+    const T mbar = m.m11 * m.m22 - m.m12 * m.m12;
+    return UprightLinearT{mbar, m.m22 * m.n12 / mbar, -m.m12 * m.n12 / mbar, -(m.m22 + m.m12) / mbar,
+                          (m.m11 + m.m12) / mbar};
+  }
+};
+
 }  // namespace twip

@@ -70,6 +70,7 @@ Config configure(const FwArgs& a) {
   if (dt != c.app.loop.dt_s) {
     const ControlLoop::Params keep = c.app.loop;
     c.app.loop = ControlLoop::Params::for_robot(keep.slope.robot, dt);
+    c.app.loop.controllers = keep.controllers;  // the gains for_scenario designed for the robot
     c.app.loop.allocator.max_torque_nm = keep.allocator.max_torque_nm;
     c.app.loop.odometry.counts_per_rev = keep.odometry.counts_per_rev;
   }

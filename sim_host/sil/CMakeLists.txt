@@ -8,3 +8,4 @@ target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/measured_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parallel_runs.cpp
 )
+target_link_libraries(twip_sim PUBLIC twip_lqr_design)  # for_scenario designs the LQR for the firmware robot

@@ -2,16 +2,55 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "firmware/control/sliding_surface.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
+#include "sim_host/tools/lqr_design/lqr_design.hpp"
 
 namespace twip::sim {
 
 namespace {
 constexpr uint64_t kNoFaultsSeed = 0;  // the fault dice are never rolled in process
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
+
+// Why the controllers cannot run on `robot` ("" when they can), with the limit crossed.
+std::string surface_rejection(const char* mode, const RobotParams& robot, const Smc::Params& smc) {
+  const char* field = smc.validate();
+  if (field == nullptr) return "";
+  const std::string name = std::string(mode) + "." + field;
+  const SurfaceCheck k = check_surface(robot, smc.surface());
+  const std::string f(field);
+  if (f == "c2" && !(smc.c2 > k.c2_singular))
+    return name + " = " + number(smc.c2) + " must exceed (m11 + m12) / (m22 + m12) = " + number(k.c2_singular) +
+           " of this robot (else c g-hat changes sign at upright and the zero dynamics are unstable)";
+  if (f == "c2")
+    return name + " = " + number(smc.c2) + ": c g-hat is singular at " + number(k.singular_tilt_rad * 57.29578) +
+           " deg of tilt, inside min_singular_tilt " + number(smc.min_singular_tilt_rad * 57.29578) + " deg";
+  if (f == "c1")
+    return name + " = " + number(smc.c1) + " must exceed " + number(k.c1_min) +
+           " for this robot (else the zero dynamics are unstable)";
+  return name + " is rejected";
+}
+
+std::string controller_rejection(const RobotParams& robot, const Controllers::Params& c) {
+  if (std::string why = surface_rejection("smc", robot, c.smc); !why.empty()) return why;
+  if (std::string why = surface_rejection("smc_epe", robot, c.smc_epe.smc); !why.empty()) return why;
+  if (const char* bad = c.lqr.validate())
+    return std::string("lqr.") + bad + " does not stabilise this robot at upright";
+  if (const char* bad = c.smc_epe_plus.validate())
+    return std::string("smc_epe_plus.") + bad + " does not stabilise this robot at upright";
+  return "";
+}
+
+}  // namespace
 
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
@@ -26,7 +65,16 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
 
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
-  p.loop = ControlLoop::Params::for_robot(s.firmware_robot.as<float>());
+  const RobotParams robot = s.firmware_robot.as<float>();
+  p.loop = ControlLoop::Params::for_robot(robot);
+  // The compiled-in LQR set is for lqr_gains::kRobot; any other robot gets its own CARE design.
+  try {
+    p.loop.controllers.set_balance_gain(lqr::balance_gain_for(robot));
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(s.path + ": [robot]: no LQR design for this robot (" + e.what() + ")");
+  }
+  if (const std::string why = controller_rejection(robot, p.loop.controllers); !why.empty())
+    throw ScenarioError(s.path + ": [robot]: " + why);
   p.loop.allocator.max_torque_nm = static_cast<float>(s.plant.motor.torque_limit_nm);
   p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
   if (const char* bad = p.motors.validate())

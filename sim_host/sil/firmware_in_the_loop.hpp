@@ -14,6 +14,10 @@
 //
 // Scenario -> firmware configuration is in one place, Params::for_scenario: the robot the
 // firmware models (Scenario::firmware_robot: [robot]; the plant's may differ: [plant_robot]),
+// the LQR gains for that robot (the compiled-in set when it is lqr_gains::kRobot, else a CARE
+// design at start-up: lqr::balance_gain_for) and the sliding surfaces designed for it
+// (Smc::Params::for_robot), all checked against it with a ScenarioError naming the field and
+// the limit when one cannot work,
 // the per-motor torque limit of its allocator (the scenario's motor limit,
 // the same number the plant saturates at), and the odometry's counts per wheel turn, which
 // is taken from the protocol MotorParams so that encoder model, driver and odometry cannot
@@ -44,7 +48,8 @@ class FirmwareInTheLoop {
     Command command{};
 
     // Throws ScenarioError when the scenario's sensors count a turn in a way the motor
-    // drivers cannot (e.g. a resolution beyond int32).
+    // drivers cannot (e.g. a resolution beyond int32), or a controller cannot run on the
+    // firmware's robot (the field and the limit it crosses).
     static Params for_scenario(const Scenario& scenario, ControllerKind kind);
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;

@@ -5,7 +5,7 @@ twip_add_test(control_lqr_design_tests LABEL unit
   SOURCES lqr_design_test.cpp
   LIBS twip_lqr_design twip_firmware)
 twip_add_test(control_tests LABEL unit
-  SOURCES smc_test.cpp lqr_test.cpp reference_generator_test.cpp torque_allocator_test.cpp
+  SOURCES smc_test.cpp sliding_surface_test.cpp lqr_test.cpp reference_generator_test.cpp torque_allocator_test.cpp
           closed_loop_test.cpp yaw_rate_controller_test.cpp
   LIBS twip_firmware)
 twip_add_test(control_plus_tests LABEL unit

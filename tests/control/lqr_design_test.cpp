@@ -80,7 +80,7 @@ TEST_CASE("the linearised model equals finite differences of the shared nonlinea
 TEST_CASE("the checked-in lqr_gains.hpp is the solver's output for the Q, R, c_w it records") {
   Vec4 q;
   for (int i = 0; i < 4; ++i) q(i) = twip::lqr_gains::kQDiag[size_t(i)];
-  const Design d = design_for_paper_robot(q, twip::lqr_gains::kR, twip::lqr_gains::kDampingNmsPerRad);
+  const Design d = design_for_robot(twip::RobotParamsT<double>{}, q, twip::lqr_gains::kR, twip::lqr_gains::kDampingNmsPerRad);
   for (int i = 0; i < 4; ++i)
     CHECK(twip::lqr_gains::kGain[size_t(i)] == doctest::Approx(d.k(i)).epsilon(1e-6));
   // and the file records the paper's design
@@ -89,11 +89,49 @@ TEST_CASE("the checked-in lqr_gains.hpp is the solver's output for the Q, R, c_w
 }
 
 TEST_CASE("the rendered header carries the values and the regeneration command") {
-  const Design d = design_for_paper_robot(paper_q(), 10.0, 0.0);
+  const Design d = design_for_robot(twip::RobotParamsT<double>{}, paper_q(), 10.0, 0.0);
   const std::string text = render_gains_header(d, "lqr_design --q 5,0,300,0 --r 10 --c-w 0");
   CHECK(text.find("GENERATED") != std::string::npos);
   CHECK(text.find("which runs: lqr_design --q 5,0,300,0 --r 10 --c-w 0") != std::string::npos);
   CHECK(text.find("kGain = {156.03") != std::string::npos);
+  CHECK(text.find("kRobot{.m_w = 6.62f, .m_b = 26.293f, .I_b = 3.004f,") != std::string::npos);
+}
+
+TEST_CASE("the checked-in set records the paper's robot, and that robot gets the set itself") {
+  // GIVEN the robot the header says its gains were designed for
+  const twip::RobotParams paper{};
+  CHECK(same_planar_robot(twip::lqr_gains::kRobot, paper));
+  // WHEN a host runner asks for the gains of the paper's robot (its c_w = 0.1 is not designed on)
+  const auto k = balance_gain_for(paper);
+  // THEN it gets the compiled-in set, the paper's K of eq (29)
+  for (size_t i = 0; i < 4; ++i) CHECK(k[i] == twip::lqr_gains::kGain[i]);
+  const double paper_k[4] = {156.0362, 41.2479, 5.4772, 4.8185};
+  for (size_t i = 0; i < 4; ++i) CHECK(k[i] == doctest::Approx(paper_k[i]).epsilon(1e-3));
+}
+
+TEST_CASE("a 20 % heavier body gets its own CARE design, not the paper's K") {
+  // GIVEN the paper's robot with m_b x1.2
+  twip::RobotParams heavy{};
+  heavy.m_b *= 1.2f;
+  CHECK_FALSE(same_planar_robot(heavy, twip::lqr_gains::kRobot));
+  // WHEN the host runner's gain is asked for
+  const auto k = balance_gain_for(heavy);
+  // THEN it is the CARE tool's design for that robot with the set's Q, R and c_w
+  Vec4 q;
+  for (int i = 0; i < 4; ++i) q(i) = twip::lqr_gains::kQDiag[size_t(i)];
+  const Design d = design_for_robot(heavy.as<double>(), q, twip::lqr_gains::kR, twip::lqr_gains::kDampingNmsPerRad);
+  for (int i = 0; i < 4; ++i) CHECK(k[size_t(i)] == doctest::Approx(d.k(i)).epsilon(1e-6));
+  // AND it differs from the paper's K: [159.51, 39.54, 5.477, 4.776] against [156.03, 41.25, 5.477, 4.818]
+  MESSAGE("m_b x1.2: K = [" << k[0] << ", " << k[1] << ", " << k[2] << ", " << k[3] << "]");
+  CHECK(k[0] > 1.01f * twip::lqr_gains::kGain[0]);
+  CHECK(k[1] < 0.99f * twip::lqr_gains::kGain[1]);
+  // AND the position gain is still sqrt(q3 / R): it does not depend on the robot
+  CHECK(k[2] == doctest::Approx(std::sqrt(30.0)).epsilon(1e-6));
+  // AND only the planar fields count: a different yaw inertia or damping keeps the set
+  twip::RobotParams yaw_only{};
+  yaw_only.I_bz = 1.0f;
+  yaw_only.c_w = 0.3f;
+  CHECK(balance_gain_for(yaw_only)[0] == twip::lqr_gains::kGain[0]);
 }
 
 TEST_CASE("bad weights are refused with a clear error") {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "firmware/control/controllers.hpp"
+#include "firmware/control/state_feedback_check.hpp"
 #include "firmware/control/lqr.hpp"
 
 using twip::ControllerInput;
@@ -54,7 +55,7 @@ TEST_CASE("for_robot gives every controller the same robot, and validate names b
   twip::RobotParams robot;
   robot.r = 0.12f;
   const auto p = Controllers::Params::for_robot(robot);
-  CHECK(p.lqr.wheel_radius_m == 0.12f);
+  CHECK(p.lqr.robot.r == 0.12f);
   CHECK(p.smc.robot.r == 0.12f);
   CHECK(p.smc_epe.smc.robot.r == 0.12f);
   CHECK(p.validate() == nullptr);
@@ -62,9 +63,44 @@ TEST_CASE("for_robot gives every controller the same robot, and validate names b
   lp.gain[1] = INFINITY;
   CHECK(std::string(lp.validate()) == "gain");
   lp = {};
-  lp.wheel_radius_m = 0.0f;
-  CHECK(std::string(lp.validate()) == "wheel_radius_m");
+  lp.robot.r = 0.0f;
+  CHECK(std::string(lp.validate()) == "r");
   auto cp = Controllers::Params{};
   cp.smc_epe.smc.phi = -1.0f;
-  CHECK(std::string(cp.validate()) == "phi");
+  CHECK(std::string(cp.validate()) == "smc_epe");
+  CHECK(std::string(cp.smc_epe.validate()) == "phi");
+}
+
+TEST_CASE("a gain set that does not stabilise the robot it runs on is refused as 'gain'") {
+  // GIVEN the paper's LQR gains: they stabilise the paper's robot
+  Lqr::Params lp;
+  CHECK(lp.validate() == nullptr);
+  CHECK(twip::check_state_feedback(lp.robot, lp.gain).stable);
+  // WHEN the pitch gain drops to 60 N m/rad (closed-loop poles +0.80 +- 4.0i)
+  lp.gain[0] = 60.0f;
+  // THEN validate names the gain, and so does smc-epe-plus's (the same feedback)
+  CHECK(std::string(lp.validate()) == "gain");
+  twip::SmcEpePlus::Params plus;
+  plus.gain = lp.gain;
+  CHECK(std::string(plus.validate()) == "gain");
+  // AND set_balance_gain gives lqr and smc-epe-plus the one design
+  auto cp = Controllers::Params::for_robot(twip::RobotParams{});
+  cp.set_balance_gain({160.0f, 42.0f, 6.0f, 5.0f});
+  CHECK(cp.lqr.gain[0] == 160.0f);
+  CHECK(cp.smc_epe_plus.gain[3] == 5.0f);
+  cp.set_balance_gain(lp.gain);
+  CHECK(std::string(cp.validate()) == "lqr");
+}
+
+TEST_CASE("the closed-loop polynomial of the check has the poles the CARE tool printed") {
+  // GIVEN the paper's robot with the design's damping (c_w = 0, lqr_gains.hpp)
+  twip::RobotParams robot;
+  robot.c_w = 0.0f;
+  const auto k = twip::check_state_feedback(robot, twip::lqr_gains::kGain);
+  // THEN its polynomial is (p^2 + 7.3552 p + 19.613) (p^2 + 7.6284 p + 15.115), from the
+  // header's eigenvalues -3.6776 +- 2.4674i, -3.8142 +- 0.7529i
+  CHECK(k.stable);
+  CHECK(k.poly[3] == doctest::Approx(7.3552 + 7.6284).epsilon(1e-4));
+  CHECK(k.poly[0] == doctest::Approx((3.6776 * 3.6776 + 2.4674 * 2.4674) * (3.8142 * 3.8142 + 0.7529 * 0.7529))
+                         .epsilon(1e-3));
 }

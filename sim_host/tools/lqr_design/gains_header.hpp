@@ -10,14 +10,15 @@
 namespace twip::lqr {
 
 struct Design {
+  RobotParamsT<double> robot;  // the robot designed for (its c_w unused: the design's c_w)
   Vec4 q_diag;   // state weights of eq (28), x = [theta_b, dtheta_b, theta_w, dtheta_w]
   double r;      // torque weight of eq (28)
   double c_w;    // N m s/rad, damping in the linearised model
   Gain k;        // tau = +k (x - x_ref)
 };
 
-// Designs with the paper's robot parameters (RobotParamsT<double> defaults).
-Design design_for_paper_robot(const Vec4& q_diag, double r, double c_w);
+// The CARE design for `robot` (the paper's: RobotParamsT<double>{}).
+Design design_for_robot(const RobotParamsT<double>& robot, const Vec4& q_diag, double r, double c_w);
 
 std::string render_gains_header(const Design& design, const std::string& command);
 

@@ -3,25 +3,25 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "firmware/control/lqr_gains.hpp"
+#include "firmware/model/twip_model.hpp"
+
 namespace twip::lqr {
 
 LinearModel linearise_upright(const RobotParamsT<double>& params, double c_w) {
-  const auto m = InertiaTermsT<double>::from(params);
-  const double mbar = m.m11 * m.m22 - m.m12 * m.m12;  // eq (5) at cos = 1
-  const double b1 = -(m.m22 + m.m12);                 // eq (7)
-  const double b2 = m.m11 + m.m12;                    // eq (9), sign corrected
+  const auto u = UprightLinearT<double>::from(InertiaTermsT<double>::from(params));
   LinearModel lin;
   lin.a.setZero();
   lin.a(0, 1) = 1.0;
   lin.a(2, 3) = 1.0;
   // The torque that reaches the wheel is tau - c_w (dtheta_w - dtheta_b).
-  lin.a(1, 0) = m.m22 * m.n12 / mbar;
-  lin.a(1, 1) = b1 * c_w / mbar;
-  lin.a(1, 3) = -b1 * c_w / mbar;
-  lin.a(3, 0) = -m.m12 * m.n12 / mbar;
-  lin.a(3, 1) = b2 * c_w / mbar;
-  lin.a(3, 3) = -b2 * c_w / mbar;
-  lin.b << 0.0, b1 / mbar, 0.0, b2 / mbar;
+  lin.a(1, 0) = u.a_b;
+  lin.a(1, 1) = u.g1 * c_w;
+  lin.a(1, 3) = -u.g1 * c_w;
+  lin.a(3, 0) = u.a_w;
+  lin.a(3, 1) = u.g2 * c_w;
+  lin.a(3, 3) = -u.g2 * c_w;
+  lin.b << 0.0, u.g1, 0.0, u.g2;
   return lin;
 }
 
@@ -56,6 +56,21 @@ Mat4 solve_care(const Mat4& a, const Vec4& b, const Mat4& q, double r) {
 Gain lqr_gain(const LinearModel& model, const Vec4& q_diag, double r) {
   const Mat4 p = solve_care(model.a, model.b, q_diag.asDiagonal().toDenseMatrix(), r);
   return -(model.b.transpose() * p) / r;
+}
+
+
+
+bool same_planar_robot(const RobotParams& a, const RobotParams& b) {
+  return a.m_w == b.m_w && a.m_b == b.m_b && a.I_b == b.I_b && a.I_w == b.I_w && a.r == b.r && a.l_c == b.l_c &&
+         a.g == b.g;
+}
+
+std::array<float, 4> balance_gain_for(const RobotParams& robot) {
+  if (same_planar_robot(robot, lqr_gains::kRobot)) return lqr_gains::kGain;
+  Vec4 q;
+  for (int i = 0; i < 4; ++i) q(i) = lqr_gains::kQDiag[static_cast<size_t>(i)];
+  const Gain k = lqr_gain(linearise_upright(robot.as<double>(), lqr_gains::kDampingNmsPerRad), q, lqr_gains::kR);
+  return {static_cast<float>(k(0)), static_cast<float>(k(1)), static_cast<float>(k(2)), static_cast<float>(k(3))};
 }
 
 }  // namespace twip::lqr

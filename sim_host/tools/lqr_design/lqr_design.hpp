@@ -4,6 +4,7 @@
 // Usage:
 //   auto lin = twip::lqr::linearise_upright(twip::RobotParamsT<double>{}, /*c_w=*/0.0);
 //   Eigen::Matrix<double, 1, 4> k = twip::lqr::lqr_gain(lin, q_diag, r);  // tau = +k x_err
+//   std::array<float, 4> gain = twip::lqr::balance_gain_for(firmware_robot);  // host runners
 //
 // The model is eq (1)-(2) linearised at the upright rest state on flat ground
 // (theta_b = 0, alpha = 0, zero rates), with u = tau the planar motor torque. The CARE
@@ -11,6 +12,7 @@
 // Hamiltonian (Newton iteration with determinant scaling), which needs no ordered Schur form.
 
 #include <Eigen/Dense>
+#include <array>
 
 #include "firmware/model/robot_params.hpp"
 
@@ -35,5 +37,13 @@ Mat4 solve_care(const Mat4& a, const Vec4& b, const Mat4& q, double r);
 // The gain in the firmware's sign: tau = +K (x - x_ref), i.e. K = -R^-1 B' P. With the
 // DESIGN.md sign convention this is the paper's positive K (eq 29 uses u = -tau).
 Gain lqr_gain(const LinearModel& model, const Vec4& q_diag, double r);
+
+// True when a and b have the same m_w, m_b, I_b, I_w, r, l_c and g (what the design sees).
+bool same_planar_robot(const RobotParams& a, const RobotParams& b);
+
+// The balancing gain a host runner gives the firmware for `robot`: the compiled-in set
+// (lqr_gains.hpp) when `robot` is the one it was designed for (lqr_gains::kRobot), else the
+// CARE on `robot` with the set's Q, R and damping. Throws std::runtime_error if the CARE fails.
+std::array<float, 4> balance_gain_for(const RobotParams& robot);
 
 }  // namespace twip::lqr

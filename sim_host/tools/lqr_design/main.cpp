@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       }
       command += " " + arg + " " + value;
     }
-    const auto design = twip::lqr::design_for_paper_robot(q, r, c_w);
+    const auto design = twip::lqr::design_for_robot(twip::RobotParamsT<double>{}, q, r, c_w);
     const std::string text = twip::lqr::render_gains_header(design, command);
     if (out_path.empty()) {
       std::cout << text;
