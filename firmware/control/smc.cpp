@@ -9,6 +9,12 @@ namespace {
 
 bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
+// c g-hat at upright in the law's float arithmetic (check_surface has it in double).
+float upright_cg(const InertiaTerms& m, float c2) {
+  const float mbar = m.m11 * m.m22 - m.m12 * m.m12;
+  return ((m.m11 - c2 * m.m22) + (1.0f - c2) * m.m12) / mbar;
+}
+
 }  // namespace
 
 const char* Smc::Params::validate() const {
@@ -38,7 +44,7 @@ Smc::Params Smc::Params::for_robot(const RobotParams& robot) {
 Smc::Smc(const Params& params)
     : p_(params),
       m_(InertiaTerms::from(params.robot)),
-      cg_floor_(check_surface(params.robot, params.surface()).cg_upright * params.min_cg_fraction) {}
+      cg_floor_(upright_cg(m_, params.c2) * params.min_cg_fraction) {}
 
 ControllerOutput Smc::law(const ControllerInput& in, float theta_b_ref, float theta_b_ref_rate,
                           float alpha_model) const {

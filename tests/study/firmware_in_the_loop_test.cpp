@@ -6,11 +6,14 @@
 #include <cmath>
 #include <string>
 
+#include "firmware/control/lqr_gains.hpp"
+#include "firmware/control/sliding_surface.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/plant/twip_plant.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 #include "sim_host/sil/scenario_run.hpp"
+#include "sim_host/tools/lqr_design/lqr_design.hpp"
 
 using namespace twip::sim;
 
@@ -47,6 +50,43 @@ TEST_CASE("the scenario's encoder resolution and torque limit reach the firmware
   CHECK(p.command.target_speed_mps == 0.3f);
   // AND the sensor model's default is the protocol's 8192, so a default scenario agrees too
   CHECK(SensorSuite::Params{}.wheel.counts_per_rev == 8192);
+}
+
+TEST_CASE("the firmware's robot gets its own LQR design and sliding surface; the paper's robot the compiled-in ones") {
+  // GIVEN the paper's robot (no [robot] table)
+  const FirmwareInTheLoop::Params paper =
+      FirmwareInTheLoop::Params::for_scenario(parse_scenario(kFlat, "flat.toml"), twip::ControllerKind::kLqr);
+  // THEN the compiled-in gain set and the paper's surface
+  CHECK(paper.loop.controllers.lqr.gain == twip::lqr_gains::kGain);
+  CHECK(paper.loop.controllers.smc.c2 == 6.0f);
+  // GIVEN a 20 % heavier body told to the firmware
+  const Scenario heavy = parse_scenario(std::string(kFlat) + "[robot]\nm_b = 31.5516\n", "heavy.toml");
+  const FirmwareInTheLoop::Params p = FirmwareInTheLoop::Params::for_scenario(heavy, twip::ControllerKind::kLqr);
+  const twip::RobotParams robot = heavy.firmware_robot.as<float>();
+  // THEN lqr and smc-epe-plus run the CARE design for it, not the paper's K
+  CHECK(p.loop.controllers.lqr.gain == twip::lqr::balance_gain_for(robot));
+  CHECK(p.loop.controllers.lqr.gain[0] > 1.01f * twip::lqr_gains::kGain[0]);
+  CHECK(p.loop.controllers.smc_epe_plus.gain == p.loop.controllers.lqr.gain);
+  // AND smc and smc-epe the surface with the paper's zero dynamics on it
+  CHECK(p.loop.controllers.smc.c2 == twip::surface_for_robot(robot).c2);
+  CHECK(p.loop.controllers.smc_epe.smc.c2 == twip::surface_for_robot(robot).c2);
+  CHECK(p.loop.controllers.smc.c2 < 6.0f);
+  CHECK(p.validate() == nullptr);
+}
+
+TEST_CASE("a robot no surface with the paper's zero dynamics can steer is refused naming the field and the limit") {
+  // GIVEN a body with I_b = 20 kg m^2: the surface with the paper's zero dynamics has c2 = 19.9,
+  // and c g-hat changes sign at 22.9 deg of tilt
+  const Scenario s = parse_scenario(std::string(kFlat) + "[robot]\nI_b = 20\n", "slow.toml");
+  // WHEN the firmware is configured for it THEN one error names smc.c2, the tilt and the margin
+  std::string what;
+  try {
+    (void)FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr);
+  } catch (const ScenarioError& e) {
+    what = e.what();
+  }
+  CHECK(what.find("slow.toml: [robot]: smc.c2 = 19.86: c g-hat is singular at 22.87 deg of tilt, inside "
+                  "min_singular_tilt 30 deg") != std::string::npos);
 }
 
 TEST_CASE("the robot is held until the supervisor enters BALANCE, then released for good") {

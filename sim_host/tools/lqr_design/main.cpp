@@ -1,7 +1,8 @@
 // lqr_design: solves the CARE for the balancing LQR and writes the firmware gains header.
-//   lqr_design [--q q1,q2,q3,q4] [--r R] [--c-w C] [--out FILE]
-// Defaults are the paper's Q = diag(5,0,300,0), R = 10 and c_w = 0; without --out the
-// header goes to stdout.
+//   lqr_design [--q q1,q2,q3,q4] [--r R] [--c-w C] [--robot KEY=V,...] [--out FILE]
+// Defaults are the paper's Q = diag(5,0,300,0), R = 10, c_w = 0 and robot; --robot changes
+// fields of the robot (m_w, m_b, I_b, I_w, r, l_c, g in SI units, e.g. m_b=31.5516). Without
+// --out the header goes to stdout.
 
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,31 @@ twip::lqr::Vec4 parse_q(const std::string& text) {
   return q;
 }
 
+// Applies "m_b=31.5,l_c=0.3" to the paper's robot.
+twip::RobotParamsT<double> parse_robot(const std::string& text) {
+  twip::RobotParamsT<double> robot;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("--robot takes KEY=VALUE items, got '" + item + "'");
+    const std::string key = item.substr(0, eq);
+    const double v = parse_number(item.substr(eq + 1), "--robot " + key);
+    double* field = key == "m_w"   ? &robot.m_w
+                    : key == "m_b" ? &robot.m_b
+                    : key == "I_b" ? &robot.I_b
+                    : key == "I_w" ? &robot.I_w
+                    : key == "r"   ? &robot.r
+                    : key == "l_c" ? &robot.l_c
+                    : key == "g"   ? &robot.g
+                                   : nullptr;
+    if (field == nullptr) throw std::runtime_error("--robot: unknown key '" + key + "' (m_w, m_b, I_b, I_w, r, l_c, g)");
+    *field = v;
+  }
+  if (const char* bad = robot.validate()) throw std::runtime_error(std::string("--robot: bad ") + bad);
+  return robot;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,6 +77,7 @@ int main(int argc, char** argv) {
     q << 5.0, 0.0, 300.0, 0.0;
     double r = 10.0;
     double c_w = 0.0;
+    twip::RobotParamsT<double> robot;
     std::string out_path;
     std::string command = "lqr_design";
     for (int i = 1; i < argc; ++i) {
@@ -64,6 +91,8 @@ int main(int argc, char** argv) {
       } else if (arg == "--c-w") {
         c_w = parse_number(value, "--c-w");
         if (!(c_w >= 0.0)) throw std::runtime_error("--c-w must be >= 0");
+      } else if (arg == "--robot") {
+        robot = parse_robot(value);
       } else if (arg == "--out") {
         out_path = value;
         continue;  // the output path is not part of the design, keep it out of the banner
@@ -72,7 +101,7 @@ int main(int argc, char** argv) {
       }
       command += " " + arg + " " + value;
     }
-    const auto design = twip::lqr::design_for_robot(twip::RobotParamsT<double>{}, q, r, c_w);
+    const auto design = twip::lqr::design_for_robot(robot, q, r, c_w);
     const std::string text = twip::lqr::render_gains_header(design, command);
     if (out_path.empty()) {
       std::cout << text;
