@@ -5,6 +5,7 @@
 #include <string>
 
 #include "firmware/control/controllers.hpp"
+#include "firmware/control/smc.hpp"
 #include "firmware/control/reference_generator.hpp"
 #include "firmware/control/torque_allocator.hpp"
 #include "tests/control/direct_dynamics.hpp"
@@ -23,11 +24,11 @@ struct Settling {
 // A constant slope alpha, true state fed back (this checks the laws, not the estimators;
 // SmcEpe gets the true slope and eq (27)'s equilibrium), 1 kHz ZOH torque through the
 // allocator, plant = eq (1)-(2) by RK4 at 4 substeps per tick.
-Settling run(ControllerKind kind, double theta_b0, float speed_mps, double duration_s,
-             double alpha = 0.0) {
-  const twip::RobotParams robot;
+// The robot is the plant's and the controllers' (their params default to for_robot(robot)).
+Settling run(ControllerKind kind, double theta_b0, float speed_mps, double duration_s, double alpha = 0.0,
+             const twip::RobotParams& robot = twip::RobotParams{}, const twip::Controllers::Params* params = nullptr) {
   const auto plant = robot.as<double>();
-  const twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
+  const twip::Controllers ctl{params != nullptr ? *params : twip::Controllers::Params::for_robot(robot)};
   twip::ReferenceGenerator ref{twip::ReferenceGenerator::Params{}};
   twip::TorqueAllocator alloc{twip::TorqueAllocator::Params{}};
   ref.reset(0.0f);
@@ -113,4 +114,32 @@ TEST_CASE("on a 10 deg slope with the true slope as alpha-hat SmcEpe settles wit
   // while plain Smc, whose surface wants theta_b = 0, stands off the reference
   CHECK_FALSE(smc.fell);
   CHECK(std::fabs(smc.final_pos_err_m) > 0.05);
+}
+
+TEST_CASE("a body 40 % lighter: the paper's surface tips it over at release, the surface for the robot settles it") {
+  // GIVEN m_b x0.6 as plant and controller model (issue 12: smc and smc-epe fell at 0.4 s)
+  twip::RobotParams light;
+  light.m_b *= 0.6f;
+  twip::Controllers::Params paper_surface = twip::Controllers::Params::for_robot(light);
+  for (twip::Smc::Params* p : {&paper_surface.smc, &paper_surface.smc_epe.smc}) {
+    p->c1 = 15.0f;
+    p->c2 = 6.0f;
+    p->c3 = 0.5f;
+  }
+  // THEN validate() refuses the paper's c on it
+  CHECK(std::string(paper_surface.validate()) == "smc");
+  CHECK(std::string(paper_surface.smc.validate()) == "c2");
+  for (const ControllerKind kind : {ControllerKind::kSmc, ControllerKind::kSmcEpe}) {
+    CAPTURE(static_cast<int>(kind));
+    // WHEN released at 0.2 rad with the paper's c: the body falls within half a second
+    const Settling old = run(kind, 0.2, 0.3f, 3.0, 0.0, light, &paper_surface);
+    CHECK(old.fell);
+    CHECK(old.last_violation_s < 0.5);
+    // WHEN with the surface designed for the robot (for_robot): it settles as on the paper's robot
+    const Settling now = run(kind, 0.2, 0.3f, 12.0, 0.0, light);
+    MESSAGE("m_b x0.6: paper c falls after " << old.last_violation_s << " s; for_robot settled after "
+                                             << now.last_violation_s << " s");
+    CHECK_FALSE(now.fell);
+    CHECK(now.last_violation_s < 6.0);
+  }
 }
