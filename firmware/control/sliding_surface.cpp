@@ -7,7 +7,7 @@
 namespace twip {
 namespace {
 
-constexpr double kHalfPi = 1.5707963267948966;
+constexpr float kHalfPi = 1.57079633f;
 
 // Design and checks run once at configuration: double keeps the paper's c exact.
 struct Upright {
@@ -52,12 +52,13 @@ SurfaceCheck check_surface(const RobotParams& robot, const SurfaceGains& c) {
   const double a = u.m.m11 - c2 * u.m.m22;
   const double b = (1.0 - c2) * u.m.m12;
   const double cos_zero = b != 0.0 ? -a / b : 2.0;
+  // acos(cos_zero) as atan2, which the firmware links anyway (the attitude estimator's).
+  const float c0 = static_cast<float>(cos_zero);
   SurfaceCheck out;
   out.c2_singular = static_cast<float>((u.m.m11 + u.m.m12) / (u.m.m22 + u.m.m12));
   out.c1_min = static_cast<float>(static_cast<double>(c.c3) * (u.lin.g2 - k) / -u.lin.g1);
   out.cg_upright = static_cast<float>(k);
-  out.singular_tilt_rad =
-      static_cast<float>(cos_zero >= 0.0 && cos_zero <= 1.0 ? std::acos(cos_zero) : kHalfPi);
+  out.singular_tilt_rad = cos_zero >= 0.0 && cos_zero <= 1.0 ? std::atan2(std::sqrt(1.0f - c0 * c0), c0) : kHalfPi;
   out.zero = k != 0.0 ? zero_dynamics(u, c.c1, c2, c.c3) : ZeroDynamics{0.0, 0.0, 0.0};
   return out;
 }

@@ -1,7 +1,5 @@
 #include "firmware/control/state_feedback_check.hpp"
 
-#include <Eigen/Dense>
-
 #include "firmware/model/twip_model.hpp"
 
 namespace twip {
@@ -10,23 +8,15 @@ StateFeedbackCheck check_state_feedback(const RobotParams& robot, const std::arr
   const auto rp = robot.as<double>();
   const auto lin = UprightLinearT<double>::from(InertiaTermsT<double>::from(rp));
   // The torque reaching the wheel is tau - c_w (dth_w - dth_b): fold the damping into K.
-  const Eigen::RowVector4d k(gain[0], gain[1] + rp.c_w, gain[2], gain[3] - rp.c_w);
-  Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-  a(0, 1) = 1.0;
-  a(2, 3) = 1.0;
-  a.row(1) = lin.g1 * k;
-  a(1, 0) += lin.a_b;
-  a.row(3) = lin.g2 * k;
-  a(3, 0) += lin.a_w;
-  // Faddeev-LeVerrier: det(pI - A) = p^4 + a3 p^3 + a2 p^2 + a1 p + a0.
+  const double k1 = gain[0], k2 = gain[1] + rp.c_w, k3 = gain[2], k4 = gain[3] - rp.c_w;
+  // det(pI - A - B K) of ddth_b = a_b th_b + g1 K x, ddth_w = a_w th_b + g2 K x: the cross
+  // terms g1 g2 (k2 k4 - k4 k2) and g1 g2 (k2 k3 - k3 k2) cancel, leaving
+  const double gravity = lin.a_b * lin.g2 - lin.a_w * lin.g1;  // 1/(kg m^2 s^2): n12 / Mbar
   StateFeedbackCheck out{};
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  for (int n = 1; n <= 4; ++n) {
-    const Eigen::Matrix4d am = a * m;
-    const double coeff = -am.trace() / n;
-    out.poly[static_cast<size_t>(4 - n)] = coeff;
-    m = am + coeff * Eigen::Matrix4d::Identity();
-  }
+  out.poly[3] = -(lin.g1 * k2 + lin.g2 * k4);
+  out.poly[2] = -(lin.a_b + lin.g1 * k1 + lin.g2 * k3);
+  out.poly[1] = k4 * gravity;
+  out.poly[0] = k3 * gravity;
   const double a0 = out.poly[0], a1 = out.poly[1], a2 = out.poly[2], a3 = out.poly[3];
   out.stable = a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0 && a3 * a2 > a1 &&
                a3 * a2 * a1 > a1 * a1 + a3 * a3 * a0;

@@ -1,11 +1,14 @@
 #include <doctest/doctest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <complex>
 #include <string>
 
 #include "firmware/control/controllers.hpp"
 #include "firmware/control/state_feedback_check.hpp"
 #include "firmware/control/lqr.hpp"
+#include "tests/control/direct_dynamics.hpp"
 
 using twip::ControllerInput;
 using twip::ControllerKind;
@@ -103,4 +106,37 @@ TEST_CASE("the closed-loop polynomial of the check has the poles the CARE tool p
   CHECK(k.poly[3] == doctest::Approx(7.3552 + 7.6284).epsilon(1e-4));
   CHECK(k.poly[0] == doctest::Approx((3.6776 * 3.6776 + 2.4674 * 2.4674) * (3.8142 * 3.8142 + 0.7529 * 0.7529))
                          .epsilon(1e-3));
+}
+
+TEST_CASE("the check's polynomial is the closed loop of the direct model, damping and all") {
+  // GIVEN a 20 % heavier body with c_w = 0.3 and a gain that is not the LQR's
+  twip::RobotParams robot;
+  robot.m_b *= 1.2f;
+  robot.c_w = 0.3f;
+  const std::array<float, 4> gain = {170.0f, 35.0f, 4.0f, 6.0f};
+  // WHEN the closed loop tau = K x is linearised by finite differences of the direct model
+  const auto p = robot.as<double>();
+  const double h = 1e-6;
+  Eigen::Matrix4d a;
+  for (int j = 0; j < 4; ++j) {
+    Eigen::Vector4d dx = Eigen::Vector4d::Zero();
+    dx(j) = h;
+    auto xdot = [&](const Eigen::Vector4d& x) {
+      const double tau = gain[0] * x(0) + gain[1] * x(1) + gain[2] * x(2) + gain[3] * x(3);
+      return twip::test::direct_xdot(p, x, 0.0, tau);
+    };
+    a.col(j) = (xdot(dx) - xdot(-dx)) / (2 * h);
+  }
+  // THEN its characteristic polynomial, prod (p - lambda_i), has the check's coefficients
+  const Eigen::Vector4cd eig = a.eigenvalues();
+  Eigen::Vector<std::complex<double>, 5> poly = Eigen::Vector<std::complex<double>, 5>::Zero();
+  poly(0) = 1.0;  // poly(i): coefficient of p^(4-i)
+  for (int i = 0; i < 4; ++i)
+    for (int k = i + 1; k >= 1; --k) poly(k) -= eig(i) * poly(k - 1);
+  const auto k = twip::check_state_feedback(robot, gain);
+  for (int i = 0; i < 4; ++i) CHECK(k.poly[size_t(i)] == doctest::Approx(poly(4 - i).real()).epsilon(1e-5));
+  // AND the verdict is the eigenvalues'
+  bool all_left = true;
+  for (int i = 0; i < 4; ++i) all_left = all_left && eig(i).real() < 0.0;
+  CHECK(k.stable == all_left);
 }
