@@ -1,10 +1,14 @@
 #include <doctest/doctest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <complex>
 #include <string>
 
 #include "firmware/control/controllers.hpp"
+#include "firmware/control/state_feedback_check.hpp"
 #include "firmware/control/lqr.hpp"
+#include "tests/control/direct_dynamics.hpp"
 
 using twip::ControllerInput;
 using twip::ControllerKind;
@@ -54,7 +58,7 @@ TEST_CASE("for_robot gives every controller the same robot, and validate names b
   twip::RobotParams robot;
   robot.r = 0.12f;
   const auto p = Controllers::Params::for_robot(robot);
-  CHECK(p.lqr.wheel_radius_m == 0.12f);
+  CHECK(p.lqr.robot.r == 0.12f);
   CHECK(p.smc.robot.r == 0.12f);
   CHECK(p.smc_epe.smc.robot.r == 0.12f);
   CHECK(p.validate() == nullptr);
@@ -62,9 +66,77 @@ TEST_CASE("for_robot gives every controller the same robot, and validate names b
   lp.gain[1] = INFINITY;
   CHECK(std::string(lp.validate()) == "gain");
   lp = {};
-  lp.wheel_radius_m = 0.0f;
-  CHECK(std::string(lp.validate()) == "wheel_radius_m");
+  lp.robot.r = 0.0f;
+  CHECK(std::string(lp.validate()) == "r");
   auto cp = Controllers::Params{};
   cp.smc_epe.smc.phi = -1.0f;
-  CHECK(std::string(cp.validate()) == "phi");
+  CHECK(std::string(cp.validate()) == "smc_epe");
+  CHECK(std::string(cp.smc_epe.validate()) == "phi");
+}
+
+TEST_CASE("a gain set that does not stabilise the robot it runs on is refused as 'gain'") {
+  // GIVEN the paper's LQR gains: they stabilise the paper's robot
+  Lqr::Params lp;
+  CHECK(lp.validate() == nullptr);
+  CHECK(twip::check_state_feedback(lp.robot, lp.gain).stable);
+  // WHEN the pitch gain drops to 60 N m/rad (closed-loop poles +0.80 +- 4.0i)
+  lp.gain[0] = 60.0f;
+  // THEN validate names the gain, and so does smc-epe-plus's (the same feedback)
+  CHECK(std::string(lp.validate()) == "gain");
+  twip::SmcEpePlus::Params plus;
+  plus.gain = lp.gain;
+  CHECK(std::string(plus.validate()) == "gain");
+  // AND set_balance_gain gives lqr and smc-epe-plus the one design
+  auto cp = Controllers::Params::for_robot(twip::RobotParams{});
+  cp.set_balance_gain({160.0f, 42.0f, 6.0f, 5.0f});
+  CHECK(cp.lqr.gain[0] == 160.0f);
+  CHECK(cp.smc_epe_plus.gain[3] == 5.0f);
+  cp.set_balance_gain(lp.gain);
+  CHECK(std::string(cp.validate()) == "lqr");
+}
+
+TEST_CASE("the closed-loop polynomial of the check has the poles the CARE tool printed") {
+  // GIVEN the paper's robot with the design's damping (c_w = 0, lqr_gains.hpp)
+  twip::RobotParams robot;
+  robot.c_w = 0.0f;
+  const auto k = twip::check_state_feedback(robot, twip::lqr_gains::kGain);
+  // THEN its polynomial is (p^2 + 7.3552 p + 19.613) (p^2 + 7.6284 p + 15.115), from the
+  // header's eigenvalues -3.6776 +- 2.4674i, -3.8142 +- 0.7529i
+  CHECK(k.stable);
+  CHECK(k.poly[3] == doctest::Approx(7.3552 + 7.6284).epsilon(1e-4));
+  CHECK(k.poly[0] == doctest::Approx((3.6776 * 3.6776 + 2.4674 * 2.4674) * (3.8142 * 3.8142 + 0.7529 * 0.7529))
+                         .epsilon(1e-3));
+}
+
+TEST_CASE("the check's polynomial is the closed loop of the direct model, damping and all") {
+  // GIVEN a 20 % heavier body with c_w = 0.3 and a gain that is not the LQR's
+  twip::RobotParams robot;
+  robot.m_b *= 1.2f;
+  robot.c_w = 0.3f;
+  const std::array<float, 4> gain = {170.0f, 35.0f, 4.0f, 6.0f};
+  // WHEN the closed loop tau = K x is linearised by finite differences of the direct model
+  const auto p = robot.as<double>();
+  const double h = 1e-6;
+  Eigen::Matrix4d a;
+  for (int j = 0; j < 4; ++j) {
+    Eigen::Vector4d dx = Eigen::Vector4d::Zero();
+    dx(j) = h;
+    auto xdot = [&](const Eigen::Vector4d& x) {
+      const double tau = gain[0] * x(0) + gain[1] * x(1) + gain[2] * x(2) + gain[3] * x(3);
+      return twip::test::direct_xdot(p, x, 0.0, tau);
+    };
+    a.col(j) = (xdot(dx) - xdot(-dx)) / (2 * h);
+  }
+  // THEN its characteristic polynomial, prod (p - lambda_i), has the check's coefficients
+  const Eigen::Vector4cd eig = a.eigenvalues();
+  Eigen::Vector<std::complex<double>, 5> poly = Eigen::Vector<std::complex<double>, 5>::Zero();
+  poly(0) = 1.0;  // poly(i): coefficient of p^(4-i)
+  for (int i = 0; i < 4; ++i)
+    for (int k = i + 1; k >= 1; --k) poly(k) -= eig(i) * poly(k - 1);
+  const auto k = twip::check_state_feedback(robot, gain);
+  for (int i = 0; i < 4; ++i) CHECK(k.poly[size_t(i)] == doctest::Approx(poly(4 - i).real()).epsilon(1e-5));
+  // AND the verdict is the eigenvalues'
+  bool all_left = true;
+  for (int i = 0; i < 4; ++i) all_left = all_left && eig(i).real() < 0.0;
+  CHECK(k.stable == all_left);
 }
