@@ -3,5 +3,7 @@
 target_sources(twip_firmware PRIVATE
   can_imu.cpp
   cansimple_motors.cpp
+  encoder_monitor.cpp
+  imu_plausibility.cpp
   firmware_app.cpp
   operator_link.cpp)

@@ -32,10 +32,25 @@ void CanImu::take(const protocol::ImuAxes& axes, bool gyro) {
     have_accel_ = true;
   }
   if (have_gyro_ && have_accel_) {
-    latest_ = protocol::imu_sample_from_raw(pending_);
-    fresh_ = true;
     have_gyro_ = false;
     have_accel_ = false;
+    // A sample not newer than the last one (a duplicate, or one overtaken on the bus) is
+    // never used again: the sequence is 16 bits, so "newer" is within half its range.
+    if (have_sequence_ && static_cast<int16_t>(pending_.sequence - latest_sequence_) <= 0) {
+      ++old_samples_;
+      return;
+    }
+    const bool same = have_sequence_ && pending_.gyro == previous_.gyro && pending_.accel == previous_.accel;
+    identical_ = same ? identical_ + 1u : 0u;
+    have_sequence_ = true;
+    latest_sequence_ = pending_.sequence;
+    previous_ = pending_;
+    if (identical_ >= kMaxIdenticalSamples) {
+      ++stuck_samples_;
+      return;
+    }
+    latest_ = protocol::imu_sample_from_raw(pending_);
+    fresh_ = true;
   }
 }
 

@@ -61,6 +61,8 @@ class CanSimpleMotors final : public hal::WheelMotors {
                                                             od::InputMode::kPassthrough}));
       bus_.send(od::encode(m.node_id, od::SetAxisState{od::AxisState::kClosedLoopControl}));
     }
+    seen_closed_loop_ = {};
+    left_closed_loop_ = {};
   }
 
   void idle() override {
@@ -69,6 +71,8 @@ class CanSimpleMotors final : public hal::WheelMotors {
       send_torque(w, 0.0f);
       bus_.send(od::encode(params_.motor[w].node_id, od::SetAxisState{od::AxisState::kIdle}));
     }
+    seen_closed_loop_ = {};
+    left_closed_loop_ = {};
   }
 
   void write(const ActuatorCommand& command) override {
@@ -134,7 +138,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
       }
       out[w] = latest_[w];
       out[w].fresh = count_fresh_[w];
-      out[w].driver_fault = axis_error_[w] || heartbeat_missing(w) || refused_[w].refused;
+      out[w].driver_fault = axis_error_[w] || heartbeat_missing(w) || refused_[w].refused || left_closed_loop_[w];
       count_fresh_[w] = false;
       // A beat taken this tick is age 0 here; the age counts the ticks collected since.
       if (!heartbeat_missing(w)) ++ticks_since_heartbeat_[w];
@@ -163,6 +167,13 @@ class CanSimpleMotors final : public hal::WheelMotors {
   const LayoutRefusal& layout_refused(size_t wheel) const { return refused_[wheel]; }
   protocol::odrive::Generation generation() const { return params_.generation; }
 
+  // Heartbeats that reported closed-loop control, both drivers (a FAULT idles them again
+  // when one still does: the first idle request may have been lost).
+  uint32_t closed_loop_beats() const { return closed_loop_beats_; }
+  // A driver that reported closed loop since arm() and then another state unasked (it
+  // rebooted, or dropped out on its own): a driver_fault until the next arm() or idle().
+  bool left_closed_loop(size_t wheel) const { return left_closed_loop_[wheel]; }
+
   uint32_t unexpected_frames() const { return unexpected_frames_; }
   uint32_t malformed_frames() const { return malformed_frames_; }
 
@@ -180,6 +191,12 @@ class CanSimpleMotors final : public hal::WheelMotors {
     const auto& v = hb.value;
     axis_error_[w] = v.axis_error != 0 || v.motor_error || v.encoder_error || v.controller_error;
     axis_state_[w] = v.axis_state;
+    if (v.axis_state == od::AxisState::kClosedLoopControl) {
+      seen_closed_loop_[w] = true;
+      ++closed_loop_beats_;
+    } else if (seen_closed_loop_[w]) {
+      left_closed_loop_[w] = true;
+    }
     return FrameUse::kTaken;
   }
   FrameUse take_version(size_t w, const hal::CanFrame& frame) {
@@ -213,6 +230,9 @@ class CanSimpleMotors final : public hal::WheelMotors {
   std::array<bool, kWheelCount> axis_error_{};
   std::array<protocol::odrive::AxisState, kWheelCount> axis_state_{};
   std::array<LayoutRefusal, kWheelCount> refused_{};
+  std::array<bool, kWheelCount> seen_closed_loop_{};
+  std::array<bool, kWheelCount> left_closed_loop_{};
+  uint32_t closed_loop_beats_ = 0;
   uint32_t unexpected_frames_ = 0;
   uint32_t malformed_frames_ = 0;
 };

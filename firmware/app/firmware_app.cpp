@@ -13,13 +13,15 @@ const char* FirmwareAppParams::validate() const {
     return "drive";
   }
   if (link().validate() != nullptr) return "link";
+  if (imu_check.validate() != nullptr) return "imu_check";
+  if (encoder_check().validate() != nullptr) return "encoder_check";
   return nullptr;
 }
 
 uint8_t FirmwareAppParams::config_error_code() const {
   const char* bad = validate();
   if (bad == nullptr) return 0;
-  constexpr const char* kParts[] = {"loop", "motors", "max_frames_per_tick", "drive", "link"};
+  constexpr const char* kParts[] = {"loop", "motors", "max_frames_per_tick", "drive", "link", "imu_check", "encoder_check"};
   for (uint8_t i = 0; i < sizeof(kParts) / sizeof(kParts[0]); ++i) {
     if (std::strcmp(bad, kParts[i]) == 0) return static_cast<uint8_t>(i + 1u);
   }

@@ -24,6 +24,8 @@
 #include "firmware/app/can_imu.hpp"
 #include "firmware/app/can_telemetry.hpp"
 #include "firmware/app/cansimple_motors.hpp"
+#include "firmware/app/encoder_monitor.hpp"
+#include "firmware/app/imu_plausibility.hpp"
 #include "firmware/app/operator_link.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
@@ -44,14 +46,20 @@ struct FirmwareAppParams {
   // come from the operator link (drive-command frames), never from here.
   Command drive{};
   uint32_t max_frames_per_tick = 64;  // frames drain() takes per tick: a flood cannot stall the loop
+  ImuPlausibility::Params imu_check{};     // stuck and jumping IMU samples are not used
+  float max_encoder_step_error_rad = 0.05f;  // rad, a wheel count off its velocity by more is a jump (EncoderMonitor)
 
-  // nullptr, or the bad part: "loop", "motors", "max_frames_per_tick", "drive", "link".
+  // nullptr, or the bad part: "loop", "motors", "max_frames_per_tick", "drive", "link",
+  // "imu_check", "encoder_check".
   const char* validate() const;
   // 0 when valid, else the bad part's number in the status frame (1 loop, 2 motors,
-  // 3 max_frames_per_tick, 4 drive, 5 link).
+  // 3 max_frames_per_tick, 4 drive, 5 link, 6 imu_check, 7 encoder_check).
   uint8_t config_error_code() const;
   // The operator link's timing: the loop's tick and its reference's remote timeout.
   OperatorLink::Params link() const { return {loop.dt_s, loop.reference.remote_timeout_s}; }
+  EncoderMonitor::Params encoder_check() const {
+    return {max_encoder_step_error_rad, loop.dt_s, loop.odometry.counts_per_rev};
+  }
 };
 
 struct FirmwareAppCounters {
@@ -60,6 +68,8 @@ struct FirmwareAppCounters {
   uint32_t unknown_frames = 0;    // an id nobody here listens to
   uint32_t lost_sync_ticks = 0;   // SYNC numbers skipped (lockstep)
   uint32_t drain_limited = 0;     // ticks whose drain() stopped at max_frames_per_tick
+  uint32_t repeated_syncs = 0;    // a SYNC not after the last one (duplicated, reordered): ignored
+  uint32_t idle_resent = 0;       // FAULT sent idle again: a driver still reported closed loop
 };
 
 enum class SyncWait : uint8_t {
@@ -83,6 +93,8 @@ class FirmwareAppT {
         loop_(params.loop),
         motors_(bus, params.motors),
         imu_(std::forward<ImuArgs>(imu_args)...),
+        imu_check_(params.imu_check),
+        encoder_check_(params.encoder_check()),
         link_(params.link()),
         telemetry_(bus, params.telemetry) {}
 
@@ -102,7 +114,12 @@ class FirmwareAppT {
     for (;;) {
       switch (bus_.receive(frame, timeout_us)) {
         case hal::CanResult::kOk:
-          if (route(frame, tick)) return SyncWait::kSync;
+          if (route(frame, tick)) {
+            // Lockstep: the ticks whose SYNC never came did not run, which is an overrun of
+            // each of them (the supervisor's overrun_fault_ticks rule decides).
+            overrun_pending_ += sync_gap_;
+            return SyncWait::kSync;
+          }
           if (stop_requested_) return SyncWait::kStopped;
           break;
         case hal::CanResult::kTimeout:
@@ -130,9 +147,11 @@ class FirmwareAppT {
     silent_ticks_ = frames_since_step_ == 0 ? silent_ticks_ + 1u : 0u;
     frames_since_step_ = 0;
     SensorFrame frame;
-    frame.imu = imu_.read();
+    frame.imu = imu_check_.check(imu_.read());
     frame.wheel = motors_.collect();
-    frame.overrun = overrun;
+    encoder_check_.check(frame.wheel);
+    frame.overrun = overrun || overrun_pending_ > 0;
+    if (overrun_pending_ > 0) --overrun_pending_;
     const Command command = link_.command(params_.drive);
     ControlOutput out;
     if (config_error_ == nullptr) {
@@ -147,6 +166,13 @@ class FirmwareAppT {
     if (out.telemetry.mode == Mode::kFault && !fault_idled_) {
       motors_.idle();
       fault_idled_ = true;
+      idle_beats_ = motors_.closed_loop_beats();
+    } else if (out.telemetry.mode == Mode::kFault && motors_.closed_loop_beats() != idle_beats_) {
+      // A driver still beats in closed loop: the idle request was lost (bus-off) or came
+      // before it rebooted into closed loop. Ask again, once per such heartbeat.
+      motors_.idle();
+      idle_beats_ = motors_.closed_loop_beats();
+      ++counters_.idle_resent;
     } else {
       motors_.write(out.actuator);
     }
@@ -176,6 +202,8 @@ class FirmwareAppT {
   const FirmwareAppCounters& counters() const { return counters_; }
   const CanSimpleMotors<Bus>& motors() const { return motors_; }
   const Imu& imu() const { return imu_; }
+  const ImuPlausibility& imu_check() const { return imu_check_; }
+  const EncoderMonitor& encoder_check() const { return encoder_check_; }
   Imu& imu() { return imu_; }
   const OperatorLink& link() const { return link_; }
   const ControlLoop& loop() const { return loop_; }
@@ -219,7 +247,16 @@ class FirmwareAppT {
         ++counters_.malformed_frames;
         return false;
       }
-      if (sync_seen_) counters_.lost_sync_ticks += sync.value.tick - last_sync_ - 1u;
+      sync_gap_ = 0;
+      if (sync_seen_) {
+        const auto ahead = static_cast<int32_t>(sync.value.tick - last_sync_);
+        if (ahead <= 0) {
+          ++counters_.repeated_syncs;  // never a second tick for one SYNC, never a step back
+          return false;
+        }
+        sync_gap_ = static_cast<uint32_t>(ahead) - 1u;
+        counters_.lost_sync_ticks += sync_gap_;
+      }
       sync_seen_ = true;
       last_sync_ = sync.value.tick;
       tick = sync.value.tick;
@@ -250,6 +287,8 @@ class FirmwareAppT {
   ControlLoop loop_;
   CanSimpleMotors<Bus> motors_;
   Imu imu_;
+  ImuPlausibility imu_check_;
+  EncoderMonitor encoder_check_;
   OperatorLink link_;
   CanTelemetryT<Bus> telemetry_;
   FirmwareAppCounters counters_{};
@@ -257,6 +296,9 @@ class FirmwareAppT {
   bool sync_seen_ = false;
   bool stop_requested_ = false;
   bool fault_idled_ = false;
+  uint32_t idle_beats_ = 0;       // closed_loop_beats() when the drivers were last idled
+  uint32_t sync_gap_ = 0;         // SYNC ticks skipped before the last SYNC
+  uint32_t overrun_pending_ = 0;  // skipped ticks still to report as overruns
   uint32_t frames_since_step_ = 0;
   uint32_t silent_ticks_ = 0;
 };

@@ -33,6 +33,7 @@ BusController::BusController(PlantBusNode& node, const BusRunOptions& options, c
     : node_(node),
       options_(options),
       r_(scenario.plant.robot.r),
+      tick_s_(scenario.plant.tick_s),
       reference_speed_mps_(static_cast<float>(scenario.reference.speed_mps)) {
   if (options.play_timeline) operator_.emplace(scenario.commands, scenario.plant.tick_s);
 }
@@ -43,6 +44,7 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
   const bool lockstep = !opt.pace;
   const bool faults_active = released_ && t_s >= opt.fault_at_s;
   node_.set_faults_active(faults_active);
+  node_.set_fault_clock(released_ ? t_s - release_t_s_ : -1.0);
   if (opt.on_tick) opt.on_tick(tick_, faults_active);
   if (!lockstep) {
     opt.pace();
@@ -69,12 +71,13 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
       case PlantBusNode::Wait::kBusError:
         throw FirmwareLost("lost the firmware: the bus failed at tick " + std::to_string(tick_));
     }
-    if (!node_.trace().complete)
+    if (!node_.trace().complete && node_.sync_sent())
       throw FirmwareLost("the firmware sent no trace frames for tick " + std::to_string(tick_) +
                          " (twip-fw must not run with --no-trace in lockstep)");
   }
   ++tick_;
   const FirmwareTrace& tr = node_.trace();
+  if (!released_ && tr.command.mode == Mode::kBalance) release_t_s_ = t_s + tick_s_;
   released_ = released_ || tr.command.mode == Mode::kBalance;
   const FirmwareReport report{tr.command.mode,        tr.position.pos_m,        tr.command.tau_cmd_nm,
                               tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,

@@ -21,6 +21,8 @@ constexpr uint32_t kInjectedAxisError = 0x00000001u;
 // An id no device on this bus uses (below the 29-bit range, above the project's frames).
 constexpr uint32_t kUnusedId = 0x7F0;
 constexpr uint8_t kFaultDiceStream = 0x5A;
+constexpr uint64_t kScheduleDiceStream = 0x5CEDu;  // the [[fault]] draws, apart from BusFaults'
+constexpr int64_t kInt32Limit = 2147483647;
 // What an emulated 0.6 driver answers to Get_Version: firmware 0.6.10 (hardware 0.0.0 marks
 // the simulation; the firmware checks only the firmware's major.minor).
 constexpr od::Version kEmulatedVersion{.fw_major = 0, .fw_minor = 6, .fw_revision = 10};
@@ -51,23 +53,127 @@ const char* PlantBusNode::Params::validate() const {
 }
 
 PlantBusNode::PlantBusNode(hal::CanBus& bus, const Params& params, const BusFaults& faults, uint64_t seed)
-    : bus_(bus), params_(params), drivers_(params.motors), faults_(faults), dice_(seed ^ kFaultDiceStream) {}
+    : bus_(bus),
+      params_(params),
+      drivers_(params.motors),
+      faults_(faults),
+      dice_(seed ^ kFaultDiceStream),
+      schedule_dice_(seed ^ kScheduleDiceStream) {}
 
-void PlantBusNode::send(const hal::CanFrame& frame) {
-  if (bus_.send(frame) != hal::CanResult::kOk) ++counters_.send_failed;
+void PlantBusNode::set_schedule(const FaultSchedule& schedule) {
+  schedule_ = schedule;
+  for (const ScheduledFault& f : schedule_) {
+    // The count starts `counts` below the int32 limit (the count at power-up is 0).
+    if (f.kind == FaultKind::kEncoderWrap) wrap_offset_[f.wheel] = kInt32Limit - f.counts;
+  }
 }
 
-void PlantBusNode::send_sensor(uint32_t tick, const hal::CanFrame& frame) {
+const ScheduledFault* PlantBusNode::active(FaultKind kind, int wheel) const {
+  if (fault_clock_s_ < 0.0) return nullptr;
+  for (const ScheduledFault& f : schedule_) {
+    if (f.kind == kind && (wheel < 0 || f.wheel < 0 || f.wheel == wheel) && f.active_at(fault_clock_s_)) return &f;
+  }
+  return nullptr;
+}
+
+int64_t PlantBusNode::encoder_offset(int wheel) const {
+  int64_t off = wrap_offset_[wheel] + reset_offset_[wheel];
+  for (const ScheduledFault& f : schedule_) {
+    if (f.kind == FaultKind::kEncoderJump && f.wheel == wheel && fault_clock_s_ >= 0.0 && f.active_at(fault_clock_s_))
+      off += f.counts;
+  }
+  return off;
+}
+
+void PlantBusNode::send_wire(const hal::CanFrame& frame) {
+  if (bus_.send(frame) != hal::CanResult::kOk) ++counters_.send_failed;
+  if (active(FaultKind::kDuplicate) != nullptr) {
+    ++counters_.fault_extra;
+    if (bus_.send(frame) != hal::CanResult::kOk) ++counters_.send_failed;
+  }
+}
+
+void PlantBusNode::send(const hal::CanFrame& frame) {
+  if (active(FaultKind::kBusOff) != nullptr) {
+    ++counters_.fault_dropped;
+    return;
+  }
+  send_wire(frame);
+}
+
+void PlantBusNode::send_sensor(uint32_t tick, const hal::CanFrame& frame, bool imu) {
   if (faulting() && faults_.sensor_loss > 0.0 && dice_.roll() < faults_.sensor_loss) {
+    ++counters_.sensor_dropped;
+    return;
+  }
+  if (const ScheduledFault* f = imu ? active(FaultKind::kImuLoss) : nullptr; f && schedule_dice_.roll() < f->loss) {
     ++counters_.sensor_dropped;
     return;
   }
   const uint32_t late = faulting() ? faults_.latency_ticks : 0u;
   if (late == 0 && delayed_.empty()) {
-    send(frame);
+    if (reorder_hold_) {
+      held_.push_back(frame);
+    } else {
+      send(frame);
+    }
     return;
   }
   delayed_.emplace_back(tick + late, frame);
+}
+
+// Reorder: every other tick's sensor frames are held and go out after the next tick's.
+void PlantBusNode::flush_sensors() {
+  if (reorder_hold_) return;
+  for (const hal::CanFrame& f : held_) send(f);
+  held_.clear();
+}
+
+void PlantBusNode::update_resets() {
+  for (int w = 0; w < kWheelCount; ++w) {
+    const bool now = rebooting(w);
+    if (now && !was_rebooting_[w]) {
+      // Power gone: the axis is idle, holds no torque, and forgets its error and its mode.
+      driver_[w] = Driver{};
+      // When it is back its position counts from 0 again (the offsets before stay for the wrap).
+      reset_offset_[w] = -(raw_count_[w] + wrap_offset_[w]);
+    }
+    was_rebooting_[w] = now;
+  }
+}
+
+void PlantBusNode::apply_imu_faults(protocol::ImuRaw& raw) {
+  const protocol::ImuRaw real = raw;
+  if (active(FaultKind::kImuStuck) != nullptr) {
+    if (!stuck_held_) stuck_held_ = true;
+    raw.gyro = last_raw_.gyro;
+    raw.accel = last_raw_.accel;
+  } else {
+    stuck_held_ = false;
+  }
+  if (const ScheduledFault* f = active(FaultKind::kImuJump)) {
+    auto shift = [](int16_t v, double by, float lsb) {
+      return static_cast<int16_t>(std::clamp(static_cast<double>(v) + std::round(by / static_cast<double>(lsb)), -32768.0, 32767.0));
+    };
+    raw.gyro[1] = shift(raw.gyro[1], f->gyro_radps, kGyroLsbRadps);
+    raw.accel[0] = shift(raw.accel[0], f->accel_mps2, kAccelLsbMps2);
+  }
+  // A stuck IMU keeps repeating what it sent before the fault, not the live values.
+  if (!stuck_held_) last_raw_ = real;
+}
+
+void PlantBusNode::babble() {
+  const ScheduledFault* f = active(FaultKind::kBabble);
+  if (f == nullptr) return;
+  for (uint32_t i = 0; i < f->frames; ++i) {
+    hal::CanFrame b;
+    b.id = f->id;
+    b.dlc = 8;
+    const uint64_t bits = schedule_dice_.next();
+    for (int k = 0; k < 8; ++k) b.data[k] = static_cast<uint8_t>(bits >> (8 * k));
+    ++counters_.fault_extra;
+    if (bus_.send(b) != hal::CanResult::kOk) ++counters_.send_failed;  // another node: not our bus-off
+  }
 }
 
 void PlantBusNode::send_heartbeats(uint32_t tick) {
@@ -75,6 +181,7 @@ void PlantBusNode::send_heartbeats(uint32_t tick) {
   for (int w = 0; w < kWheelCount; ++w) {
     const bool left = w == kLeftWheel;
     if (left && faulting() && faults_.heartbeat_missing) continue;
+    if (rebooting(w)) continue;
     Driver& d = driver_[w];
     if (left && faulting() && faults_.heartbeat_error && d.error == 0) {
       // An ODrive that latches an axis error drops the axis to idle.
@@ -103,16 +210,27 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
   for (auto& d : driver_) d.torque_seen = false;
   trace_.complete = false;
   trace_parts_ = 0;
+  update_resets();
+  const bool reorder = active(FaultKind::kReorder) != nullptr;
+  reorder_hold_ = reorder && !reorder_hold_ && held_.empty();
 
   for (int w = 0; w < kWheelCount; ++w) {
     if (!frame.wheel[w].fresh) continue;
-    const MotorFeedback fb = drivers_.feedback(w, frame.wheel[w]);
+    MotorFeedback fb = drivers_.feedback(w, frame.wheel[w]);
+    raw_count_[w] = fb.shadow_count;
+    if (const int64_t off = encoder_offset(w); off != 0) {
+      // The driver's count runs modulo 2^32, its position estimate is a float of turns.
+      fb.shadow_count = static_cast<int32_t>(static_cast<uint32_t>(fb.shadow_count) + static_cast<uint32_t>(off));
+      fb.pos_turns = static_cast<float>(static_cast<double>(fb.pos_turns) +
+                                        static_cast<double>(off) / motor_of(drivers_, w).encoder_cpr);
+    }
     feedback_[w] = fb;
+    if (rebooting(w)) continue;
     const uint8_t node = motor_of(drivers_, w).node_id;
     // 0.5: Get_Encoder_Count configured cyclic (encoder_count_rate_ms) before the estimates.
     if (generation() == od::Generation::k05)
-      send_sensor(tick, od::encode(node, count_message(fb, motor_of(drivers_, w).encoder_cpr)));
-    send_sensor(tick, od::encode(node, od::EncoderEstimates{fb.pos_turns, fb.velocity_turns_per_s}));
+      send_sensor(tick, od::encode(node, count_message(fb, motor_of(drivers_, w).encoder_cpr)), false);
+    send_sensor(tick, od::encode(node, od::EncoderEstimates{fb.pos_turns, fb.velocity_turns_per_s}), false);
   }
   if (frame.imu.fresh) {
     protocol::ImuRaw raw;
@@ -121,9 +239,11 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
       raw.accel[i] = raw_from_value(frame.imu.accel_mps2[i], kAccelLsbMps2);
     }
     raw.sequence = static_cast<uint16_t>(tick);
-    send_sensor(tick, protocol::encode_imu_gyro(raw));
-    send_sensor(tick, protocol::encode_imu_accel(raw));
+    apply_imu_faults(raw);
+    send_sensor(tick, protocol::encode_imu_gyro(raw), true);
+    send_sensor(tick, protocol::encode_imu_accel(raw), true);
   }
+  flush_sensors();
   // Late frames of earlier ticks that are due now, in the order they were taken.
   while (!delayed_.empty() && delayed_.front().first <= tick) {
     send(delayed_.front().second);
@@ -131,7 +251,11 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
   }
   send_heartbeats(tick);
   if (faulting() && faults_.garbage_every_ticks > 0 && tick % faults_.garbage_every_ticks == 0) send_garbage();
-  if (sync) send(protocol::encode_sync(protocol::Sync{tick}));
+  babble();
+  // SYNC is the lockstep clock, modelled apart from the faulted controller: bus-off keeps it.
+  sync_sent_ = sync && active(FaultKind::kSyncPause) == nullptr;
+  if (sync_sent_) send_wire(protocol::encode_sync(protocol::Sync{tick}));
+  if (sync && !sync_sent_) ++counters_.fault_dropped;
 }
 
 bool PlantBusNode::take_driver(const hal::CanFrame& frame) {
@@ -140,6 +264,12 @@ bool PlantBusNode::take_driver(const hal::CanFrame& frame) {
     if (frame.extended || od::node_of(frame.id) != node) continue;
     Driver& d = driver_[w];
     const auto cmd = static_cast<od::Cmd>(od::cmd_of(frame.id));
+    if (active(FaultKind::kBusOff) != nullptr || rebooting(w)) {
+      // Never reaches the driver; the lockstep wait still counts the firmware's answer.
+      if (cmd == od::Cmd::kSetInputTorque) d.torque_seen = true;
+      ++counters_.fault_dropped;
+      return true;
+    }
     // 0.5 reserves cmd 0x00 for CANopen NMT and ignores it silently, as the real driver does.
     if (cmd == od::Cmd::kGetVersion && generation() == od::Generation::k05) return true;
     if (!od::has_message(generation(), cmd)) return false;
@@ -147,7 +277,10 @@ bool PlantBusNode::take_driver(const hal::CanFrame& frame) {
       case od::Cmd::kSetInputTorque:
         if (const auto m = od::decode_set_input_torque(frame, node); m.ok()) {
           d.torque_seen = true;
+          const ScheduledFault* lost = active(FaultKind::kTorqueLoss, w);
           if (faulting() && faults_.torque_loss > 0.0 && dice_.roll() < faults_.torque_loss) {
+            ++counters_.torque_dropped;
+          } else if (lost != nullptr && schedule_dice_.roll() < lost->loss) {
             ++counters_.torque_dropped;
           } else {
             d.input_torque_nm = m.value.torque_nm;
@@ -274,6 +407,11 @@ void PlantBusNode::take(const hal::CanFrame& frame) {
 }
 
 PlantBusNode::Wait PlantBusNode::wait_torques(uint32_t timeout_us) {
+  if (!sync_sent_) {
+    // No SYNC, no firmware tick: nothing to wait for; take what the firmware had sent.
+    drain();
+    return Wait::kTorques;
+  }
   hal::CanFrame frame;
   while (!(driver_[kLeftWheel].torque_seen && driver_[kRightWheel].torque_seen)) {
     switch (bus_.receive(frame, timeout_us)) {

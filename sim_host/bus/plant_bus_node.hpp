@@ -20,9 +20,11 @@
 #include <deque>
 #include <functional>
 #include <utility>
+#include <vector>
 
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
+#include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "firmware/protocol/trace_frames.hpp"
 #include "hal/can_bus.hpp"
@@ -47,6 +49,9 @@ struct PlantBusCounters {
   uint64_t sensor_dropped = 0;     // sensor frames not sent (fault injection)
   uint64_t torque_dropped = 0;     // torque frames ignored (fault injection)
   uint64_t send_failed = 0;        // sends the bus refused
+  uint64_t fault_dropped = 0;      // frames a scheduled fault kept off the bus (bus-off, a
+                                   // rebooting driver, SYNC paused) or ignored on arrival
+  uint64_t fault_extra = 0;        // frames a scheduled fault added (duplicates, a babbler)
 };
 
 class PlantBusNode {
@@ -62,6 +67,14 @@ class PlantBusNode {
 
   // Faults act only while active (the caller switches them on, e.g. some time after release).
   void set_faults_active(bool active) { faults_active_ = active; }
+
+  // A scenario's [[fault]] entries, acting on the clock set_fault_clock() gives; the
+  // encoder_wrap entries apply from now on.
+  void set_schedule(const FaultSchedule& schedule);
+  // Seconds since release of the tick about to be published (< 0: not released yet).
+  void set_fault_clock(double t_since_release_s) { fault_clock_s_ = t_since_release_s; }
+  // The last publish() sent SYNC: the lockstep firmware runs a tick and answers it.
+  bool sync_sent() const { return sync_sent_; }
 
   // The frames of tick `tick` from the sensor models' frame; SYNC(tick) last when `sync`.
   void publish(uint32_t tick, const SensorFrame& frame, bool sync);
@@ -107,7 +120,15 @@ class PlantBusNode {
   };
 
   void send(const hal::CanFrame& frame);
-  void send_sensor(uint32_t tick, const hal::CanFrame& frame);
+  void send_wire(const hal::CanFrame& frame);  // past the plant's controller: duplicates only
+  void send_sensor(uint32_t tick, const hal::CanFrame& frame, bool imu);
+  void flush_sensors();
+  void apply_imu_faults(protocol::ImuRaw& raw);
+  void update_resets();
+  void babble();
+  const ScheduledFault* active(FaultKind kind, int wheel = -1) const;
+  bool rebooting(int wheel) const { return active(FaultKind::kDriverReset, wheel) != nullptr; }
+  int64_t encoder_offset(int wheel) const;
   void send_heartbeats(uint32_t tick);
   void send_garbage();
   void take(const hal::CanFrame& frame);
@@ -128,6 +149,19 @@ class PlantBusNode {
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
   std::function<void(const hal::CanFrame&)> tap_;
+
+  FaultSchedule schedule_;
+  FaultDice schedule_dice_;
+  double fault_clock_s_ = -1.0;
+  bool sync_sent_ = false;
+  bool reorder_hold_ = false;                      // this tick's sensor frames are held back
+  std::vector<hal::CanFrame> held_;                // reorder: the held tick's frames
+  std::array<bool, kWheelCount> was_rebooting_{};  // a reset was under way at the last publish
+  std::array<int64_t, kWheelCount> reset_offset_{};  // counts that put a reset driver's position at 0
+  std::array<int64_t, kWheelCount> wrap_offset_{};   // encoder_wrap's counts
+  std::array<int64_t, kWheelCount> raw_count_{};     // the driver's count before offsets, last publish
+  bool stuck_held_ = false;
+  protocol::ImuRaw last_raw_{};  // the IMU sample sent last tick (imu_stuck repeats it)
 };
 
 }  // namespace twip::sim

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/plant/plant_config.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
@@ -61,6 +62,7 @@ struct Scenario {
   SensorSuite::Params sensors{};
   OperatorTimeline commands = OperatorTimeline::arm_at_start();  // [[command]] entries
   bool commands_given = false;  // the file has [[command]]: the operator drives (kRemote)
+  FaultSchedule faults;         // [[fault]] entries, injected by the plant's bus node
 
   // theta_w starts at 0, so the path position p = r theta_w starts at 0.
   PlantState initial_state() const;

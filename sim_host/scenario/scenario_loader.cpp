@@ -136,7 +136,8 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   s.sensors.imu.gravity_mps2 = s.plant.robot.g;
   s.commands_given = root.node("command") != nullptr;
   s.commands = read_operator_timeline(root);
-  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant_robot, plant, motor, sensors, command");
+  s.faults = read_fault_schedule(root);
+  root.reject_unknown("terrain, initial, reference, controller, run, robot, plant_robot, plant, motor, sensors, command, fault");
 
   check_terrain(root, terrain, s);
   // Per-key checks above cover these; the validators are the last word on combinations.

@@ -1,6 +1,7 @@
 #pragma once
 // The readers of the individual tables of a scenario file (used by scenario_loader.cpp).
 
+#include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/plant/plant_config.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/scenario/toml_fields.hpp"
@@ -18,5 +19,7 @@ void read_plant_robot(TomlFields& robot, PlantRobotParams& params);
 void read_plant(TomlFields& plant, PlantConfig& config);
 void read_motor(TomlFields& motor, MotorParams& params);
 void read_sensors(TomlFields& sensors, SensorSuite::Params& params);
+// The [[fault]] entries of the root table (none when the file has no [[fault]]).
+FaultSchedule read_fault_schedule(TomlFields& root);
 
 }  // namespace twip::sim

@@ -9,10 +9,6 @@
 
 namespace twip::sim {
 
-namespace {
-constexpr uint64_t kNoFaultsSeed = 0;  // the fault dice are never rolled in process
-}
-
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
     case ControllerChoice::kNone: return false;
@@ -92,8 +88,9 @@ FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& par
       reference_(scenario.reference),
       oracle_slope_(scenario.oracle_slope),
       app_(bus_.firmware(), checked_app(params)),
-      node_(bus_.plant(), checked_node(scenario), BusFaults{}, kNoFaultsSeed),
+      node_(bus_.plant(), checked_node(scenario), BusFaults{}, scenario.run.seed),
       controller_(node_, options_, scenario) {
+  node_.set_schedule(scenario.faults);
   app_.start();
   node_.drain();
   if (!node_.armed()) throw std::logic_error("in-process firmware: the drivers were not armed at start");

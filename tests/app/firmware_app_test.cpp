@@ -18,9 +18,11 @@ namespace od = twip::protocol::odrive;
 
 namespace {
 
+// `count` also dithers the gyro by one LSB, as a real IMU's noise does (CanImu takes a
+// sample that repeats exactly for long as stuck).
 SensorFrame upright_frame(int32_t count) {
   SensorFrame f;
-  f.imu.gyro_radps = {gyro_from_raw(3), gyro_from_raw(-7), gyro_from_raw(0)};
+  f.imu.gyro_radps = {gyro_from_raw(static_cast<int16_t>(3 + (count & 1))), gyro_from_raw(-7), gyro_from_raw(0)};
   f.imu.accel_mps2 = {accel_from_raw(-12), accel_from_raw(1), accel_from_raw(5460)};
   f.imu.fresh = true;
   for (auto& w : f.wheel) {

@@ -1,0 +1,43 @@
+#pragma once
+// The IMU samples the loop may use, whichever IMU delivers them: a sample that jumps further
+// from the last accepted sample than the body can move in one sample is not used (handed on
+// as not fresh, and counted). The supervisor then sees an IMU that went quiet: a short burst
+// is bridged like lost frames, a long one faults as kImuStale
+// (Supervisor::Params::max_stale_ticks). After reanchor_samples rejected samples in a row
+// the new level becomes the reference, so a robot that has faulted can be reset. (A stuck
+// IMU behind a live CAN interface is CanImu's check.)
+
+#include <cstdint>
+
+#include "firmware/loop/sensor_frame.hpp"
+
+namespace twip::app {
+
+class ImuPlausibility {
+ public:
+  struct Params {
+    float max_gyro_step_radps = 5.0f;    // rad/s, largest change of a rate from the last accepted sample
+    float max_accel_step_mps2 = 30.0f;   // m/s^2, largest change of a specific force from the last accepted sample
+    uint32_t reanchor_samples = 10;      // rejected jumps in a row after which the new level is accepted
+
+    const char* validate() const;  // nullptr, or the bad field
+  };
+
+  explicit ImuPlausibility(const Params& params) : params_(params) {}
+
+  // `sample` as the loop may use it: fresh only if it passed.
+  ImuSample check(const ImuSample& sample);
+
+  uint32_t jump_samples() const { return jump_samples_; }  // rejected as a jump
+
+ private:
+  bool jumped(const ImuSample& s) const;
+
+  Params params_;
+  ImuSample reference_{};  // the last fresh sample accepted
+  bool have_reference_ = false;
+  uint32_t rejected_in_row_ = 0;
+  uint32_t jump_samples_ = 0;
+};
+
+}  // namespace twip::app
