@@ -19,6 +19,10 @@ EncoderMonitor::EncoderMonitor(const Params& params)
     : params_(params),
       max_error_counts_(params.max_step_error_rad / kTwoPi * static_cast<float>(params.counts_per_rev)) {}
 
+void EncoderMonitor::skip_ticks(uint32_t ticks) {
+  for (uint32_t& n : ticks_since_) n = (UINT32_MAX - n < ticks) ? UINT32_MAX : n + ticks;
+}
+
 void EncoderMonitor::check(std::array<WheelSample, kWheelCount>& wheels) {
   for (int w = 0; w < kWheelCount; ++w) {
     WheelSample& s = wheels[w];

@@ -29,6 +29,9 @@ class EncoderMonitor {
   // Flags driver_fault on a wheel whose fresh count jumped.
   void check(std::array<WheelSample, kWheelCount>& wheels);
 
+  // Ticks that did not run (lockstep: SYNC numbers skipped): the wheels moved meanwhile.
+  void skip_ticks(uint32_t ticks);
+
   uint32_t jumps() const { return jumps_; }
 
  private:

@@ -118,6 +118,7 @@ class FirmwareAppT {
             // Lockstep: the ticks whose SYNC never came did not run, which is an overrun of
             // each of them (the supervisor's overrun_fault_ticks rule decides).
             overrun_pending_ += sync_gap_;
+            encoder_check_.skip_ticks(sync_gap_);
             return SyncWait::kSync;
           }
           if (stop_requested_) return SyncWait::kStopped;

@@ -83,8 +83,12 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
                               tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,
                               tr.estimate.alpha_hat_rad, tr.yaw.yaw_rate_ref_radps};
   TickDecision d = firmware_decision(report, released_, r_, plant, offset_m_);
-  // A disabled loop sends +0 and -0 Nm (mirrored motor): the plant gets exact zeros, as in process.
-  if (tr.command.enable) d.tau_nm = node_.drivers().wheel_torque(node_.motor_torque_nm());
+  // The plant gets what the drivers apply: a disabled loop's torque, or an input a driver
+  // holds while the firmware's frames do not reach it (a fault). A disabled loop sends +0
+  // and -0 Nm (mirrored motor): zeros reach the plant as exact +0, as in process.
+  d.tau_nm = node_.drivers().wheel_torque(node_.motor_torque_nm());
+  if (!tr.command.enable)
+    for (double& t : d.tau_nm) t = t == 0.0 ? 0.0 : t;
   return d;
 }
 

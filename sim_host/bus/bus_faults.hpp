@@ -35,7 +35,8 @@ enum class FaultKind : uint8_t {
   kImuStuck,     // the IMU repeats the last sample it sent before the fault
   kImuJump,      // the IMU's values jump by `gyro` (pitch rate, rad/s) and `accel` (x, m/s^2)
   kEncoderJump,  // a wheel's driver position jumps by `counts` motor counts, and back after
-  kEncoderWrap,  // a wheel's driver count starts `counts` below the int32 limit (wraps when driven)
+  kEncoderWrap,  // a wheel's driver count starts `counts` from the int32 limit (counts > 0: below
+                 // +2^31, wraps counting up; < 0: above -2^31, wraps counting down)
   kDriverReset,  // a wheel's driver reboots: silent for the duration, then idle, position 0
   kTorqueLoss,   // Set_Input_Torque frames ignored (each with probability `loss`; input held)
   kBusOff,       // the plant side's controller is bus-off: nothing it sends goes out, nothing
@@ -61,7 +62,7 @@ struct ScheduledFault {
   double loss = 1.0;        // imu_loss, torque_loss: fraction 0..1 of the frames lost
   double gyro_radps = 0.0;  // imu_jump: added to the pitch rate (gyro y)
   double accel_mps2 = 0.0;  // imu_jump: added to the forward specific force (accel x)
-  int32_t counts = 0;       // encoder_jump: motor counts added; encoder_wrap: counts below the limit
+  int32_t counts = 0;       // encoder_jump: motor counts added; encoder_wrap: counts from the limit
   uint32_t frames = 0;      // babble: frames per tick
   uint32_t id = 0;          // babble: the babbler's 11-bit id
 

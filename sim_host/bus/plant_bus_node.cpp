@@ -63,8 +63,9 @@ PlantBusNode::PlantBusNode(hal::CanBus& bus, const Params& params, const BusFaul
 void PlantBusNode::set_schedule(const FaultSchedule& schedule) {
   schedule_ = schedule;
   for (const ScheduledFault& f : schedule_) {
-    // The count starts `counts` below the int32 limit (the count at power-up is 0).
-    if (f.kind == FaultKind::kEncoderWrap) wrap_offset_[f.wheel] = kInt32Limit - f.counts;
+    // The count starts `counts` from the int32 limit it wraps at (the count at power-up is 0).
+    if (f.kind == FaultKind::kEncoderWrap)
+      wrap_offset_[f.wheel] = f.counts > 0 ? kInt32Limit - f.counts : -kInt32Limit - 1 - f.counts;
   }
 }
 
@@ -224,6 +225,9 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
       fb.pos_turns = static_cast<float>(static_cast<double>(fb.pos_turns) +
                                         static_cast<double>(off) / motor_of(drivers_, w).encoder_cpr);
     }
+    // A step of more than half the int32 range is the count wrapping (it moves by far less a tick).
+    const int64_t step = static_cast<int64_t>(fb.shadow_count) - feedback_[w].shadow_count;
+    if (step > kInt32Limit || step < -kInt32Limit) ++counters_.encoder_wraps;
     feedback_[w] = fb;
     if (rebooting(w)) continue;
     const uint8_t node = motor_of(drivers_, w).node_id;

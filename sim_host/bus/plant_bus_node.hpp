@@ -52,6 +52,7 @@ struct PlantBusCounters {
   uint64_t fault_dropped = 0;      // frames a scheduled fault kept off the bus (bus-off, a
                                    // rebooting driver, SYNC paused) or ignored on arrival
   uint64_t fault_extra = 0;        // frames a scheduled fault added (duplicates, a babbler)
+  uint64_t encoder_wraps = 0;      // a driver's count passed the int32 limit
 };
 
 class PlantBusNode {

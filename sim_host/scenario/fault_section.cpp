@@ -44,7 +44,8 @@ ScheduledFault read_fault(TomlFields& f) {
   if (fault.kind == FaultKind::kEncoderWrap) {
     // The count's frame is the driver's since power-up: no time, no duration.
     fault.wheel = read_wheel(f, true);
-    fault.counts = static_cast<int32_t>(f.integer("counts", 1, kMaxJumpCounts));
+    fault.counts = static_cast<int32_t>(f.integer("counts", -kMaxJumpCounts, kMaxJumpCounts));
+    if (fault.counts == 0) f.fail("counts", "must be nonzero (> 0: below +2^31, < 0: above -2^31)");
     f.reject_unknown("kind, wheel, counts (encoder_wrap acts from power-up: no time or duration)");
     return fault;
   }

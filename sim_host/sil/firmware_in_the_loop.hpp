@@ -68,7 +68,9 @@ class FirmwareInTheLoop {
 
   const ControlOutput& output() const { return out_; }  // the firmware's last tick
   const PlantBusCounters& bus_counters() const { return node_.counters(); }
+  const PlantBusNode& node() const { return node_; }  // the plant's side of the bus (drivers, faults)
   const app::FirmwareAppCounters& firmware_counters() const { return app_.counters(); }
+  const app::FirmwareApp& app() const { return app_; }
   const app::OperatorLinkCounters& link_counters() const { return app_.link().counters(); }
   const Params& params() const { return params_; }
 

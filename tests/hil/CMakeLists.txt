@@ -34,3 +34,6 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-teleop)
   target_include_directories(hil_teleop_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hil_teleop_test twip-fw twip-plant twip-teleop)
 endif()
+# Scheduled bus faults against the in-process firmware (the lockstep plant's bus node).
+twip_add_test(hil_bus_fault_test LABEL unit SOURCES bus_fault_test.cpp LIBS twip_sim TIMEOUT 300)
+target_include_directories(hil_bus_fault_test PRIVATE ${PROJECT_SOURCE_DIR})
