@@ -16,7 +16,7 @@ namespace twip::app {
 class ImuPlausibility {
  public:
   struct Params {
-    float max_gyro_step_radps = 5.0f;    // rad/s, largest change of a rate from the last accepted sample
+    float max_gyro_step_radps = 1.0f;    // rad/s, largest change of a rate from the last accepted sample (paper grounds: <= 0.08 per 1 ms tick)
     float max_accel_step_mps2 = 30.0f;   // m/s^2, largest change of a specific force from the last accepted sample
     uint32_t reanchor_samples = 10;      // rejected jumps in a row after which the new level is accepted
 

@@ -6,4 +6,5 @@ target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/in_process_bus.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plant_bus_node.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/timeline_player.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bus_run.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bus_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fault_campaign.cpp)

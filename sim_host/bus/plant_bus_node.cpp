@@ -451,6 +451,11 @@ bool PlantBusNode::armed() const {
   });
 }
 
+bool PlantBusNode::all_idle() const {
+  return std::none_of(driver_.begin(), driver_.end(),
+                      [](const Driver& d) { return d.state == od::AxisState::kClosedLoopControl; });
+}
+
 bool PlantBusNode::idled() const {
   return std::all_of(driver_.begin(), driver_.end(), [](const Driver& d) { return d.idle_requested; });
 }

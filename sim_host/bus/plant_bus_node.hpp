@@ -99,6 +99,8 @@ class PlantBusNode {
 
   // Both axes in closed-loop torque control, as the firmware commanded.
   bool armed() const;
+  // No axis in closed-loop control (both idle, or never armed).
+  bool all_idle() const;
   // Both axes commanded to idle since the last arming.
   bool idled() const;
   // Motor torque each driver applies now: its held input in closed loop, else zero.

@@ -7,6 +7,7 @@ add_library(twip_sim_cli STATIC
   study_report.cpp
   plant_demo.cpp
   sweep_command.cpp
+  fault_campaign_command.cpp
 )
 target_link_libraries(twip_sim_cli PUBLIC twip_sim Threads::Threads)
 target_compile_definitions(twip_sim_cli PUBLIC

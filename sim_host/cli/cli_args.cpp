@@ -174,6 +174,31 @@ CliArgs parse_sweep(const std::vector<std::string>& args) {
   return cli;
 }
 
+CliArgs parse_faults(const std::vector<std::string>& args) {
+  CliArgs cli;
+  cli.command = CliCommand::kFaults;
+  bool have_file = false;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string value;
+    if (take_option(args, i, "--out", value)) {
+      cli.faults.out_dir = value;
+    } else if (take_option(args, i, "--runs", value)) {
+      cli.faults.runs = parse_count("--runs", value, 100000);
+    } else if (take_option(args, i, "--seed", value)) {
+      cli.faults.seed = parse_seed(value);
+    } else if (take_option(args, i, "--duration", value)) {
+      cli.faults.duration_s = parse_positive("--duration", value, 3600.0);
+    } else {
+      reject(args[i]);
+      if (have_file) throw UsageError("unexpected argument '" + args[i] + "': 'faults' takes one scenario file");
+      cli.faults.scenario_file = args[i];
+      have_file = true;
+    }
+  }
+  if (!have_file) throw UsageError("'faults' needs a scenario file: twip-sim faults FILE.toml");
+  return cli;
+}
+
 }  // namespace
 
 CliArgs parse_cli(const std::vector<std::string>& args) {
@@ -187,6 +212,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
   if (args[0] == "run") return parse_run(args);
   if (args[0] == "animate") return parse_animate(args);
   if (args[0] == "sweep") return parse_sweep(args);
+  if (args[0] == "faults") return parse_faults(args);
   if (args[0] == "demo") {
     if (args.size() > 1) throw UsageError("'demo' takes no arguments");
     cli.command = CliCommand::kDemo;
@@ -207,6 +233,7 @@ const char* usage_text() {
          "       twip-sim animate RUN.csv [--out FILE.gif] [--fps N]\n"
          "       twip-sim sweep FILE.toml [--out DIR] [--jobs N] [--cases N] [--seed N] [--oracle-slope]\n"
          "                  [--no-plots]\n"
+         "       twip-sim faults FILE.toml [--runs N] [--seed N] [--duration S] [--out DIR]\n"
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
@@ -225,6 +252,10 @@ const char* usage_text() {
          "  report.md, plots, and cases/case-NNNN.toml (each re-runs with twip-sim run).\n"
          "  --cases N and --seed N override the file's [sweep] cases and seed; --oracle-slope\n"
          "  runs every case with the true slope (below).\n"
+         "faults the randomized fault campaign: --runs N (default 200) runs of FILE, each with\n"
+         "  1-3 random [[fault]] entries drawn from --seed N (default 1); counts the runs that kept\n"
+         "  balancing, that ended in FAULT with zero torque and idle drivers, and those that did\n"
+         "  neither, whose scenario files it writes to DIR (default out/faults)/cases/.\n"
          "\n"
          "OPTIONS\n"
          "  --out DIR          output directory (default: out)\n"

@@ -51,7 +51,16 @@ struct SweepArgs {
   bool plots = true;
 };
 
-enum class CliCommand { kStudy, kDemo, kHelp, kRun, kAnimate, kSweep };
+// `faults FILE.toml`: the randomized fault campaign (sim_host/bus/fault_campaign.hpp).
+struct FaultsArgs {
+  std::string scenario_file;
+  std::string out_dir = "out/faults";
+  int runs = 200;                    // --runs N
+  uint64_t seed = 1;                 // --seed N
+  std::optional<double> duration_s;  // --duration S: overrides [run] duration
+};
+
+enum class CliCommand { kStudy, kDemo, kHelp, kRun, kAnimate, kSweep, kFaults };
 
 struct CliArgs {
   CliCommand command = CliCommand::kStudy;
@@ -59,6 +68,7 @@ struct CliArgs {
   RunArgs run;
   AnimateArgs animate;
   SweepArgs sweep;
+  FaultsArgs faults;
 };
 
 CliArgs parse_cli(const std::vector<std::string>& args);  // args without argv[0]

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim_host/cli/cli_args.hpp"
+#include "sim_host/cli/fault_campaign_command.hpp"
 #include "sim_host/cli/plant_demo.hpp"
 #include "sim_host/cli/study.hpp"
 #include "sim_host/cli/study_report.hpp"
@@ -164,6 +165,8 @@ int main(int argc, char** argv) {
           return bad_input(e.what());
         }
         return kExitOk;
+      case CliCommand::kFaults:
+        return run_faults_command(cli.faults, command_line(argc, argv), std::cout);
     }
   } catch (const UsageError& e) {
     return bad_input(e.what());

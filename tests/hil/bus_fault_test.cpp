@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "sim_host/bus/fault_campaign.hpp"
+#include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 #include "sim_host/sil/scenario_run.hpp"
@@ -40,7 +42,7 @@ struct FaultRun {
   int fault_tick = -1;         // first tick the firmware reported FAULT
   FaultCode fault = FaultCode::kNone;
   int fault_enabled_ticks = 0;  // ticks from the fault on whose firmware output enabled torque
-  int stopped_tick = -1;        // first tick from which on the drivers apply zero torque and are not armed
+  int stopped_tick = -1;        // first tick from which on the drivers apply zero torque, both idle
   PlantBusCounters bus{};
   app::FirmwareAppCounters fw{};
   uint32_t imu_old = 0, imu_unpaired = 0, imu_stuck = 0, imu_jumps = 0, encoder_jumps = 0;
@@ -61,7 +63,7 @@ FaultRun run_with(const std::string& faults, double duration_s = 5.0) {
     }
     if (r.fault_tick >= 0 && fw.output().actuator.enable) ++r.fault_enabled_ticks;
     const auto applied = fw.node().motor_torque_nm();
-    const bool stopped = applied[0] == 0.0f && applied[1] == 0.0f && !fw.node().armed();
+    const bool stopped = applied[0] == 0.0f && applied[1] == 0.0f && fw.node().all_idle();
     if (r.fault_tick >= 0 && stopped && r.stopped_tick < 0) r.stopped_tick = k;
     if (!stopped) r.stopped_tick = -1;
     ++k;
@@ -242,4 +244,57 @@ TEST_CASE("GIVEN the same scenario and seed WHEN run twice THEN the faults fall 
   CHECK(a.bus.torque_dropped == b.bus.torque_dropped);
   CHECK(a.result.end_x_m == b.result.end_x_m);
   CHECK(a.bus.sensor_dropped > 0);
+}
+
+TEST_CASE("GIVEN 150 runs of random fault combinations WHEN the campaign runs THEN every run kept balancing or ended in FAULT with zero torque and idle drivers, and a second campaign of the same seed draws the same faults") {
+  const Scenario base = parse_scenario(scenario_text("", 3.0), "campaign.toml");
+  CampaignSpec spec;
+  spec.runs = 150;
+  spec.seed = 11;
+  spec.window_s = 1.5;
+  const CampaignResult r = run_campaign(base, spec);
+  for (const CampaignCase& c : r.cases) {
+    INFO("run " << c.index << ": " << c.note << "\n" << fault_schedule_toml(c.faults));
+    CHECK(c.outcome != CampaignOutcome::kNeither);
+  }
+  // AND both outcomes occur (the draws reach both sides of what the firmware can bridge)
+  CHECK(r.count(CampaignOutcome::kBalanced) > 10);
+  CHECK(r.count(CampaignOutcome::kStopped) > 10);
+  // AND the draws are the seed's
+  CHECK(fault_schedule_toml(campaign_faults(spec, 17)) == fault_schedule_toml(r.cases[17].faults));
+  // AND a case file's entries load back to the same faults
+  const std::string again = fault_schedule_toml(
+      parse_scenario(scenario_text(fault_schedule_toml(r.cases[17].faults)), "case.toml").faults);
+  CHECK(again == fault_schedule_toml(r.cases[17].faults));
+}
+
+TEST_CASE("GIVEN bad [[fault]] entries WHEN loaded THEN one line naming the file, the line and the key") {
+  auto error_of = [](const std::string& faults) {
+    try {
+      parse_scenario(scenario_text(faults), "bad.toml");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(error_of("[[fault]]\nkind = \"solar_flare\"\ntime = 1\nduration = 1\n").starts_with(
+      "bad.toml:14: key 'fault[0].kind': unknown fault kind 'solar_flare' (expected one of imu_loss,"));
+  CHECK(error_of("[[fault]]\nkind = \"imu_loss\"\ntime = 1\n") == "bad.toml:13: key 'fault[0].duration': missing");
+  CHECK(error_of("[[fault]]\nkind = \"imu_loss\"\ntime = -1\nduration = 1\n") ==
+        "bad.toml:15: key 'fault[0].time': must not be negative");
+  CHECK(error_of("[[fault]]\nkind = \"imu_loss\"\ntime = 1\nduration = 1\nloss = 1.5\n") ==
+        "bad.toml:17: key 'fault[0].loss': must be a fraction in (0, 1]");
+  CHECK(error_of("[[fault]]\nkind = \"encoder_jump\"\ntime = 1\nduration = 1\ncounts = 5\n") ==
+        "bad.toml:13: key 'fault[0].wheel': missing");
+  CHECK(error_of("[[fault]]\nkind = \"driver_reset\"\ntime = 1\nduration = 1\nwheel = \"both\"\n") ==
+        "bad.toml:17: key 'fault[0].wheel': unknown wheel 'both' (this kind acts on one wheel: expected left or right)");
+  CHECK(error_of("[[fault]]\nkind = \"imu_jump\"\ntime = 1\nduration = 1\n") ==
+        "bad.toml:14: key 'fault[0].kind': imu_jump needs a nonzero 'gyro' or 'accel'");
+  CHECK(error_of("[[fault]]\nkind = \"babble\"\ntime = 1\nduration = 1\nframes = 1000\n").starts_with(
+      "bad.toml:17: key 'fault[0].frames':"));
+  CHECK(error_of("[[fault]]\nkind = \"encoder_wrap\"\nwheel = \"left\"\ncounts = 9\ntime = 1\n").starts_with(
+      "bad.toml:17: key 'fault[0].time': unknown key"));
+  CHECK(error_of("[[fault]]\nkind = \"bus_off\"\ntime = 1\nduration = 1\nloss = 0.5\n").starts_with(
+      "bad.toml:17: key 'fault[0].loss': unknown key"));
+  CHECK(error_of("[fault]\nkind = \"bus_off\"\n").starts_with("bad.toml:13: key 'fault': expected an array"));
 }
