@@ -68,7 +68,7 @@ struct FirmwareAppCounters {
   uint32_t unknown_frames = 0;    // an id nobody here listens to
   uint32_t lost_sync_ticks = 0;   // SYNC numbers skipped (lockstep)
   uint32_t drain_limited = 0;     // ticks whose drain() stopped at max_frames_per_tick
-  uint32_t repeated_syncs = 0;    // a SYNC not after the last one (duplicated, reordered): ignored
+  uint32_t repeated_syncs = 0;    // a SYNC of the same tick as the last one (duplicated): ignored
   uint32_t idle_resent = 0;       // FAULT sent idle again: a driver still reported closed loop
 };
 
@@ -251,11 +251,12 @@ class FirmwareAppT {
       sync_gap_ = 0;
       if (sync_seen_) {
         const auto ahead = static_cast<int32_t>(sync.value.tick - last_sync_);
-        if (ahead <= 0) {
-          ++counters_.repeated_syncs;  // never a second tick for one SYNC, never a step back
+        if (ahead == 0) {
+          ++counters_.repeated_syncs;  // a duplicate: never a second tick for one SYNC
           return false;
         }
-        sync_gap_ = static_cast<uint32_t>(ahead) - 1u;
+        // A step back is the time master restarting: the platform decides (twip-fw stops).
+        if (ahead > 0) sync_gap_ = static_cast<uint32_t>(ahead) - 1u;
         counters_.lost_sync_ticks += sync_gap_;
       }
       sync_seen_ = true;

@@ -33,7 +33,6 @@ BusController::BusController(PlantBusNode& node, const BusRunOptions& options, c
     : node_(node),
       options_(options),
       r_(scenario.plant.robot.r),
-      tick_s_(scenario.plant.tick_s),
       reference_speed_mps_(static_cast<float>(scenario.reference.speed_mps)) {
   if (options.play_timeline) operator_.emplace(scenario.commands, scenario.plant.tick_s);
 }
@@ -44,7 +43,7 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
   const bool lockstep = !opt.pace;
   const bool faults_active = released_ && t_s >= opt.fault_at_s;
   node_.set_faults_active(faults_active);
-  node_.set_fault_clock(released_ ? t_s - release_t_s_ : -1.0);
+  node_.set_fault_clock(released_ ? static_cast<int64_t>(tick_ - release_tick_) : -1);
   if (opt.on_tick) opt.on_tick(tick_, faults_active);
   if (!lockstep) {
     opt.pace();
@@ -77,7 +76,7 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
   }
   ++tick_;
   const FirmwareTrace& tr = node_.trace();
-  if (!released_ && tr.command.mode == Mode::kBalance) release_t_s_ = t_s + tick_s_;
+  if (!released_ && tr.command.mode == Mode::kBalance) release_tick_ = tick_;
   released_ = released_ || tr.command.mode == Mode::kBalance;
   const FirmwareReport report{tr.command.mode,        tr.position.pos_m,        tr.command.tau_cmd_nm,
                               tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,

@@ -70,12 +70,11 @@ class BusController {
   PlantBusNode& node_;
   const BusRunOptions& options_;
   double r_;
-  double tick_s_;
   float reference_speed_mps_;
   std::optional<TimelinePlayer> operator_;
   DriveCommandSender remote_;  // one counter for every drive frame the plant's side sends
   bool released_ = false;
-  double release_t_s_ = 0.0;  // simulated time of the first tick after the release ([[fault]] times count from it)
+  uint32_t release_tick_ = 0;  // the first tick after the release ([[fault]] times count from it)
   double offset_m_ = 0.0;
   uint32_t tick_ = 0;
 };

@@ -53,7 +53,8 @@ const char* fault_kind_name(FaultKind kind);
 std::optional<FaultKind> fault_kind_from_name(std::string_view name);
 
 // One [[fault]] entry. Times count from the release (the first tick the firmware reports
-// BALANCE), so an arming delay does not move a fault out of the run.
+// BALANCE), so an arming delay does not move a fault out of the run; the node rounds them
+// to whole ticks (a fault of duration D acts on round(D / tick) ticks).
 struct ScheduledFault {
   FaultKind kind = FaultKind::kImuLoss;
   double time_s = 0.0;      // s after release when the fault starts
@@ -65,10 +66,6 @@ struct ScheduledFault {
   int32_t counts = 0;       // encoder_jump: motor counts added; encoder_wrap: counts from the limit
   uint32_t frames = 0;      // babble: frames per tick
   uint32_t id = 0;          // babble: the babbler's 11-bit id
-
-  bool active_at(double t_since_release_s) const {
-    return t_since_release_s >= time_s && t_since_release_s < time_s + duration_s;
-  }
 };
 using FaultSchedule = std::vector<ScheduledFault>;
 

@@ -15,7 +15,7 @@ BusRunResult run_on_bus(const Scenario& s, hal::CanBus& bus, const BusRunOptions
   if (const char* bad = params.validate()) throw std::invalid_argument(std::string("bus node: bad ") + bad);
   if (const char* bad = opt.faults.validate()) throw std::invalid_argument(std::string("faults: bad ") + bad);
   PlantBusNode node(bus, params, opt.faults, s.run.seed);
-  node.set_schedule(s.faults);
+  node.set_schedule(s.faults, s.plant.tick_s);
   if (opt.tap) node.set_tap(opt.tap);
   BusRunResult result;
   wait_armed(node, opt.start_timeout_us);

@@ -60,9 +60,12 @@ PlantBusNode::PlantBusNode(hal::CanBus& bus, const Params& params, const BusFaul
       dice_(seed ^ kFaultDiceStream),
       schedule_dice_(seed ^ kScheduleDiceStream) {}
 
-void PlantBusNode::set_schedule(const FaultSchedule& schedule) {
+void PlantBusNode::set_schedule(const FaultSchedule& schedule, double tick_s) {
   schedule_ = schedule;
+  windows_.clear();
   for (const ScheduledFault& f : schedule_) {
+    const auto from = static_cast<int64_t>(std::llround(f.time_s / tick_s));
+    windows_.push_back(Window{from, from + static_cast<int64_t>(std::llround(f.duration_s / tick_s))});
     // The count starts `counts` from the int32 limit it wraps at (the count at power-up is 0).
     if (f.kind == FaultKind::kEncoderWrap)
       wrap_offset_[f.wheel] = f.counts > 0 ? kInt32Limit - f.counts : -kInt32Limit - 1 - f.counts;
@@ -70,18 +73,19 @@ void PlantBusNode::set_schedule(const FaultSchedule& schedule) {
 }
 
 const ScheduledFault* PlantBusNode::active(FaultKind kind, int wheel) const {
-  if (fault_clock_s_ < 0.0) return nullptr;
-  for (const ScheduledFault& f : schedule_) {
-    if (f.kind == kind && (wheel < 0 || f.wheel < 0 || f.wheel == wheel) && f.active_at(fault_clock_s_)) return &f;
+  if (fault_clock_ < 0) return nullptr;
+  for (size_t i = 0; i < schedule_.size(); ++i) {
+    const ScheduledFault& f = schedule_[i];
+    if (f.kind == kind && (wheel < 0 || f.wheel < 0 || f.wheel == wheel) && in_window(i)) return &f;
   }
   return nullptr;
 }
 
 int64_t PlantBusNode::encoder_offset(int wheel) const {
   int64_t off = wrap_offset_[wheel] + reset_offset_[wheel];
-  for (const ScheduledFault& f : schedule_) {
-    if (f.kind == FaultKind::kEncoderJump && f.wheel == wheel && fault_clock_s_ >= 0.0 && f.active_at(fault_clock_s_))
-      off += f.counts;
+  for (size_t i = 0; i < schedule_.size(); ++i) {
+    const ScheduledFault& f = schedule_[i];
+    if (f.kind == FaultKind::kEncoderJump && f.wheel == wheel && fault_clock_ >= 0 && in_window(i)) off += f.counts;
   }
   return off;
 }

@@ -69,11 +69,11 @@ class PlantBusNode {
   // Faults act only while active (the caller switches them on, e.g. some time after release).
   void set_faults_active(bool active) { faults_active_ = active; }
 
-  // A scenario's [[fault]] entries, acting on the clock set_fault_clock() gives; the
-  // encoder_wrap entries apply from now on.
-  void set_schedule(const FaultSchedule& schedule);
-  // Seconds since release of the tick about to be published (< 0: not released yet).
-  void set_fault_clock(double t_since_release_s) { fault_clock_s_ = t_since_release_s; }
+  // A scenario's [[fault]] entries, acting on the clock set_fault_clock() gives, their
+  // times rounded to whole ticks of `tick_s`; the encoder_wrap entries apply from now on.
+  void set_schedule(const FaultSchedule& schedule, double tick_s);
+  // Ticks since release of the tick about to be published (< 0: not released yet).
+  void set_fault_clock(int64_t ticks_since_release) { fault_clock_ = ticks_since_release; }
   // The last publish() sent SYNC: the lockstep firmware runs a tick and answers it.
   bool sync_sent() const { return sync_sent_; }
 
@@ -153,9 +153,16 @@ class PlantBusNode {
   PlantBusCounters counters_{};
   std::function<void(const hal::CanFrame&)> tap_;
 
+  struct Window {
+    int64_t from = 0;  // first tick after release the fault acts on
+    int64_t until = 0; // first tick it no longer does
+  };
+  bool in_window(size_t i) const { return fault_clock_ >= windows_[i].from && fault_clock_ < windows_[i].until; }
+
   FaultSchedule schedule_;
+  std::vector<Window> windows_;  // one per schedule_ entry
   FaultDice schedule_dice_;
-  double fault_clock_s_ = -1.0;
+  int64_t fault_clock_ = -1;
   bool sync_sent_ = false;
   bool reorder_hold_ = false;                      // this tick's sensor frames are held back
   std::vector<hal::CanFrame> held_;                // reorder: the held tick's frames

@@ -90,7 +90,7 @@ FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& par
       app_(bus_.firmware(), checked_app(params)),
       node_(bus_.plant(), checked_node(scenario), BusFaults{}, scenario.run.seed),
       controller_(node_, options_, scenario) {
-  node_.set_schedule(scenario.faults);
+  node_.set_schedule(scenario.faults, scenario.plant.tick_s);
   app_.start();
   node_.drain();
   if (!node_.armed()) throw std::logic_error("in-process firmware: the drivers were not armed at start");

@@ -37,3 +37,11 @@ endif()
 # Scheduled bus faults against the in-process firmware (the lockstep plant's bus node).
 twip_add_test(hil_bus_fault_test LABEL unit SOURCES bus_fault_test.cpp LIBS twip_sim TIMEOUT 300)
 target_include_directories(hil_bus_fault_test PRIVATE ${PROJECT_SOURCE_DIR})
+if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
+  twip_add_test(hil_fault_lockstep_test LABEL hil SOURCES fault_lockstep_hil_test.cpp TIMEOUT 300)
+  target_compile_definitions(hil_fault_lockstep_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>"
+    TWIP_SIM_BIN="$<TARGET_FILE:twip-sim>")
+  target_include_directories(hil_fault_lockstep_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_fault_lockstep_test twip-fw twip-plant twip-sim)
+endif()

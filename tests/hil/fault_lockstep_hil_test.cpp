@@ -1,0 +1,145 @@
+// Scheduled faults in lockstep HIL: twip-plant injects a scenario's [[fault]] entries with
+// the same bus node twip-sim runs in process, so the run log is twip-sim's byte for byte;
+// the plant's candump holds every frame of the run (lockstep never drops a line).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/hil/hil_fixture.hpp"
+
+using namespace twip::test;
+
+namespace {
+
+constexpr int kModeColumn = 16;
+
+const char* kFaultScenario = R"([terrain]
+kind = "flat"
+[initial]
+x = 0
+theta_b = 0.05
+[reference]
+speed = 0.2
+[controller]
+kind = "lqr"
+[run]
+duration = 4.0
+seed = 3
+[[fault]]
+kind = "babble"
+time = 0.2
+duration = 0.1
+frames = 20
+[[fault]]
+kind = "duplicate"
+time = 0.4
+duration = 0.1
+[[fault]]
+kind = "reorder"
+time = 0.6
+duration = 0.1
+[[fault]]
+kind = "imu_loss"
+time = 0.8
+duration = 0.004
+[[fault]]
+kind = "torque_loss"
+time = 1.0
+duration = 0.02
+[[fault]]
+kind = "sync_pause"
+time = 1.2
+duration = 0.002
+[[fault]]
+kind = "imu_jump"
+time = 1.4
+duration = 0.003
+gyro = 10
+[[fault]]
+kind = "bus_off"
+time = 2.0
+duration = 0.05
+)";
+
+int first_row_in(const std::vector<std::vector<std::string>>& rows, const std::string& mode) {
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].size() > kModeColumn && rows[i][kModeColumn] == mode) return static_cast<int>(i);
+  return -1;
+}
+
+int held_ticks(const std::string& plant_out) {
+  std::smatch m;
+  if (!std::regex_search(plant_out, m, std::regex(R"(ticks after (\d+) held)"))) return -1;
+  return std::stoi(m[1].str());
+}
+
+}  // namespace
+
+TEST_CASE("GIVEN a scenario with eight scheduled faults WHEN run in lockstep over UDP THEN the log equals twip-sim's in-process run byte for byte, the candump holds every injected frame, and after the bus-off FAULT every torque is zero and both axes go idle") {
+  const std::string dir = scratch_dir("faults");
+  const std::string scenario = dir + "/faults.toml";
+  std::ofstream(scenario) << kFaultScenario;
+  {
+    ChildProcess sim({TWIP_SIM_BIN, "run", scenario, "--out", dir + "/sim", "--no-plots"});
+    const auto rc = sim.wait(120s);
+    INFO("twip-sim: " << sim.out() << sim.err());
+    REQUIRE(rc.has_value());
+    REQUIRE(*rc == 0);
+  }
+  HilPair p = start_lockstep(scenario, {"--log", dir + "/run.csv", "--candump", dir + "/plant.candump"}, {});
+  const auto plant_rc = p.plant->wait(120s);
+  const auto fw_rc = p.fw->wait(5s);
+  INFO("plant: " << p.plant->out() << p.plant->err());
+  INFO("fw: " << p.fw->out() << p.fw->err());
+  REQUIRE(plant_rc.has_value());
+  REQUIRE(fw_rc.has_value());
+  CHECK(*plant_rc == 0);
+  CHECK(*fw_rc == 0);
+
+  const std::string hil = read_file(dir + "/run.csv");
+  const std::string in_process = read_file(dir + "/sim/faults/lqr.csv");
+  REQUIRE(in_process.size() > 1000);
+  CHECK(hil == in_process);
+
+  // THEN the run reached FAULT after the bus-off began (2 s after the release)
+  const auto rows = csv_rows(hil);
+  const int release = first_row_in(rows, "balance");
+  const int fault = first_row_in(rows, "fault");
+  REQUIRE(release >= 0);
+  REQUIRE(fault >= 0);
+  CHECK(fault - release >= 2000 + 5);
+  CHECK(fault - release <= 2000 + 7);
+  // AND no FAULT before it: the seven faults before the bus-off were bridged
+  for (int i = release; i < fault; ++i) CHECK(rows[static_cast<size_t>(i)][kModeColumn] == "balance");
+
+  const int held = held_ticks(p.plant->out());
+  REQUIRE(held >= 0);
+  const auto lines = candump_lines(read_file(dir + "/plant.candump"));
+  int babble = 0, syncs = 0, torques_after = 0, nonzero_after = 0;
+  bool left_idle = false, right_idle = false;
+  const uint64_t fault_us = static_cast<uint64_t>(held + fault) * 1000u;
+  for (const DumpLine& d : lines) {
+    if (d.id == 0x7F0) ++babble;
+    if (d.id == 0x080) ++syncs;
+    if (d.time_us < fault_us) continue;
+    if (d.id == 0x02E || d.id == 0x04E) {
+      ++torques_after;
+      if (!zero_torque(d.data)) ++nonzero_after;
+    }
+    if (d.id == 0x027 && d.data == "0100000000000000") left_idle = true;
+    if (d.id == 0x047 && d.data == "0100000000000000") right_idle = true;
+  }
+  // AND the candump holds the babbler's 20 frames a tick for 100 ticks, and one SYNC a tick
+  // (held ticks included) but for the 2 paused, plus the 100 duplicates
+  CHECK(babble == 2000);
+  const int ticks = static_cast<int>(rows.size());
+  CHECK(syncs == held + ticks - 2 + 100);
+  CHECK(torques_after > 0);
+  CHECK(nonzero_after == 0);
+  CHECK(left_idle);
+  CHECK(right_idle);
+  CHECK(p.plant->out().find("faults: ") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
