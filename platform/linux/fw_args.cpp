@@ -48,6 +48,12 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw FwUsageError(f + ": needs a value");
       return args[++i];
     };
+    // A file flag given an empty name is a mistake (an unset shell variable), not "no file".
+    const auto file_value = [&]() -> const std::string& {
+      const std::string& v = value();
+      if (v.empty()) throw FwUsageError(f + ": needs a file name, got an empty one");
+      return v;
+    };
     if (f == "--help" || f == "-h") {
       a.help = true;
     } else if (f == "--bus") {
@@ -59,13 +65,13 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
     } else if (f == "--lockstep") {
       a.lockstep = true;
     } else if (f == "--log") {
-      a.log_file = value();
+      a.log_file = file_value();
     } else if (f == "--candump") {
-      a.candump_file = value();
+      a.candump_file = file_value();
     } else if (f == "--duration") {
       a.duration_s = flag_seconds<FwUsageError>(f, value());
     } else if (f == "--scenario") {
-      a.scenario_file = value();
+      a.scenario_file = file_value();
     } else if (f == "--speed") {
       a.speed_mps = number(f, value());
       const double limit = ReferenceGenerator::Params{}.max_speed_mps;

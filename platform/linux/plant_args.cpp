@@ -46,18 +46,24 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw PlantUsageError(f + ": needs a value");
       return args[++i];
     };
+    // A file flag given an empty name is a mistake (an unset shell variable), not "no file".
+    const auto file_value = [&]() -> const std::string& {
+      const std::string& v = value();
+      if (v.empty()) throw PlantUsageError(f + ": needs a file name, got an empty one");
+      return v;
+    };
     if (f == "--help" || f == "-h") {
       a.help = true;
     } else if (f == "--scenario") {
-      a.scenario_file = value();
+      a.scenario_file = file_value();
     } else if (f == "--bus") {
       a.bus = value();
     } else if (f == "--lockstep") {
       a.lockstep = true;
     } else if (f == "--log") {
-      a.log_file = value();
+      a.log_file = file_value();
     } else if (f == "--candump") {
-      a.candump_file = value();
+      a.candump_file = file_value();
     } else if (f == "--seed") {
       a.seed = whole(f, value(), 0, 4294967295.0);
     } else if (f == "--duration") {
