@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   toml::table doc;
   try {
-    doc = toml::parse(text, kFile);
+    doc = toml::parse(text, std::string_view(kFile));
   } catch (const toml::parse_error&) {
     return 0;  // the TOML parser's own (the loaders make one line of it)
   }
