@@ -131,9 +131,10 @@ int run(const PlantArgs& a) {
                 static_cast<unsigned long long>(b.malformed_frames), static_cast<unsigned long long>(b.unknown_frames),
                 r.firmware_idled ? "idled the drivers" : "did NOT idle the drivers");
     if (!s.faults.empty())
-      std::printf("twip-plant: faults: %zu scheduled; %llu frames kept off the bus or ignored, %llu added\n",
+      std::printf("twip-plant: faults: %zu scheduled; %llu frames kept off the bus or ignored, %llu added, %llu "
+                  "encoder count wraps\n",
                   s.faults.size(), static_cast<unsigned long long>(b.fault_dropped),
-                  static_cast<unsigned long long>(b.fault_extra));
+                  static_cast<unsigned long long>(b.fault_extra), static_cast<unsigned long long>(b.encoder_wraps));
     if (operator_bus) std::printf("twip-plant: relayed %llu operator frames\n", static_cast<unsigned long long>(operator_frames));
   } catch (const sim::FirmwareLost& e) {
     std::cerr << "twip-plant: " << e.what() << "\n";

@@ -3,6 +3,8 @@
 // the plant's candump holds every frame of the run (lockstep never drops a line).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -21,7 +23,7 @@ kind = "flat"
 x = 0
 theta_b = 0.05
 [reference]
-speed = 0.2
+speed = 0.3
 [controller]
 kind = "lqr"
 [run]
@@ -141,5 +143,42 @@ TEST_CASE("GIVEN a scenario with eight scheduled faults WHEN run in lockstep ove
   CHECK(left_idle);
   CHECK(right_idle);
   CHECK(p.plant->out().find("faults: ") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("GIVEN ODrive 0.5 drivers whose counts start 3000 counts from the int32 limit WHEN the robot drives across it in lockstep THEN both counts wrap, it keeps balancing, and its position follows the run without the wrap") {
+  const std::string dir = scratch_dir("wrap");
+  std::string base = kFaultScenario;
+  base = base.substr(0, base.find("[[fault]]"));
+  std::ofstream(dir + "/nowrap.toml") << base;
+  // The left motor counts up driving forward, the right (mirrored) down.
+  std::ofstream(dir + "/wrap.toml") << base << "[[fault]]\nkind = \"encoder_wrap\"\nwheel = \"left\"\ncounts = 3000\n"
+                                    << "[[fault]]\nkind = \"encoder_wrap\"\nwheel = \"right\"\ncounts = -3000\n";
+  std::vector<std::vector<std::string>> rows[2];
+  int i = 0;
+  for (const std::string name : {"wrap", "nowrap"}) {
+    CAPTURE(name);
+    const std::string log = dir + "/" + name + ".csv";
+    HilPair p = start_lockstep(dir + "/" + name + ".toml", {"--log", log, "--odrive", "0.5"}, {"--odrive", "0.5"});
+    const auto plant_rc = p.plant->wait(120s);
+    const auto fw_rc = p.fw->wait(5s);
+    INFO("plant: " << p.plant->out() << p.plant->err());
+    REQUIRE(plant_rc.has_value());
+    REQUIRE(fw_rc.has_value());
+    CHECK(*plant_rc == 0);
+    CHECK(p.plant->out().find("no fall") != std::string::npos);
+    if (name == "wrap") CHECK(p.plant->out().find(", 2 encoder count wraps") != std::string::npos);
+    rows[i++] = csv_rows(read_file(log));
+  }
+  REQUIRE(rows[0].size() == rows[1].size());
+  REQUIRE(rows[0].size() == 4000);
+  constexpr int kPosColumn = 10;
+  double worst = 0.0;
+  for (size_t k = 0; k < rows[0].size(); ++k) {
+    CHECK(rows[0][k][kModeColumn] == "balance");
+    worst = std::max(worst, std::fabs(std::stod(rows[0][k][kPosColumn]) - std::stod(rows[1][k][kPosColumn])));
+  }
+  // THEN the same run but for float rounding (the count's phase within a turn differs)
+  CHECK(worst < 1e-4);
   std::filesystem::remove_all(dir);
 }
