@@ -85,7 +85,7 @@ int64_t PlantBusNode::encoder_offset(int wheel) const {
   int64_t off = wrap_offset_[wheel] + reset_offset_[wheel];
   for (size_t i = 0; i < schedule_.size(); ++i) {
     const ScheduledFault& f = schedule_[i];
-    if (f.kind == FaultKind::kEncoderJump && f.wheel == wheel && fault_clock_ >= 0 && in_window(i)) off += f.counts;
+    if (f.kind == FaultKind::kEncoderJump && f.wheel == wheel && in_window(i)) off += f.counts;
   }
   return off;
 }
@@ -150,7 +150,7 @@ void PlantBusNode::update_resets() {
 void PlantBusNode::apply_imu_faults(protocol::ImuRaw& raw) {
   const protocol::ImuRaw real = raw;
   if (active(FaultKind::kImuStuck) != nullptr) {
-    if (!stuck_held_) stuck_held_ = true;
+    stuck_held_ = true;
     raw.gyro = last_raw_.gyro;
     raw.accel = last_raw_.accel;
   } else {
@@ -216,8 +216,7 @@ void PlantBusNode::publish(uint32_t tick, const SensorFrame& frame, bool sync) {
   trace_.complete = false;
   trace_parts_ = 0;
   update_resets();
-  const bool reorder = active(FaultKind::kReorder) != nullptr;
-  reorder_hold_ = reorder && !reorder_hold_ && held_.empty();
+  reorder_hold_ = active(FaultKind::kReorder) != nullptr && !reorder_hold_ && held_.empty();
 
   for (int w = 0; w < kWheelCount; ++w) {
     if (!frame.wheel[w].fresh) continue;
