@@ -3,8 +3,12 @@
 // targets of the loader and the argument parsers.
 
 #include <cctype>
+#include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "fuzz_input.hpp"
 
 namespace twip::fuzz {
 
@@ -26,6 +30,13 @@ inline bool scenario_error_shape(std::string_view msg, std::string_view file) {
   rest.remove_prefix(7);
   const std::size_t close = rest.find("': ");
   return close != std::string_view::npos && close > 0 && rest.size() > close + 3;
+}
+
+// A loader's ScenarioError must have that shape: else the input is a reproducer.
+inline void check_scenario_error(const char* what, std::string_view file) {
+  if (scenario_error_shape(what, file)) return;
+  std::fprintf(stderr, "bad error line: %s\n", what);
+  property_failed("a ScenarioError of one line naming file, line and key", __FILE__, __LINE__);
 }
 
 // The input as argv (without argv[0]): arguments separated by NUL bytes.

@@ -25,10 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     s = sim::parse_scenario(text, kFile);
   } catch (const sim::ScenarioError& e) {
-    if (!fuzz::scenario_error_shape(e.what(), kFile)) {
-      std::fprintf(stderr, "bad error line: %s\n", e.what());
-      fuzz::property_failed("a ScenarioError of one line naming file, line and key", __FILE__, __LINE__);
-    }
+    fuzz::check_scenario_error(e.what(), kFile);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "unexpected exception: %s\n", e.what());

@@ -15,8 +15,6 @@ using namespace twip::test;
 
 namespace {
 
-constexpr int kModeColumn = 16;
-
 const char* kFaultScenario = R"([terrain]
 kind = "flat"
 [initial]
@@ -64,18 +62,6 @@ kind = "bus_off"
 time = 2.0
 duration = 0.05
 )";
-
-int first_row_in(const std::vector<std::vector<std::string>>& rows, const std::string& mode) {
-  for (size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].size() > kModeColumn && rows[i][kModeColumn] == mode) return static_cast<int>(i);
-  return -1;
-}
-
-int held_ticks(const std::string& plant_out) {
-  std::smatch m;
-  if (!std::regex_search(plant_out, m, std::regex(R"(ticks after (\d+) held)"))) return -1;
-  return std::stoi(m[1].str());
-}
 
 }  // namespace
 

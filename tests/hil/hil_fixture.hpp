@@ -88,6 +88,24 @@ inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   return rows;
 }
 
+// The run log's mode column (DESIGN.md section 5 layout).
+inline constexpr int kModeColumn = 16;
+
+// First run-log row in `mode`, or -1.
+inline int first_row_in(const std::vector<std::vector<std::string>>& rows, const std::string& mode) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].size() > kModeColumn && rows[i][kModeColumn] == mode) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// The ticks twip-plant held the robot before the release, from its summary line, or -1.
+inline int held_ticks(const std::string& plant_out) {
+  std::smatch m;
+  if (!std::regex_search(plant_out, m, std::regex(R"(ticks after (\d+) held)"))) return -1;
+  return std::stoi(m[1].str());
+}
+
 // One candump -L line: time in us, id, data hex.
 struct DumpLine {
   uint64_t time_us = 0;  // simulated time: the line's stamp less the log's epoch base

@@ -14,22 +14,7 @@ using namespace twip::test;
 
 namespace {
 
-constexpr int kModeColumn = 16;
 constexpr int kTimeColumn = 0;
-
-// First run-log row in `mode`, or -1.
-int first_row_in(const std::vector<std::vector<std::string>>& rows, const std::string& mode) {
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].size() > kModeColumn && rows[i][kModeColumn] == mode) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-int held_ticks(const std::string& plant_out) {
-  std::smatch m;
-  if (!std::regex_search(plant_out, m, std::regex(R"(ticks after (\d+) held)"))) return -1;
-  return std::stoi(m[1].str());
-}
 
 // Runs a pair to the end; both must exit 0 within the bound.
 void run_to_end(HilPair& p, std::chrono::milliseconds bound) {

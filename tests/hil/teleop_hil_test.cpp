@@ -85,11 +85,6 @@ std::vector<int> link_counters(const std::string& fw_out) {
   return v;
 }
 
-int held_ticks(const std::string& plant_out) {
-  std::smatch m;
-  if (!std::regex_search(plant_out, m, std::regex(R"((\d+) ticks after (\d+) held)"))) return -1;
-  return std::stoi(m[2].str());
-}
 
 }  // namespace
 
