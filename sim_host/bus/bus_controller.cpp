@@ -43,6 +43,7 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
   const bool lockstep = !opt.pace;
   const bool faults_active = released_ && t_s >= opt.fault_at_s;
   node_.set_faults_active(faults_active);
+  node_.set_fault_clock(released_ ? static_cast<int64_t>(tick_ - release_tick_) : -1);
   if (opt.on_tick) opt.on_tick(tick_, faults_active);
   if (!lockstep) {
     opt.pace();
@@ -72,19 +73,24 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
       case PlantBusNode::Wait::kBusError:
         throw FirmwareLost("lost the firmware: the bus failed at tick " + std::to_string(tick_));
     }
-    if (!node_.trace().complete)
+    if (!node_.trace().complete && node_.sync_sent())
       throw FirmwareLost("the firmware sent no trace frames for tick " + std::to_string(tick_) +
                          " (twip-fw must not run with --no-trace in lockstep)");
   }
   ++tick_;
   const FirmwareTrace& tr = node_.trace();
+  if (!released_ && tr.command.mode == Mode::kBalance) release_tick_ = tick_;
   released_ = released_ || tr.command.mode == Mode::kBalance;
   const FirmwareReport report{tr.command.mode,        tr.position.pos_m,        tr.command.tau_cmd_nm,
                               tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,
                               tr.estimate.alpha_hat_rad, tr.yaw.yaw_rate_ref_radps};
   TickDecision d = firmware_decision(report, released_, r_, plant, offset_m_);
-  // A disabled loop sends +0 and -0 Nm (mirrored motor): the plant gets exact zeros, as in process.
-  if (tr.command.enable) d.tau_nm = node_.drivers().wheel_torque(node_.motor_torque_nm());
+  // The plant gets what the drivers apply: a disabled loop's torque, or an input a driver
+  // holds while the firmware's frames do not reach it (a fault). A disabled loop sends +0
+  // and -0 Nm (mirrored motor): zeros reach the plant as exact +0, as in process.
+  d.tau_nm = node_.drivers().wheel_torque(node_.motor_torque_nm());
+  if (!tr.command.enable)
+    for (double& t : d.tau_nm) t = t == 0.0 ? 0.0 : t;
   return d;
 }
 

@@ -74,6 +74,7 @@ class BusController {
   std::optional<TimelinePlayer> operator_;
   DriveCommandSender remote_;  // one counter for every drive frame the plant's side sends
   bool released_ = false;
+  uint32_t release_tick_ = 0;  // the first tick after the release ([[fault]] times count from it)
   double offset_m_ = 0.0;
   uint32_t tick_ = 0;
 };

@@ -20,9 +20,11 @@
 #include <deque>
 #include <functional>
 #include <utility>
+#include <vector>
 
 #include "firmware/loop/control_output.hpp"
 #include "firmware/loop/sensor_frame.hpp"
+#include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
@@ -48,6 +50,10 @@ struct PlantBusCounters {
   uint64_t sensor_dropped = 0;     // sensor frames not sent (fault injection)
   uint64_t torque_dropped = 0;     // torque frames ignored (fault injection)
   uint64_t send_failed = 0;        // sends the bus refused
+  uint64_t fault_dropped = 0;      // frames a scheduled fault kept off the bus (bus-off, a
+                                   // rebooting driver, SYNC paused) or ignored on arrival
+  uint64_t fault_extra = 0;        // frames a scheduled fault added (duplicates, a babbler)
+  uint64_t encoder_wraps = 0;      // a driver's count passed the int32 limit
 };
 
 class PlantBusNode {
@@ -63,6 +69,14 @@ class PlantBusNode {
 
   // Faults act only while active (the caller switches them on, e.g. some time after release).
   void set_faults_active(bool active) { faults_active_ = active; }
+
+  // A scenario's [[fault]] entries, acting on the clock set_fault_clock() gives, their
+  // times rounded to whole ticks of `tick_s`; the encoder_wrap entries apply from now on.
+  void set_schedule(const FaultSchedule& schedule, double tick_s);
+  // Ticks since release of the tick about to be published (< 0: not released yet).
+  void set_fault_clock(int64_t ticks_since_release) { fault_clock_ = ticks_since_release; }
+  // The last publish() sent SYNC: the lockstep firmware runs a tick and answers it.
+  bool sync_sent() const { return sync_sent_; }
 
   // The frames of tick `tick` from the sensor models' frame; SYNC(tick) last when `sync`.
   void publish(uint32_t tick, const SensorFrame& frame, bool sync);
@@ -86,6 +100,8 @@ class PlantBusNode {
 
   // Both axes in closed-loop torque control, as the firmware commanded.
   bool armed() const;
+  // No axis in closed-loop control (both idle, or never armed).
+  bool all_idle() const;
   // Both axes commanded to idle since the last arming.
   bool idled() const;
   // Motor torque each driver applies now: its held input in closed loop, else zero.
@@ -110,7 +126,15 @@ class PlantBusNode {
   };
 
   void send(const hal::CanFrame& frame);
-  void send_sensor(uint32_t tick, const hal::CanFrame& frame);
+  void send_wire(const hal::CanFrame& frame);  // past the plant's controller: duplicates only
+  void send_sensor(uint32_t tick, const hal::CanFrame& frame, bool imu);
+  void flush_sensors();
+  void apply_imu_faults(protocol::ImuRaw& raw);
+  void update_resets();
+  void babble();
+  const ScheduledFault* active(FaultKind kind, int wheel = -1) const;
+  bool rebooting(int wheel) const { return active(FaultKind::kDriverReset, wheel) != nullptr; }
+  int64_t encoder_offset(int wheel) const;
   void send_heartbeats(uint32_t tick);
   void send_garbage();
   void take(const hal::CanFrame& frame);
@@ -132,6 +156,26 @@ class PlantBusNode {
   uint8_t trace_parts_ = 0;
   PlantBusCounters counters_{};
   std::function<void(const hal::CanFrame&)> tap_;
+
+  struct Window {
+    int64_t from = 0;  // first tick after release the fault acts on
+    int64_t until = 0; // first tick it no longer does
+  };
+  bool in_window(size_t i) const { return fault_clock_ >= windows_[i].from && fault_clock_ < windows_[i].until; }
+
+  FaultSchedule schedule_;
+  std::vector<Window> windows_;  // one per schedule_ entry
+  FaultDice schedule_dice_;
+  int64_t fault_clock_ = -1;
+  bool sync_sent_ = false;
+  bool reorder_hold_ = false;                      // this tick's sensor frames are held back
+  std::vector<hal::CanFrame> held_;                // reorder: the held tick's frames
+  std::array<bool, kWheelCount> was_rebooting_{};  // a reset was under way at the last publish
+  std::array<int64_t, kWheelCount> reset_offset_{};  // counts that put a reset driver's position at 0
+  std::array<int64_t, kWheelCount> wrap_offset_{};   // encoder_wrap's counts
+  std::array<int64_t, kWheelCount> raw_count_{};     // the driver's count before offsets, last publish
+  bool stuck_held_ = false;
+  protocol::ImuRaw last_raw_{};  // the IMU sample sent last tick (imu_stuck repeats it)
 };
 
 }  // namespace twip::sim
