@@ -33,7 +33,7 @@ constexpr std::array kEnvelope{
     PhysicalRange{"motor.lag", 0.0, 0.1, "s", "a torque loop slower than 100 control ticks is not a torque source"},
     PhysicalRange{"motor.coulomb", 0.0, 50.0, "N m", "dry friction of a geared motor at most"},
     PhysicalRange{"motor.coulomb_width", 1e-4, 100.0, "rad/s", "the smoothing of the friction's sign"},
-    PhysicalRange{"sensors.noise", 0.0, 100.0, "x", "at most 100 x a BMI088's noise"},
+    PhysicalRange{"sensors.noise", 0.1, 100.0, "x", "0.1 to 100 x a BMI088's noise; below 0.1 the quantised samples repeat exactly, which the firmware takes for a stuck IMU"},
     PhysicalRange{"sensors.gyro_bias", -1.0, 1.0, "rad/s", "per axis; a BMI088 is within 0.0175"},
     PhysicalRange{"sensors.accel_bias", -10.0, 10.0, "m/s^2", "per axis; a BMI088 is within 0.2"},
     PhysicalRange{"sensors.mount", -3.0, 3.0, "m", "the IMU on the body, within its length"},

@@ -83,6 +83,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
 
   RunResult result;
   result.start_energy_j = plant.energy_j();
+  const int max_hold_ticks = static_cast<int>(std::ceil(kMaxHold_s / s.plant.tick_s));
   while (result.ticks < ticks) {
     const PlantState x = plant.state();
     const PlantKinematics kin = plant.kinematics();
@@ -93,9 +94,10 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
     const double t = plant.time_s();
     const TickDecision d = controller(sensors.update(x, kin), t, x, kin);
     if (d.hold) {
-      if (++result.held_ticks > kMaxHoldTicks)
+      if (++result.held_ticks > max_hold_ticks)
         throw ScenarioError(s.path + ": the controller never released the robot (still held after " +
-                            std::to_string(kMaxHoldTicks) + " ticks)");
+                            std::to_string(max_hold_ticks) + " ticks, " + std::to_string(static_cast<int>(kMaxHold_s)) +
+                            " s: the firmware never got ready to arm)");
       continue;
     }
     plant.step(d.tau_nm);

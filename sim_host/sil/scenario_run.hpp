@@ -21,8 +21,9 @@ namespace twip::sim {
 
 // Beyond horizontal the planar model no longer describes a robot: the body is on the ground.
 inline constexpr double kFallTiltRad = 1.5707963267948966;
-// A controller that has not released the robot after this many held ticks never will.
-inline constexpr int kMaxHoldTicks = 5000;
+// A controller that has not released the robot after this long holding it never will (the
+// firmware's IMU calibration needs 2 s of a still robot before an arm press can land).
+inline constexpr double kMaxHold_s = 10.0;
 
 // What a controller decides in one tick and what the log records of it.
 struct TickDecision {
@@ -88,7 +89,7 @@ TickController scenario_controller(const Scenario& scenario);
 using RowSink = std::function<void(const RunLogRow& row)>;
 
 // Throws ScenarioError when the plant rejects the scenario (one line naming the file), or
-// the controller holds the robot for more than kMaxHoldTicks. `log` may be null.
+// the controller holds the robot for more than kMaxHold_s. `log` may be null.
 RunResult run_scenario(const Scenario& scenario, const TickController& controller, RunLog* log,
                        const RowSink& sink = {});
 

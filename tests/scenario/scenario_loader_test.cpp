@@ -62,7 +62,7 @@ lag = 0.005
 coulomb = 0.2
 coulomb_width = 0.1
 [sensors]
-noise = 0
+noise = 0.5
 gyro_bias = [0.0, 0.01, 0.0]
 accel_bias = [0.1, 0.0, -0.1]
 mount = [0.3, 0.02]
@@ -80,8 +80,8 @@ encoder_offset = 2147483600
   CHECK(s.plant.motor.lag_tau_s == 0.005);
   CHECK(s.plant.motor.coulomb_nm == 0.2);
   CHECK(s.plant.motor.coulomb_width_radps == 0.1);
-  CHECK(s.sensors.imu.gyro_noise_density == 0.0);
-  CHECK(s.sensors.wheel.velocity_noise_radps == 0.0);
+  CHECK(s.sensors.imu.gyro_noise_density == doctest::Approx(0.5 * 2.4435e-4));
+  CHECK(s.sensors.wheel.velocity_noise_radps == doctest::Approx(0.5 * 0.02));
   CHECK(s.sensors.imu.gyro_bias_radps[1] == 0.01);
   CHECK(s.sensors.imu.accel_bias_mps2[2] == -0.1);
   CHECK(s.sensors.imu.mount_along_m == 0.3);
