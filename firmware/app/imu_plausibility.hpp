@@ -3,7 +3,7 @@
 // from the last accepted sample than the body can move in one sample is not used (handed on
 // as not fresh, and counted). The supervisor then sees an IMU that went quiet: a short burst
 // is bridged like lost frames, a long one faults as kImuStale
-// (Supervisor::Params::max_stale_ticks). After reanchor_samples rejected samples in a row
+// (Supervisor::Params::max_stale_s). After reanchor_samples rejected samples in a row
 // the new level becomes the reference, so a robot that has faulted can be reset. (A stuck
 // IMU behind a live CAN interface is CanImu's check.)
 

@@ -1,5 +1,6 @@
 #include "firmware/supervisor/supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace twip {
@@ -34,7 +35,9 @@ bool any_driver_fault(const SensorFrame& f) {
 
 const char* Supervisor::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";
-  if (boot_fresh_ticks < 1u) return "boot_fresh_ticks";
+  // At least one tick of fresh sensors; at most a second of silence before a fault.
+  if (!(boot_fresh_s >= dt_s) || !(boot_fresh_s <= 10.0f)) return "boot_fresh_s";
+  if (!(max_stale_s >= 0.0f) || !(max_stale_s <= 1.0f)) return "max_stale_s";
   if (overrun_fault_ticks < 1u) return "overrun_fault_ticks";
   if (!(tilt_limit_rad > 0.0f) || !(tilt_limit_rad < 1.5707964f)) return "tilt_limit_rad";
   if (!(balance_entry_rad > 0.0f) || !(balance_entry_rad < tilt_limit_rad)) return "balance_entry_rad";
@@ -47,11 +50,18 @@ const char* Supervisor::Params::validate() const {
 
 Supervisor::Supervisor() : Supervisor(Params{}) {}
 
+namespace {
+// A duration of `params` in its ticks; 0 for parameters that fail validation (never used then).
+uint32_t ticks_of(const Supervisor::Params& params, float duration_s) {
+  return params.validate() == nullptr ? static_cast<uint32_t>(std::lround(duration_s / params.dt_s)) : 0u;
+}
+}  // namespace
+
 Supervisor::Supervisor(const Params& params)
     : params_(params),
-      disarm_hold_ticks_(params.validate() == nullptr
-                             ? static_cast<uint32_t>(std::lround(params.disarm_hold_s / params.dt_s))
-                             : 0u) {}
+      disarm_hold_ticks_(ticks_of(params, params.disarm_hold_s)),
+      boot_fresh_ticks_(std::max(1u, ticks_of(params, params.boot_fresh_s))),
+      max_stale_ticks_(ticks_of(params, params.max_stale_s)) {}
 
 void Supervisor::reset() {
   mode_ = Mode::kBoot;
@@ -80,9 +90,9 @@ void Supervisor::count_ticks(const SensorFrame& frame) {
 FaultCode Supervisor::cause(const SensorFrame& frame, float theta_b_rad) const {
   if (!frame_finite(frame) || !std::isfinite(theta_b_rad)) return FaultCode::kNonFiniteInput;
   if (any_driver_fault(frame)) return FaultCode::kMotorDriver;
-  if (imu_stale_ticks_ > params_.max_stale_ticks) return FaultCode::kImuStale;
+  if (imu_stale_ticks_ > max_stale_ticks_) return FaultCode::kImuStale;
   for (uint32_t n : encoder_stale_ticks_) {
-    if (n > params_.max_stale_ticks) return FaultCode::kEncoderStale;
+    if (n > max_stale_ticks_) return FaultCode::kEncoderStale;
   }
   if (overrun_ticks_ >= params_.overrun_fault_ticks) return FaultCode::kOverrun;
   if (std::fabs(theta_b_rad) > params_.tilt_limit_rad) return FaultCode::kTilt;
@@ -153,7 +163,7 @@ Mode Supervisor::update(const SensorFrame& frame, const Input& in, ModeRequest r
       case Mode::kBoot:
         // Sensors may start late: BOOT waits for them instead of faulting.
         healthy_ticks_ = (now == FaultCode::kNone && all_fresh(frame)) ? count_up(healthy_ticks_) : 0u;
-        if (healthy_ticks_ >= params_.boot_fresh_ticks) enter_standby();
+        if (healthy_ticks_ >= boot_fresh_ticks_) enter_standby();
         break;
       case Mode::kStandby:
         standby(frame, in, request);

@@ -28,9 +28,9 @@ class Supervisor {
  public:
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, the tick the durations count in
-    uint32_t boot_fresh_ticks = 10;  // ticks of all-fresh, healthy sensors before BOOT -> STANDBY
-    uint32_t max_stale_ticks = 5;    // ticks a sensor may go without a fresh sample; one more faults
-    uint32_t overrun_fault_ticks = 3;  // consecutive overrun reports that fault (one is jitter)
+    float boot_fresh_s = 0.01f;      // s of all-fresh, healthy sensors before BOOT -> STANDBY
+    float max_stale_s = 0.005f;      // s a sensor may go without a fresh sample; one tick more faults
+    uint32_t overrun_fault_ticks = 3;  // consecutive overrun reports that fault (a count of events, one is jitter)
     float balance_entry_rad = 0.25f;   // rad, |theta_b| allowed at arming (the paper releases at 0.2)
     float arm_max_pitch_rate_radps = 0.5f;  // rad/s, |dtheta_b| allowed at arming: the body is still
     float arm_max_speed_mps = 0.2f;    // m/s, |path speed| allowed at arming: the wheels are still
@@ -80,6 +80,9 @@ class Supervisor {
   // a press arms.
   bool arm_ready() const { return arm_ready_; }
   const Params& params() const { return params_; }
+  // The durations in ticks of dt_s, derived once at construction.
+  uint32_t boot_fresh_ticks() const { return boot_fresh_ticks_; }
+  uint32_t max_stale_ticks() const { return max_stale_ticks_; }
 
  private:
   void count_ticks(const SensorFrame& frame);
@@ -93,6 +96,8 @@ class Supervisor {
 
   Params params_;
   uint32_t disarm_hold_ticks_;  // disarm_hold_s in ticks, derived once
+  uint32_t boot_fresh_ticks_;   // boot_fresh_s in ticks (at least 1)
+  uint32_t max_stale_ticks_;    // max_stale_s in ticks
   Mode mode_ = Mode::kBoot;
   FaultCode fault_ = FaultCode::kNone;
   uint32_t healthy_ticks_ = 0;  // consecutive all-fresh, healthy ticks (for BOOT)

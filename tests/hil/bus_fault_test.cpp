@@ -130,7 +130,7 @@ TEST_CASE("GIVEN IMU frames lost in bursts WHEN a burst is shorter than the stal
   const FaultRun many = run_with(fault("imu_loss", kAt, 0.3, "loss = 0.3\n"));
   check_faulted(many, FaultCode::kImuStale, many.release_tick + kAtTicks + 5, many.release_tick + kAtTicks + 300);
   const FaultRun long_burst = run_with(fault("imu_loss", kAt, 0.05));
-  // THEN the sixth tick without a sample faults (max_stale_ticks 5)
+  // THEN the sixth tick without a sample faults (max_stale_s 5 ms: 5 ticks)
   check_faulted(long_burst, FaultCode::kImuStale, long_burst.release_tick + kAtTicks + 5,
                 long_burst.release_tick + kAtTicks + 6);
 }

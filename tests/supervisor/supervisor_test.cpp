@@ -38,7 +38,7 @@ ActuatorCommand tick(Supervisor& s, const SensorFrame& f, float theta_b = 0.0f,
 }
 
 void boot(Supervisor& s) {
-  for (uint32_t i = 0; i < s.params().boot_fresh_ticks; ++i) tick(s, fresh_frame());
+  for (uint32_t i = 0; i < s.boot_fresh_ticks(); ++i) tick(s, fresh_frame());
   REQUIRE(s.mode() == Mode::kStandby);
 }
 
@@ -54,9 +54,9 @@ bool torque_off(const ActuatorCommand& c) {
 
 }  // namespace
 
-TEST_CASE("BOOT becomes STANDBY after boot_fresh_ticks healthy ticks and a stale tick restarts the count") {
+TEST_CASE("BOOT becomes STANDBY after boot_fresh_s (10 ticks at 1 kHz) of healthy ticks and a stale tick restarts the count") {
   Supervisor s;
-  const uint32_t n = s.params().boot_fresh_ticks;
+  const uint32_t n = s.boot_fresh_ticks();
   // GIVEN n-1 fresh ticks, one tick with the right encoder silent, then n-1 fresh ticks
   for (uint32_t i = 0; i + 1 < n; ++i) CHECK(torque_off(tick(s, fresh_frame())));
   SensorFrame gap = fresh_frame();
@@ -276,15 +276,15 @@ TEST_CASE("every fault path in BALANCE zeroes the torque in the tick that sees t
   }
 }
 
-TEST_CASE("a stale IMU or encoder faults on the tick after max_stale_ticks silent ticks") {
+TEST_CASE("a stale IMU or encoder faults on the tick after max_stale_s (5 ticks at 1 kHz) of silent ticks") {
   for (int sensor = 0; sensor < 3; ++sensor) {
     CAPTURE(sensor);
     Supervisor s;
     balance(s);
     SensorFrame f = fresh_frame();
     if (sensor == 0) f.imu.fresh = false; else f.wheel[sensor - 1].fresh = false;
-    // GIVEN exactly max_stale_ticks silent ticks THEN it keeps balancing
-    for (uint32_t i = 0; i < s.params().max_stale_ticks; ++i) CHECK(tick(s, f).enable);
+    // GIVEN exactly max_stale_s of silent ticks THEN it keeps balancing
+    for (uint32_t i = 0; i < s.max_stale_ticks(); ++i) CHECK(tick(s, f).enable);
     CHECK(s.mode() == Mode::kBalance);
     // WHEN one more passes THEN that tick's torque is zero and the fault names the sensor
     CHECK(torque_off(tick(s, f)));
@@ -299,7 +299,7 @@ TEST_CASE("a fresh sample restarts the staleness count, and a NaN in a stale sam
   late.imu.fresh = false;
   late.imu.gyro_radps[0] = NAN;  // not fresh: the loop holds the last valid sample instead
   for (int round = 0; round < 4; ++round) {
-    for (uint32_t i = 0; i < s.params().max_stale_ticks; ++i) tick(s, late);
+    for (uint32_t i = 0; i < s.max_stale_ticks(); ++i) tick(s, late);
     tick(s, fresh_frame());
   }
   CHECK(s.mode() == Mode::kBalance);
@@ -399,8 +399,11 @@ TEST_CASE("reset() returns to BOOT and forgets the latched fault") {
 TEST_CASE("validate names the first bad field") {
   Supervisor::Params p;
   CHECK(p.validate() == nullptr);
-  p.boot_fresh_ticks = 0;
-  CHECK(std::string(p.validate()) == "boot_fresh_ticks");
+  p.boot_fresh_s = 0.0f;
+  CHECK(std::string(p.validate()) == "boot_fresh_s");
+  p = Supervisor::Params{};
+  p.max_stale_s = -0.001f;
+  CHECK(std::string(p.validate()) == "max_stale_s");
   p = {};
   p.tilt_limit_rad = NAN;
   CHECK(std::string(p.validate()) == "tilt_limit_rad");
@@ -419,4 +422,16 @@ TEST_CASE("validate names the first bad field") {
   p = {};
   p.dt_s = NAN;
   CHECK(std::string(p.validate()) == "dt_s");
+}
+
+TEST_CASE("GIVEN the supervisor at 500 Hz WHEN built THEN its durations are the same seconds in its own ticks") {
+  Supervisor::Params p;
+  p.dt_s = 0.002f;
+  p.max_stale_s = 0.006f;
+  const Supervisor slow(p);
+  CHECK(slow.boot_fresh_ticks() == 5u);
+  CHECK(slow.max_stale_ticks() == 3u);
+  const Supervisor fast{Supervisor::Params{}};
+  CHECK(fast.boot_fresh_ticks() == 10u);
+  CHECK(fast.max_stale_ticks() == 5u);
 }
