@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
+
 namespace twip {
 
 namespace {
@@ -32,6 +34,9 @@ const char* SlopeEkf::Params::validate() const {
   if (window_ticks == 0 || window_ticks > 10000) return "window_ticks";
   if (!non_negative_finite(process_noise_rad2ps)) return "process_noise_rad2ps";
   if (!non_negative_finite(process_noise_rad2pm)) return "process_noise_rad2pm";
+  if (!non_negative_finite(curvature_noise_rad2pm3)) return "curvature_noise_rad2pm3";
+  if (!positive_finite(initial_curvature_std_radpm)) return "initial_curvature_std_radpm";
+  if (!positive_finite(curvature_max_radpm)) return "curvature_max_radpm";
   if (!positive_finite(torque_noise_nm2)) return "torque_noise_nm2";
   if (!positive_finite(initial_std_rad)) return "initial_std_rad";
   if (!positive_finite(alpha_max_rad) || alpha_max_rad > 1.5f) return "alpha_max_rad";
@@ -53,9 +58,16 @@ void SlopeEkf::reset() {
   open_ = false;
   ticks_ = 0;
   est_ = SlopeEstimate{};
-  est_.variance_rad2 = params_.initial_std_rad * params_.initial_std_rad;
+  reset_covariance();
   rejected_run_ = 0;
   rejected_total_ = 0;
+}
+
+void SlopeEkf::reset_covariance() {
+  const float sa = params_.initial_std_rad;
+  const float sk = params_.initial_curvature_std_radpm;
+  p_ << sa * sa, 0.0f, 0.0f, sk * sk;
+  est_.variance_rad2 = p_(0, 0);
 }
 
 void SlopeEkf::start_window(const Input& in) {
@@ -64,6 +76,7 @@ void SlopeEkf::start_window(const Input& in) {
   window_.dtheta_b0 = window_.dtheta_b1 = in.dtheta_b_radps;
   window_.dtheta_w0 = window_.dtheta_w1 = in.dtheta_w_radps;
   sum_tau_ = 0.0f;
+  distance_m_ = 0.0f;
   ticks_ = 0;
   open_ = true;
 }
@@ -72,13 +85,16 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
   est_.status = SlopeUpdateStatus::kPending;
   const bool finite = std::isfinite(in.theta_b_rad) && std::isfinite(in.dtheta_b_radps) &&
                       std::isfinite(in.dtheta_w_radps) && std::isfinite(in.tau_applied_nm);
-  // Predict (eq 22 with f = identity): the estimate holds, its variance grows.
-  const float speed = finite ? std::fabs(params_.robot.r * in.dtheta_w_radps) : 0.0f;
-  est_.variance_rad2 = std::min(
-      est_.variance_rad2 +
-          (params_.process_noise_rad2ps + params_.process_noise_rad2pm * speed) * params_.dt_s,
-      params_.p_max_rad2);
   if (!finite || !in.balancing || in.saturated) {
+    // Frozen: alpha and kappa hold (the wheels may spin in the air, so no travel is trusted);
+    // the slope's variance still grows with time and speed up to p_max, as the ground under
+    // the robot may change meanwhile.
+    const float speed = finite ? std::fabs(params_.robot.r * in.dtheta_w_radps) : 0.0f;
+    p_(0, 0) = std::min(
+        p_(0, 0) +
+            (params_.process_noise_rad2ps + params_.process_noise_rad2pm * speed) * params_.dt_s,
+        params_.p_max_rad2);
+    est_.variance_rad2 = p_(0, 0);
     open_ = false;
     est_.status = finite ? SlopeUpdateStatus::kFrozen : SlopeUpdateStatus::kBadInput;
     return est_;
@@ -95,6 +111,7 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
   window_.mean_sin_theta_b += 0.5f * (before.sin_b + now.sin_b);
   window_.mean_sin_rates += 0.5f * (before.sin_rates + now.sin_rates);
   window_.mean_cos_rates += 0.5f * (before.cos_rates + now.cos_rates);
+  distance_m_ += 0.5f * params_.robot.r * (window_.dtheta_w1 + in.dtheta_w_radps) * params_.dt_s;
   window_.theta_b1 = in.theta_b_rad;
   window_.dtheta_b1 = in.dtheta_b_radps;
   window_.dtheta_w1 = in.dtheta_w_radps;
@@ -115,35 +132,78 @@ void SlopeEkf::close_window() {
   w.mean_sin_rates /= n;
   w.mean_cos_rates /= n;
 
-  const SlopeObservationT<float> o =
-      observe(params_.model, terms_, params_.robot.c_w, w, est_.alpha_rad);
+  // Predict to the window's end (eq 22 with f = the slope carried along the travelled path):
+  // alpha += kappa ds, kappa holds; Q = diag(q_t T + q_s |ds|, q_k |ds|).
+  const float ds = distance_m_;
+  Eigen::Matrix2f f;
+  f << 1.0f, ds, 0.0f, 1.0f;
+  Eigen::Matrix2f q = Eigen::Matrix2f::Zero();
+  q(0, 0) = params_.process_noise_rad2ps * w.duration_s + params_.process_noise_rad2pm * std::fabs(ds);
+  q(1, 1) = params_.curvature_noise_rad2pm3 * std::fabs(ds);
+  const Eigen::Vector2f x_prior(est_.alpha_rad + est_.curvature_radpm * ds, est_.curvature_radpm);
+  const Eigen::Matrix2f p_prior = f * p_ * f.transpose() + q;
+
+  // The window's mean torque sees the slope along the window, alpha at its middle:
+  // alpha_end - kappa ds / 2 (eq 25 with H = dh/dalpha [1, -ds/2]).
+  const float alpha_mid = x_prior(0) - 0.5f * ds * x_prior(1);
+  const SlopeObservationT<float> o = observe(params_.model, terms_, params_.robot.c_w, w, alpha_mid);
   const float y = slope_measurement(params_.model, sum_tau_ / n) - o.h;
-  const float p = est_.variance_rad2;
-  const float hh = o.dh_dalpha;
-  const float s = hh * hh * p + params_.torque_noise_nm2;
+  const Eigen::RowVector2f h(o.dh_dalpha, -0.5f * ds * o.dh_dalpha);
+  float s = (h * p_prior * h.transpose())(0, 0) + params_.torque_noise_nm2;
   est_.innovation_nm = y;
   est_.nis = y * y / s;
 
+  Eigen::Matrix2f p_use = p_prior;
+  Eigen::Vector2f x_use = x_prior;
   if (est_.nis > params_.gate_nis) {
     ++rejected_total_;
-    if (++rejected_run_ >= params_.reacquire_windows) {
-      est_.variance_rad2 = params_.initial_std_rad * params_.initial_std_rad;
-      rejected_run_ = 0;
+    if (++rejected_run_ < params_.reacquire_windows) {
+      // Gated out: the estimate holds (no measurement moves it), its covariance is the prior's.
+      p_ = p_prior;
+      store(Eigen::Vector2f(est_.alpha_rad, est_.curvature_radpm), SlopeUpdateStatus::kRejected);
+      return;
     }
-    est_.status = SlopeUpdateStatus::kRejected;
+    // Rejections in a row: the slope has really changed (a corner). The prior is wrong, not
+    // this window: restart from the initial covariance with no curvature and take this window.
+    reset_covariance();
+    p_use = p_;
+    x_use(1) = 0.0f;
+    const float mid = x_use(0);
+    const SlopeObservationT<float> o2 = observe(params_.model, terms_, params_.robot.c_w, w, mid);
+    const Eigen::RowVector2f h2(o2.dh_dalpha, 0.0f);
+    est_.innovation_nm = slope_measurement(params_.model, sum_tau_ / n) - o2.h;
+    s = o2.dh_dalpha * o2.dh_dalpha * p_use(0, 0) + params_.torque_noise_nm2;
+    joseph_update(x_use, p_use, h2, est_.innovation_nm, s);
+    rejected_run_ = 0;
+    store(x_use, SlopeUpdateStatus::kReacquired);
     return;
   }
   rejected_run_ = 0;
+  joseph_update(x_use, p_use, h, y, s);
+  store(x_use, SlopeUpdateStatus::kUpdated);
+}
 
-  // Update (eq 26), Joseph form: (1 - K H)^2 P + K^2 R stays positive in float.
-  const float k = p * hh / s;
-  const float one_minus_kh = 1.0f - k * hh;
-  est_.variance_rad2 =
-      std::clamp(one_minus_kh * one_minus_kh * p + k * k * params_.torque_noise_nm2,
-                 params_.p_min_rad2, params_.p_max_rad2);
-  est_.alpha_rad =
-      std::clamp(est_.alpha_rad + k * y, -params_.alpha_max_rad, params_.alpha_max_rad);
-  est_.status = SlopeUpdateStatus::kUpdated;
+void SlopeEkf::joseph_update(Eigen::Vector2f& x, const Eigen::Matrix2f& p,
+                             const Eigen::RowVector2f& h, float y, float s) {
+  // Update (eq 26), Joseph form: (I - K H) P (I - K H)^T + K R K^T stays positive in float.
+  const Eigen::Vector2f k = p * h.transpose() / s;
+  const Eigen::Matrix2f a = Eigen::Matrix2f::Identity() - k * h;
+  p_ = a * p * a.transpose() + k * params_.torque_noise_nm2 * k.transpose();
+  x += k * y;
+}
+
+void SlopeEkf::store(const Eigen::Vector2f& x, SlopeUpdateStatus status) {
+  p_(0, 0) = std::clamp(p_(0, 0), params_.p_min_rad2, params_.p_max_rad2);
+  const float kmax2 = params_.curvature_max_radpm * params_.curvature_max_radpm;
+  p_(1, 1) = std::clamp(p_(1, 1), params_.p_min_rad2, kmax2);
+  // Keep P a covariance after the clamps: |P01| <= sqrt(P00 P11).
+  const float c = std::sqrt(p_(0, 0) * p_(1, 1));
+  p_(0, 1) = p_(1, 0) = std::clamp(0.5f * (p_(0, 1) + p_(1, 0)), -c, c);
+  est_.alpha_rad = std::clamp(x(0), -params_.alpha_max_rad, params_.alpha_max_rad);
+  est_.curvature_radpm =
+      std::clamp(x(1), -params_.curvature_max_radpm, params_.curvature_max_radpm);
+  est_.variance_rad2 = p_(0, 0);
+  est_.status = status;
 }
 
 }  // namespace twip

@@ -1,6 +1,7 @@
 #pragma once
-// SlopeEkf: the paper's extended Kalman filter for the ground slope alpha (eq 22-26), scalar
-// state, measurement = the wheel torque applied over the previous tick.
+// SlopeEkf: the paper's extended Kalman filter for the ground slope alpha (eq 22-26), with the
+// state [alpha, kappa] (kappa = d alpha / ds, the path's curvature), measurement = the wheel
+// torque applied over the previous tick.
 //
 //   SlopeEkf ekf(SlopeEkf::Params{});                       // params.validate() == nullptr
 //   SlopeEkf::Input in{att.theta_b_rad, att.dtheta_b_radps, odo.dtheta_w_radps,
@@ -10,15 +11,17 @@
 // Observation model: eq (2), the wheel equation, by default; the paper's eq (24) stays
 // selectable through Params::model (slope_observation.hpp derives both and gives the numbers:
 // dh/dalpha = 34 N m/rad for eq (2) against 0..0.4 N m/rad for eq (24)). Both are used in
-// impulse form over a window of window_ticks ticks (20 ms): the measurement is the mean of the
+// impulse form over a window of window_ticks ticks (10 ms): the measurement is the mean of the
 // torque applied over the window, the prediction needs the rates at the window's ends, so no
 // accelerations have to be differentiated and the innovations of successive windows are
 // independent (which the chi-square gate assumes). The estimate is updated once per window
-// and refers to its middle: 10 ms of latency at the default.
+// and refers to its end; the window's mean torque is predicted at the slope of its middle,
+// alpha_end - kappa ds / 2 (ds = r * the wheel angle travelled in the window).
 //
-// Process model: a random walk, alpha_k+1 = alpha_k + w, with Var w = (q_t + q_s |v|) dt: slow
-// drift plus a walk per metre travelled, since on terrain the slope changes with distance
-// (curvature times speed), not with time. The paper's eq (23) (eq 2 solved for alpha through
+// Process model, per window, in distance not time (on terrain the slope changes with distance
+// travelled): alpha += kappa ds, kappa holds, Q = diag(q_t T + q_s |ds|, q_k |ds|). Without
+// kappa the random walk lags a curved ground by sqrt(R' / q) (0.18 s on paper-sine at
+// 0.3 m/s, 2.7 deg RMS); with it the lag is the window's (README "Slope-estimate health"). The paper's eq (23) (eq 2 solved for alpha through
 // arcsin, where its "ddth_b^2" means dth_b^2) is not dynamics but the same torque balance the
 // update uses, inverted: as f_k it would use each torque sample twice (prediction and update,
 // correlated errors), it is undefined when the arcsin argument leaves [-1, 1] (any torque
@@ -26,15 +29,18 @@
 // the process noise and the filter would follow every torque sample.
 //
 // Robustness: a window whose normalised innovation squared exceeds gate_nis is rejected (an
-// impact, a rate glitch at a window end); after reacquire_windows rejections in a row the slope
-// is taken to have really changed (a corner of the terrain) and P is reset to its initial
-// value so the filter re-locks. alpha is clamped to +-alpha_max_rad, P to [p_min, p_max]
+// impact, a rate glitch at a window end) and the estimate holds; after reacquire_windows
+// rejections in a row the slope is taken to have really changed (a corner of the terrain):
+// P is reset to its initial value, kappa to 0, and that window's measurement is taken
+// (status kReacquired), so no estimate is held longer than reacquire_windows windows. alpha is clamped to +-alpha_max_rad, P to [p_min, p_max]
 // (Joseph-form update, so P stays positive in float). A window in which the motors saturated or
 // the robot was not balancing is discarded (the estimate is frozen): the torque then no longer
 // follows eq (2) closely (current limit, wheels lifted, robot held by hand). P still grows with
 // the process noise up to p_max, since the slope under the robot may change meanwhile.
 
 #include <cstdint>
+
+#include <Eigen/Core>
 
 #include "firmware/estimation/slope_observation.hpp"
 #include "firmware/model/robot_params.hpp"
@@ -47,11 +53,13 @@ enum class SlopeUpdateStatus : uint8_t {
   kRejected = 2,  // window closed, measurement failed the innovation gate
   kFrozen = 3,    // not balancing or saturated: window discarded, no update
   kBadInput = 4,  // a non-finite input: window discarded, no update
+  kReacquired = 5,  // window closed after reacquire_windows rejections: P reset, window taken
 };
 
 struct SlopeEstimate {
   float alpha_rad = 0.0f;      // estimated slope, uphill in +x positive
-  float variance_rad2 = 0.0f;  // P
+  float curvature_radpm = 0.0f;  // estimated d alpha / ds along the path, rad/m
+  float variance_rad2 = 0.0f;    // P of alpha
   float innovation_nm = 0.0f;  // measurement - prediction of the last closed window
   float nis = 0.0f;            // innovation^2 / S of the last closed window
   SlopeUpdateStatus status = SlopeUpdateStatus::kFrozen;
@@ -64,17 +72,20 @@ class SlopeEkf {
     SlopeObservationModel model =
         SlopeObservationModel::kWheelTorque;                       // eq (2); kPaperBody = eq (24)
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    uint32_t window_ticks = 20;          // ticks per measurement window (20 ms at 1 kHz)
+    uint32_t window_ticks = 10;          // ticks per measurement window (10 ms at 1 kHz)
     float process_noise_rad2ps = 1e-5f;  // rad^2/s, random walk in time q_t (0.18 deg/sqrt(s))
     float process_noise_rad2pm =
         5e-4f;  // rad^2/m, random walk per metre travelled q_s (1.3 deg/sqrt(m))
-    // N m^2, R of a window's mean-torque residual: 0.03 rad/s of wheel-rate noise at both ends
-    // of a 20 ms window is 0.85 of it
-    float torque_noise_nm2 = 1.0f;
+    float curvature_noise_rad2pm3 = 2.0f;  // rad^2/m^3, curvature random walk per metre q_k
+    float initial_curvature_std_radpm = 1.0f;  // rad/m, sqrt(P0) of the curvature state
+    float curvature_max_radpm = 10.0f;  // rad/m, curvature clamp (a convex corner's arc: 1/r = 9.3)
+    // N m^2, R of a window's mean-torque residual (10 ms window; 20 ms with R = 1 lagged more
+    // at corners, 5 ms with R = 16 was noisier: README "Slope-estimate health")
+    float torque_noise_nm2 = 2.0f;
     float initial_std_rad = 0.2f;     // rad, sqrt(P0) after reset and on re-acquisition
     float alpha_max_rad = 0.610865f;  // rad, 35 deg: estimate clamp (the terrain bound of eq 12)
     float gate_nis = 10.83f;          // innovation gate, chi-square 1 dof at 99.9 %
-    uint32_t reacquire_windows = 5;   // rejections in a row that mean the slope changed
+    uint32_t reacquire_windows = 3;   // rejections in a row that mean the slope changed
     float p_min_rad2 = 1e-8f;         // rad^2, covariance floor
     float p_max_rad2 = 0.3731f;       // rad^2, covariance ceiling: alpha_max^2
     const char* validate() const;
@@ -97,11 +108,17 @@ class SlopeEkf {
  private:
   void start_window(const Input& in);
   void close_window();
+  void reset_covariance();
+  void joseph_update(Eigen::Vector2f& x, const Eigen::Matrix2f& p, const Eigen::RowVector2f& h,
+                     float y, float s);
+  void store(const Eigen::Vector2f& x, SlopeUpdateStatus status);
 
   Params params_;
   InertiaTerms terms_;
   SlopeWindowT<float> window_{};  // start sample and running sums of the open window
   float sum_tau_ = 0.0f;
+  float distance_m_ = 0.0f;  // m, path travelled in the open window (r dth_w, trapezoidal)
+  Eigen::Matrix2f p_ = Eigen::Matrix2f::Zero();  // covariance of [alpha, kappa]
   uint32_t ticks_ = 0;  // ticks accumulated in the open window
   bool open_ = false;   // a start sample is held
   SlopeEstimate est_;

@@ -182,9 +182,10 @@ TEST_CASE("a rate glitch at a window boundary is gated out") {
   // WHEN the window's end sample carries a 5 rad/s wheel-rate glitch (an encoder hiccup)
   int closed = 0;
   int rejected = 0;
-  for (int i = 0; i < 40; ++i) {
+  const int w = static_cast<int>(SlopeEkf::Params{}.window_ticks);
+  for (int i = 0; i < 2 * w; ++i) {
     SlopeEkf::Input in = sc.sense();
-    if (i == 19) in.dtheta_w_radps += 5.0f;
+    if (i == w - 1) in.dtheta_w_radps += 5.0f;
     const auto e = sc.tick(in);
     if (e.status != SlopeUpdateStatus::kPending) ++closed;
     if (e.status == SlopeUpdateStatus::kRejected) ++rejected;
