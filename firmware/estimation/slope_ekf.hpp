@@ -11,7 +11,7 @@
 // Observation model: eq (2), the wheel equation, by default; the paper's eq (24) stays
 // selectable through Params::model (slope_observation.hpp derives both and gives the numbers:
 // dh/dalpha = 34 N m/rad for eq (2) against 0..0.4 N m/rad for eq (24)). Both are used in
-// impulse form over a window of window_ticks ticks (10 ms): the measurement is the mean of the
+// impulse form over a window of window_ticks ticks (20 ms): the measurement is the mean of the
 // torque applied over the window, the prediction needs the rates at the window's ends, so no
 // accelerations have to be differentiated and the innovations of successive windows are
 // independent (which the chi-square gate assumes). The estimate is updated once per window
@@ -72,16 +72,16 @@ class SlopeEkf {
     SlopeObservationModel model =
         SlopeObservationModel::kWheelTorque;                       // eq (2); kPaperBody = eq (24)
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    uint32_t window_ticks = 10;          // ticks per measurement window (10 ms at 1 kHz)
+    uint32_t window_ticks = 20;          // ticks per measurement window (20 ms at 1 kHz)
     float process_noise_rad2ps = 1e-5f;  // rad^2/s, random walk in time q_t (0.18 deg/sqrt(s))
     float process_noise_rad2pm =
         5e-4f;  // rad^2/m, random walk per metre travelled q_s (1.3 deg/sqrt(m))
     float curvature_noise_rad2pm3 = 2.0f;  // rad^2/m^3, curvature random walk per metre q_k
     float initial_curvature_std_radpm = 1.0f;  // rad/m, sqrt(P0) of the curvature state
     float curvature_max_radpm = 10.0f;  // rad/m, curvature clamp (a convex corner's arc: 1/r = 9.3)
-    // N m^2, R of a window's mean-torque residual (10 ms window; 20 ms with R = 1 lagged more
-    // at corners, 5 ms with R = 16 was noisier: README "Slope-estimate health")
-    float torque_noise_nm2 = 2.0f;
+    // N m^2, R of a window's mean-torque residual: 0.03 rad/s of wheel-rate noise at both ends
+    // of a 20 ms window is 0.85 of it
+    float torque_noise_nm2 = 1.0f;
     float initial_std_rad = 0.2f;     // rad, sqrt(P0) after reset and on re-acquisition
     float alpha_max_rad = 0.610865f;  // rad, 35 deg: estimate clamp (the terrain bound of eq 12)
     float gate_nis = 10.83f;          // innovation gate, chi-square 1 dof at 99.9 %
