@@ -38,6 +38,8 @@ const char* SlopeEkf::Params::validate() const {
   if (!positive_finite(initial_curvature_std_radpm)) return "initial_curvature_std_radpm";
   if (!positive_finite(curvature_max_radpm)) return "curvature_max_radpm";
   if (!positive_finite(torque_noise_nm2)) return "torque_noise_nm2";
+  if (!positive_finite(momentum_noise_kg2m4ps2)) return "momentum_noise_kg2m4ps2";
+  if (!non_negative_finite(torque_process_nm2s)) return "torque_process_nm2s";
   if (!positive_finite(initial_std_rad)) return "initial_std_rad";
   if (!positive_finite(alpha_max_rad) || alpha_max_rad > 1.5f) return "alpha_max_rad";
   if (!positive_finite(gate_nis)) return "gate_nis";
@@ -66,8 +68,18 @@ void SlopeEkf::reset() {
 void SlopeEkf::reset_covariance() {
   const float sa = params_.initial_std_rad;
   const float sk = params_.initial_curvature_std_radpm;
-  p_ << sa * sa, 0.0f, 0.0f, sk * sk;
+  p_.setZero();
+  p_(0, 0) = sa * sa;
+  p_(1, 1) = sk * sk;
+  p_(2, 2) = params_.momentum_noise_kg2m4ps2;
   est_.variance_rad2 = p_(0, 0);
+}
+
+void SlopeEkf::anchor_momentum(float theta_b, float dtheta_b, float dtheta_w) {
+  momentum_ = momentum(params_.model, terms_, theta_b, dtheta_b, dtheta_w, est_.alpha_rad).m;
+  p_.row(2).setZero();
+  p_.col(2).setZero();
+  p_(2, 2) = params_.momentum_noise_kg2m4ps2;
 }
 
 void SlopeEkf::start_window(const Input& in) {
@@ -101,6 +113,7 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
   }
   if (!open_) {
     start_window(in);
+    anchor_momentum(in.theta_b_rad, in.dtheta_b_radps, in.dtheta_w_radps);
     return est_;
   }
 
@@ -131,68 +144,88 @@ void SlopeEkf::close_window() {
   w.mean_sin_theta_b /= n;
   w.mean_sin_rates /= n;
   w.mean_cos_rates /= n;
-
-  // Predict to the window's end (eq 22 with f = the slope carried along the travelled path):
-  // alpha += kappa ds, kappa holds; Q = diag(q_t T + q_s |ds|, q_k |ds|).
+  const float t = w.duration_s;
   const float ds = distance_m_;
-  Eigen::Matrix2f f;
-  f << 1.0f, ds, 0.0f, 1.0f;
-  Eigen::Matrix2f q = Eigen::Matrix2f::Zero();
-  q(0, 0) = params_.process_noise_rad2ps * w.duration_s + params_.process_noise_rad2pm * std::fabs(ds);
-  q(1, 1) = params_.curvature_noise_rad2pm3 * std::fabs(ds);
-  const Eigen::Vector2f x_prior(est_.alpha_rad + est_.curvature_radpm * ds, est_.curvature_radpm);
-  const Eigen::Matrix2f p_prior = f * p_ * f.transpose() + q;
+  const float meas = slope_measurement(params_.model, sum_tau_ / n);
 
-  // The window's mean torque sees the slope along the window, alpha at its middle:
-  // alpha_end - kappa ds / 2 (eq 25 with H = dh/dalpha [1, -ds/2]).
-  const float alpha_mid = x_prior(0) - 0.5f * ds * x_prior(1);
+  // The window's torque balance at the slope of its middle, alpha + kappa ds / 2, split into
+  // the momentum change and the rest: h = (M_end - M_start) / T + g (slope_observation.hpp).
+  const float alpha_mid = est_.alpha_rad + 0.5f * ds * est_.curvature_radpm;
   const SlopeObservationT<float> o = observe(params_.model, terms_, params_.robot.c_w, w, alpha_mid);
-  const float y = slope_measurement(params_.model, sum_tau_ / n) - o.h;
-  const Eigen::RowVector2f h(o.dh_dalpha, -0.5f * ds * o.dh_dalpha);
-  float s = (h * p_prior * h.transpose())(0, 0) + params_.torque_noise_nm2;
-  est_.innovation_nm = y;
-  est_.nis = y * y / s;
+  const SlopeMomentumT<float> m0 =
+      momentum(params_.model, terms_, w.theta_b0, w.dtheta_b0, w.dtheta_w0, alpha_mid);
+  const SlopeMomentumT<float> m1m =
+      momentum(params_.model, terms_, w.theta_b1, w.dtheta_b1, w.dtheta_w1, alpha_mid);
+  const float g = o.h - (m1m.m - m0.m) / t;
+  const float dg = o.dh_dalpha - (m1m.dm_dalpha - m0.dm_dalpha) / t;
+  const float y_window = meas - o.h;  // the window's own residual (used to re-acquire)
 
-  Eigen::Matrix2f p_use = p_prior;
-  Eigen::Vector2f x_use = x_prior;
+  // Predict to the window's end (eq 22, f = the slope carried along the travelled path and
+  // the momentum integrated, eq 2: dM/dt = tau - g): alpha += kappa ds, kappa holds,
+  // M += T (tau - g). Q = diag(q_t T + q_s |ds|, q_k |ds|, q_M T).
+  Eigen::Matrix3f f = Eigen::Matrix3f::Identity();
+  f(0, 1) = ds;
+  f(2, 0) = -t * dg;
+  f(2, 1) = -0.5f * t * ds * dg;
+  Eigen::Matrix3f q = Eigen::Matrix3f::Zero();
+  q(0, 0) = params_.process_noise_rad2ps * t + params_.process_noise_rad2pm * std::fabs(ds);
+  q(1, 1) = params_.curvature_noise_rad2pm3 * std::fabs(ds);
+  q(2, 2) = params_.torque_process_nm2s * t;
+  const Eigen::Vector3f x_prior(est_.alpha_rad + est_.curvature_radpm * ds, est_.curvature_radpm,
+                                momentum_ + t * (meas - g));
+  const Eigen::Matrix3f p_prior = f * p_ * f.transpose() + q;
+
+  // Measure the momentum at the window's end sample (eq 25): z = M(sample, alpha), H = [dM/da, 0, -1]
+  // on the residual z - M_state.
+  const SlopeMomentumT<float> m1 =
+      momentum(params_.model, terms_, w.theta_b1, w.dtheta_b1, w.dtheta_w1, x_prior(0));
+  const float nu = m1.m - x_prior(2);
+  const Eigen::RowVector3f h(-m1.dm_dalpha, 0.0f, 1.0f);
+  const float s = (h * p_prior * h.transpose())(0, 0) + params_.momentum_noise_kg2m4ps2;
+  est_.innovation_nm = nu / t;
+  est_.nis = nu * nu / s;
+
   if (est_.nis > params_.gate_nis) {
     ++rejected_total_;
     if (++rejected_run_ < params_.reacquire_windows) {
-      // Gated out: the estimate holds (no measurement moves it), its covariance is the prior's.
+      // Gated out (an impact, a glitch): the slope holds, its covariance is the prior's, and
+      // the momentum is taken afresh from this window's end sample.
       p_ = p_prior;
-      store(Eigen::Vector2f(est_.alpha_rad, est_.curvature_radpm), SlopeUpdateStatus::kRejected);
+      store(Eigen::Vector3f(est_.alpha_rad, est_.curvature_radpm, 0.0f), SlopeUpdateStatus::kRejected);
+      anchor_momentum(w.theta_b1, w.dtheta_b1, w.dtheta_w1);
       return;
     }
     // Rejections in a row: the slope has really changed (a corner). The prior is wrong, not
-    // this window: restart from the initial covariance with no curvature and take this window.
+    // this window: restart from the initial covariance with no curvature and solve this
+    // window's own torque balance for alpha (one Gauss-Newton step from the prior).
     reset_covariance();
-    p_use = p_;
-    x_use(1) = 0.0f;
-    const float mid = x_use(0);
-    const SlopeObservationT<float> o2 = observe(params_.model, terms_, params_.robot.c_w, w, mid);
-    const Eigen::RowVector2f h2(o2.dh_dalpha, 0.0f);
-    est_.innovation_nm = slope_measurement(params_.model, sum_tau_ / n) - o2.h;
-    s = o2.dh_dalpha * o2.dh_dalpha * p_use(0, 0) + params_.torque_noise_nm2;
-    joseph_update(x_use, p_use, h2, est_.innovation_nm, s);
+    const float ha = o.dh_dalpha;
+    const float pa = p_(0, 0);
+    const float sa = ha * ha * pa + params_.torque_noise_nm2;
+    const float k = pa * ha / sa;
+    p_(0, 0) = (1.0f - k * ha) * (1.0f - k * ha) * pa + k * k * params_.torque_noise_nm2;
+    est_.innovation_nm = y_window;
     rejected_run_ = 0;
-    store(x_use, SlopeUpdateStatus::kReacquired);
+    store(Eigen::Vector3f(alpha_mid + k * y_window, 0.0f, 0.0f), SlopeUpdateStatus::kReacquired);
+    anchor_momentum(w.theta_b1, w.dtheta_b1, w.dtheta_w1);
     return;
   }
   rejected_run_ = 0;
-  joseph_update(x_use, p_use, h, y, s);
-  store(x_use, SlopeUpdateStatus::kUpdated);
+  Eigen::Vector3f x = x_prior;
+  joseph_update(x, p_prior, h, nu, s);
+  store(x, SlopeUpdateStatus::kUpdated);
 }
 
-void SlopeEkf::joseph_update(Eigen::Vector2f& x, const Eigen::Matrix2f& p,
-                             const Eigen::RowVector2f& h, float y, float s) {
+void SlopeEkf::joseph_update(Eigen::Vector3f& x, const Eigen::Matrix3f& p,
+                             const Eigen::RowVector3f& h, float y, float s) {
   // Update (eq 26), Joseph form: (I - K H) P (I - K H)^T + K R K^T stays positive in float.
-  const Eigen::Vector2f k = p * h.transpose() / s;
-  const Eigen::Matrix2f a = Eigen::Matrix2f::Identity() - k * h;
-  p_ = a * p * a.transpose() + k * params_.torque_noise_nm2 * k.transpose();
+  const Eigen::Vector3f k = p * h.transpose() / s;
+  const Eigen::Matrix3f a = Eigen::Matrix3f::Identity() - k * h;
+  p_ = a * p * a.transpose() + k * params_.momentum_noise_kg2m4ps2 * k.transpose();
   x += k * y;
 }
 
-void SlopeEkf::store(const Eigen::Vector2f& x, SlopeUpdateStatus status) {
+void SlopeEkf::store(const Eigen::Vector3f& x, SlopeUpdateStatus status) {
   p_(0, 0) = std::clamp(p_(0, 0), params_.p_min_rad2, params_.p_max_rad2);
   const float kmax2 = params_.curvature_max_radpm * params_.curvature_max_radpm;
   p_(1, 1) = std::clamp(p_(1, 1), params_.p_min_rad2, kmax2);
@@ -202,6 +235,7 @@ void SlopeEkf::store(const Eigen::Vector2f& x, SlopeUpdateStatus status) {
   est_.alpha_rad = std::clamp(x(0), -params_.alpha_max_rad, params_.alpha_max_rad);
   est_.curvature_radpm =
       std::clamp(x(1), -params_.curvature_max_radpm, params_.curvature_max_radpm);
+  momentum_ = x(2);
   est_.variance_rad2 = p_(0, 0);
   est_.status = status;
 }

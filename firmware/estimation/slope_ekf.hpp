@@ -1,7 +1,7 @@
 #pragma once
 // SlopeEkf: the paper's extended Kalman filter for the ground slope alpha (eq 22-26), with the
-// state [alpha, kappa] (kappa = d alpha / ds, the path's curvature), measurement = the wheel
-// torque applied over the previous tick.
+// state [alpha, kappa, M]: kappa = d alpha / ds, the path's curvature, and M the model's
+// generalised momentum (eq 2's wheel momentum by default) at the open window's start.
 //
 //   SlopeEkf ekf(SlopeEkf::Params{});                       // params.validate() == nullptr
 //   SlopeEkf::Input in{att.theta_b_rad, att.dtheta_b_radps, odo.dtheta_w_radps,
@@ -11,17 +11,22 @@
 // Observation model: eq (2), the wheel equation, by default; the paper's eq (24) stays
 // selectable through Params::model (slope_observation.hpp derives both and gives the numbers:
 // dh/dalpha = 34 N m/rad for eq (2) against 0..0.4 N m/rad for eq (24)). Both are used in
-// impulse form over a window of window_ticks ticks (20 ms): the measurement is the mean of the
-// torque applied over the window, the prediction needs the rates at the window's ends, so no
-// accelerations have to be differentiated and the innovations of successive windows are
-// independent (which the chi-square gate assumes). The estimate is updated once per window
-// and refers to its end; the window's mean torque is predicted at the slope of its middle,
-// alpha_end - kappa ds / 2 (ds = r * the wheel angle travelled in the window).
+// impulse form over a window of window_ticks ticks (20 ms): tau = dM/dt + g (g: gravity,
+// damping, Coriolis), so over a window M_end = M_start + T (mean tau - mean g), no
+// acceleration has to be differentiated. The filter integrates M with the applied torque and
+// measures it at each window's end sample (z = M(sample, alpha), R = momentum_noise): a
+// sample's rate noise enters once, where a per-window innovation (M_end - M_start)/T would
+// see it twice, in the two windows sharing the sample, with opposite signs (on a fixed slope
+// with the unit test's noise: 0.17 deg RMS this way, 0.40 with per-window innovations and
+// the same curvature state). The slope is updated once per window and refers to its end;
+// g is evaluated at the slope of the window's middle, alpha + kappa ds / 2 (ds = r * the
+// wheel angle travelled in the window).
 //
-// Process model, per window, in distance not time (on terrain the slope changes with distance
-// travelled): alpha += kappa ds, kappa holds, Q = diag(q_t T + q_s |ds|, q_k |ds|). Without
-// kappa the random walk lags a curved ground by sqrt(R' / q) (0.18 s on paper-sine at
-// 0.3 m/s, 2.7 deg RMS); with it the lag is the window's (README "Slope-estimate health"). The paper's eq (23) (eq 2 solved for alpha through
+// Process model (eq 22), per window, in distance not time (on terrain the slope changes with
+// distance travelled): alpha += kappa ds, kappa holds, M += T (tau - g);
+// Q = diag(q_t T + q_s |ds|, q_k |ds|, q_M T). Without kappa the random walk lags a curved
+// ground (0.18 s on paper-sine at 0.3 m/s, 2.7 deg RMS; README "Slope-estimate health").
+// The paper's eq (23) (eq 2 solved for alpha through
 // arcsin, where its "ddth_b^2" means dth_b^2) is not dynamics but the same torque balance the
 // update uses, inverted: as f_k it would use each torque sample twice (prediction and update,
 // correlated errors), it is undefined when the arcsin argument leaves [-1, 1] (any torque
@@ -29,11 +34,13 @@
 // the process noise and the filter would follow every torque sample.
 //
 // Robustness: a window whose normalised innovation squared exceeds gate_nis is rejected (an
-// impact, a rate glitch at a window end) and the estimate holds; after reacquire_windows
-// rejections in a row the slope is taken to have really changed (a corner of the terrain):
-// P is reset to its initial value, kappa to 0, and that window's measurement is taken
-// (status kReacquired), so no estimate is held longer than reacquire_windows windows. alpha is clamped to +-alpha_max_rad, P to [p_min, p_max]
-// (Joseph-form update, so P stays positive in float). A window in which the motors saturated or
+// impact, a rate glitch at a window end): the slope holds and M is taken afresh from the
+// window's end sample. After reacquire_windows rejections in a row the slope is taken to
+// have really changed (a corner of the terrain): P is reset to its initial value, kappa to 0,
+// and alpha is solved from that window's own torque balance (status kReacquired), so no
+// estimate is held longer than reacquire_windows windows. alpha is clamped to
+// +-alpha_max_rad, P_alpha to [p_min, p_max], kappa to +-curvature_max (Joseph-form update,
+// so P stays positive in float). A window in which the motors saturated or
 // the robot was not balancing is discarded (the estimate is frozen): the torque then no longer
 // follows eq (2) closely (current limit, wheels lifted, robot held by hand). P still grows with
 // the process noise up to p_max, since the slope under the robot may change meanwhile.
@@ -76,12 +83,16 @@ class SlopeEkf {
     float process_noise_rad2ps = 1e-5f;  // rad^2/s, random walk in time q_t (0.18 deg/sqrt(s))
     float process_noise_rad2pm =
         5e-4f;  // rad^2/m, random walk per metre travelled q_s (1.3 deg/sqrt(m))
-    float curvature_noise_rad2pm3 = 2.0f;  // rad^2/m^3, curvature random walk per metre q_k
+    float curvature_noise_rad2pm3 = 0.1f;  // rad^2/m^3, curvature random walk per metre q_k
     float initial_curvature_std_radpm = 1.0f;  // rad/m, sqrt(P0) of the curvature state
     float curvature_max_radpm = 10.0f;  // rad/m, curvature clamp (a convex corner's arc: 1/r = 9.3)
-    // N m^2, R of a window's mean-torque residual: 0.03 rad/s of wheel-rate noise at both ends
-    // of a 20 ms window is 0.85 of it
+    // N m^2, R of a window's mean-torque residual, used when re-acquiring: 0.03 rad/s of
+    // wheel-rate noise at both ends of a 20 ms window is 0.85 of it
     float torque_noise_nm2 = 1.0f;
+    // (kg m^2/s)^2, R of one sample's momentum: m22 x 0.03 rad/s and m12 x 6 mrad/s of rate
+    // noise give 1.7e-4
+    float momentum_noise_kg2m4ps2 = 2e-4f;
+    float torque_process_nm2s = 0.01f;  // N^2 m^2 s, unmodelled torque on the momentum (0.1 N m/sqrt(Hz))
     float initial_std_rad = 0.2f;     // rad, sqrt(P0) after reset and on re-acquisition
     float alpha_max_rad = 0.610865f;  // rad, 35 deg: estimate clamp (the terrain bound of eq 12)
     float gate_nis = 10.83f;          // innovation gate, chi-square 1 dof at 99.9 %
@@ -109,16 +120,18 @@ class SlopeEkf {
   void start_window(const Input& in);
   void close_window();
   void reset_covariance();
-  void joseph_update(Eigen::Vector2f& x, const Eigen::Matrix2f& p, const Eigen::RowVector2f& h,
+  void anchor_momentum(float theta_b, float dtheta_b, float dtheta_w);
+  void joseph_update(Eigen::Vector3f& x, const Eigen::Matrix3f& p, const Eigen::RowVector3f& h,
                      float y, float s);
-  void store(const Eigen::Vector2f& x, SlopeUpdateStatus status);
+  void store(const Eigen::Vector3f& x, SlopeUpdateStatus status);
 
   Params params_;
   InertiaTerms terms_;
   SlopeWindowT<float> window_{};  // start sample and running sums of the open window
   float sum_tau_ = 0.0f;
   float distance_m_ = 0.0f;  // m, path travelled in the open window (r dth_w, trapezoidal)
-  Eigen::Matrix2f p_ = Eigen::Matrix2f::Zero();  // covariance of [alpha, kappa]
+  float momentum_ = 0.0f;  // kg m^2/s, the model's momentum at the open window's start
+  Eigen::Matrix3f p_ = Eigen::Matrix3f::Zero();  // covariance of [alpha, kappa, momentum]
   uint32_t ticks_ = 0;  // ticks accumulated in the open window
   bool open_ = false;   // a start sample is held
   SlopeEstimate est_;

@@ -113,4 +113,36 @@ SlopeObservationT<T> observe(SlopeObservationModel model, const InertiaTermsT<T>
   }
 }
 
+// The generalised momentum M of a model at one sample, such that the model's impulse form is
+// h = (M_end - M_start) / T + (window means): eq (2)'s wheel momentum
+// m12 cos(th_b + a) dth_b + m22 dth_w; minus eq (1)'s body momentum m11 dth_b
+// + m12 cos(th_b + a) dth_w for eq (24); their sum for kTorqueFree. The EKF carries it as a
+// state, so the rate noise of a sample enters once, not once in each of the two windows
+// sharing it.
+template <typename T>
+struct SlopeMomentumT {
+  T m;          // kg m^2/s
+  T dm_dalpha;  // kg m^2/s/rad
+};
+
+template <typename T>
+SlopeMomentumT<T> momentum(SlopeObservationModel model, const InertiaTermsT<T>& k, T theta_b,
+                           T dtheta_b, T dtheta_w, T a) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(theta_b + a);
+  const T s = sin(theta_b + a);
+  const SlopeMomentumT<T> wheel{k.m12 * c * dtheta_b + k.m22 * dtheta_w, -k.m12 * s * dtheta_b};
+  const SlopeMomentumT<T> body{k.m11 * dtheta_b + k.m12 * c * dtheta_w, -k.m12 * s * dtheta_w};
+  switch (model) {
+    case SlopeObservationModel::kPaperBody:
+      return {-body.m, -body.dm_dalpha};
+    case SlopeObservationModel::kTorqueFree:
+      return {wheel.m + body.m, wheel.dm_dalpha + body.dm_dalpha};
+    case SlopeObservationModel::kWheelTorque:
+    default:
+      return wheel;
+  }
+}
+
 }  // namespace twip
