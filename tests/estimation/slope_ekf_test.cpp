@@ -173,6 +173,37 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("on a ground of constant curvature the slope is tracked without lag") {
+  // GIVEN the robot driving forward at 0.3 m/s over a ground whose slope grows 0.25 rad/m
+  // (14 deg/m, 4.3 deg/s: the steepest stretch of paper-sine curves 0.72 rad/m), from -10 deg
+  const double kappa = 0.25;
+  const double alpha0 = -10.0 * kDeg;
+  Scenario sc(alpha0, defaults());
+  double sum_sq = 0.0;
+  int n = 0;
+  // WHEN 6 s pass (1.8 m, the slope rises to +16 deg); the error is taken from 2 s on
+  while (sc.t < 6.0) {
+    const double alpha = alpha0 + kappa * sc.plant.state().theta_w * 0.107;
+    sc.plant.set_slope(alpha);
+    const twip::SlopeEstimate e = sc.ekf.update(sc.sense());
+    sc.last = e;
+    sc.tau = sc.plant.control(0.3 * sc.t, 0.3);
+    sc.plant.step(sc.tau);
+    sc.t += kDt;
+    if (sc.t >= 2.0) {
+      sum_sq += (e.alpha_rad - alpha) * (e.alpha_rad - alpha);
+      ++n;
+    }
+  }
+  const double rms_deg = std::sqrt(sum_sq / n) / kDeg;
+  std::printf("curvature 0.25 rad/m at 0.3 m/s: rms error 2..6 s %.3f deg, kappa estimate %.3f\n",
+              rms_deg, sc.last.curvature_radpm);
+  // THEN the error stays at the noise level (a random walk lagging 0.18 s would be 0.8 deg
+  // behind) and the curvature state has found the ground's curvature
+  CHECK(rms_deg < 0.3);
+  CHECK(sc.last.curvature_radpm == doctest::Approx(kappa).epsilon(0.3));
+}
+
 TEST_CASE("a rate glitch at a window boundary is gated out") {
   // GIVEN a converged filter on a 10 deg slope
   Scenario sc(10.0 * kDeg, defaults());
