@@ -171,11 +171,12 @@ TEST_CASE("the paper's law, smc-epe, beats lqr and smc on RMS position error on 
   }
 }
 
-TEST_CASE("smc-epe-plus has the lowest RMS position error on the sines and the piecewise ground and ties smc-epe on "
-          "the up-down ramps; the lowest velocity error on the sines, within 8 % of LQR's on the two piecewise grounds; "
-          "less torque variation than smc-epe everywhere") {
-  // Seeds 1-8 (README): the lean trim that makes it hold an accelerometer x offset costs
-  // velocity on the ramps (slope-updown x1.07 of LQR's, was x0.96) and buys position on the sines.
+TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and the up-down ramps, smc-epe-plus on the "
+          "piecewise ground; smc-epe-plus with less torque variation than smc-epe everywhere") {
+  // Seeds 1-8 (README): with the slope EKF's curvature state the paper's law leads where the
+  // slope estimate is good (paper-sine 0.103-0.105 m against smc-epe-plus's 0.145); on the
+  // piecewise ground, where no causal estimator follows the corners, smc-epe-plus's own
+  // wheel-torque observer leads (0.066 against 0.073-0.078 m).
   for (const std::string& sc : kScenarios) {
     INFO(sc);
     const RunMetrics& plus = run_of(sc, "smc-epe-plus");
@@ -185,15 +186,19 @@ TEST_CASE("smc-epe-plus has the lowest RMS position error on the sines and the p
     CHECK(plus.torque_tv_nmps < epe.torque_tv_nmps);
     CHECK(plus.rms_pos_err_m < lqr.rms_pos_err_m);
     CHECK(plus.rms_pos_err_m < run_of(sc, "smc").rms_pos_err_m);
-    if (sc == "slope-updown") {
-      CHECK(plus.rms_pos_err_m < 1.03 * epe.rms_pos_err_m);
-    } else {
+    if (sc == "paper-piecewise") {
       CHECK(plus.rms_pos_err_m < epe.rms_pos_err_m);
-    }
-    if (sc == "paper-piecewise" || sc == "slope-updown") {
-      CHECK(plus.rms_vel_err_mps < 1.08 * lqr.rms_vel_err_mps);
+      CHECK(plus.rms_vel_err_mps < 1.02 * lqr.rms_vel_err_mps);
     } else {
-      for (const char* other : {"lqr", "smc", "smc-epe"}) CHECK(plus.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
+      CHECK(epe.rms_pos_err_m < plus.rms_pos_err_m);
+    }
+    if (sc == "paper-sine" || sc == "turn-sine") {
+      for (const char* other : {"lqr", "smc", "smc-epe-plus"}) CHECK(epe.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
+    }
+    if (sc == "slope-updown") {
+      // LQR keeps the lowest velocity error on the ramps; both EPE modes within 10 % of it
+      CHECK(epe.rms_vel_err_mps < 1.10 * lqr.rms_vel_err_mps);
+      CHECK(plus.rms_vel_err_mps < 1.10 * lqr.rms_vel_err_mps);
     }
   }
 }
