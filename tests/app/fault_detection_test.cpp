@@ -46,8 +46,11 @@ TEST_CASE("GIVEN accepted IMU samples WHEN one jumps by more than the step limit
   CHECK(check.jump_samples() == 1u);
   // THEN a sample near the last accepted one is used again
   CHECK(check.check(imu(0.2f, 0.3f)).fresh);
-  // AND an accel jump of 40 m/s^2 (limit 30) is rejected too
-  CHECK_FALSE(check.check(imu(0.2f, 40.3f)).fresh);
+  // AND an accel jump of 250 m/s^2 (limit 200) is rejected too
+  CHECK_FALSE(check.check(imu(0.2f, 250.3f)).fresh);
+  CHECK(check.check(imu(0.2f, 0.3f)).fresh);
+  // BUT the 61 m/s^2 steps of a wheel's impacts in paper-piecewise's valley are motion, accepted
+  CHECK(check.check(imu(0.2f, 61.3f)).fresh);
   CHECK(check.check(imu(0.2f, 0.3f)).fresh);
   // WHEN a new level holds: 10 rejections in a row, then it is the reference
   int rejected = 0;
