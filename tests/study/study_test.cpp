@@ -176,7 +176,7 @@ TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and t
   // Seeds 1-8 (README): with the slope EKF's curvature state the paper's law leads where the
   // slope estimate is good (paper-sine 0.103-0.105 m against smc-epe-plus's 0.145); on the
   // piecewise ground, where no causal estimator follows the corners, smc-epe-plus's own
-  // wheel-torque observer leads (0.066 against 0.073-0.078 m).
+  // wheel-torque observer leads (0.066-0.067 against 0.074-0.077 m).
   for (const std::string& sc : kScenarios) {
     INFO(sc);
     const RunMetrics& plus = run_of(sc, "smc-epe-plus");
@@ -188,7 +188,7 @@ TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and t
     CHECK(plus.rms_pos_err_m < run_of(sc, "smc").rms_pos_err_m);
     if (sc == "paper-piecewise") {
       CHECK(plus.rms_pos_err_m < epe.rms_pos_err_m);
-      CHECK(plus.rms_vel_err_mps < 1.02 * lqr.rms_vel_err_mps);
+      CHECK(plus.rms_vel_err_mps < 1.02 * lqr.rms_vel_err_mps);  // a tie: 0.0888-0.0896 vs 0.0889-0.0890 at seeds 1-8
     } else {
       CHECK(epe.rms_pos_err_m < plus.rms_pos_err_m);
     }
