@@ -60,7 +60,7 @@ uint32_t ticks_of(const Supervisor::Params& params, float duration_s) {
 Supervisor::Supervisor(const Params& params)
     : params_(params),
       disarm_hold_ticks_(ticks_of(params, params.disarm_hold_s)),
-      boot_fresh_ticks_(std::max(1u, ticks_of(params, params.boot_fresh_s))),
+      boot_fresh_ticks_(std::max<uint32_t>(1u, ticks_of(params, params.boot_fresh_s))),
       max_stale_ticks_(ticks_of(params, params.max_stale_s)) {}
 
 void Supervisor::reset() {
