@@ -38,4 +38,17 @@ inline Eigen::Vector4d direct_xdot(const RobotParamsT<double>& p, const Eigen::V
   return {x(1), a.ddtheta_b, x(3), a.ddtheta_w};
 }
 
+// d xdot / dx at x = 0 by central differences of step h: the linearisation of a state
+// function xdot(x) at the upright rest state.
+template <typename XDot>
+Eigen::Matrix4d jacobian_at_rest(const XDot& xdot, double h = 1e-6) {
+  Eigen::Matrix4d a;
+  for (int j = 0; j < 4; ++j) {
+    Eigen::Vector4d dx = Eigen::Vector4d::Zero();
+    dx(j) = h;
+    a.col(j) = (xdot(dx) - xdot(-dx)) / (2 * h);
+  }
+  return a;
+}
+
 }  // namespace twip::test

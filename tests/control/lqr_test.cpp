@@ -116,17 +116,10 @@ TEST_CASE("the check's polynomial is the closed loop of the direct model, dampin
   const std::array<float, 4> gain = {170.0f, 35.0f, 4.0f, 6.0f};
   // WHEN the closed loop tau = K x is linearised by finite differences of the direct model
   const auto p = robot.as<double>();
-  const double h = 1e-6;
-  Eigen::Matrix4d a;
-  for (int j = 0; j < 4; ++j) {
-    Eigen::Vector4d dx = Eigen::Vector4d::Zero();
-    dx(j) = h;
-    auto xdot = [&](const Eigen::Vector4d& x) {
-      const double tau = gain[0] * x(0) + gain[1] * x(1) + gain[2] * x(2) + gain[3] * x(3);
-      return twip::test::direct_xdot(p, x, 0.0, tau);
-    };
-    a.col(j) = (xdot(dx) - xdot(-dx)) / (2 * h);
-  }
+  const Eigen::Matrix4d a = twip::test::jacobian_at_rest([&](const Eigen::Vector4d& x) {
+    const double tau = gain[0] * x(0) + gain[1] * x(1) + gain[2] * x(2) + gain[3] * x(3);
+    return twip::test::direct_xdot(p, x, 0.0, tau);
+  });
   // THEN its characteristic polynomial, prod (p - lambda_i), has the check's coefficients
   const Eigen::Vector4cd eig = a.eigenvalues();
   Eigen::Vector<std::complex<double>, 5> poly = Eigen::Vector<std::complex<double>, 5>::Zero();

@@ -23,12 +23,8 @@ constexpr double kDeg = 57.29577951308232;
 Eigen::Vector3cd zero_dynamics_poles(const RobotParams& robot, const SurfaceGains& c) {
   const auto p = robot.as<double>();
   const double h = 1e-6;
-  Eigen::Matrix4d a;
-  for (int j = 0; j < 4; ++j) {
-    Eigen::Vector4d dx = Eigen::Vector4d::Zero();
-    dx(j) = h;
-    a.col(j) = (twip::test::direct_xdot(p, dx, 0.0, 0.0) - twip::test::direct_xdot(p, -dx, 0.0, 0.0)) / (2 * h);
-  }
+  const Eigen::Matrix4d a =
+      twip::test::jacobian_at_rest([&](const Eigen::Vector4d& x) { return twip::test::direct_xdot(p, x, 0.0, 0.0); }, h);
   const Eigen::Vector4d b =
       (twip::test::direct_xdot(p, Eigen::Vector4d::Zero(), 0.0, h) - twip::test::direct_xdot(p, Eigen::Vector4d::Zero(), 0.0, -h)) /
       (2 * h);
