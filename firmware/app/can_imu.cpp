@@ -40,15 +40,8 @@ void CanImu::take(const protocol::ImuAxes& axes, bool gyro) {
       ++old_samples_;
       return;
     }
-    const bool same = have_sequence_ && pending_.gyro == previous_.gyro && pending_.accel == previous_.accel;
-    identical_ = same ? identical_ + 1u : 0u;
     have_sequence_ = true;
     latest_sequence_ = pending_.sequence;
-    previous_ = pending_;
-    if (identical_ >= kMaxIdenticalSamples) {
-      ++stuck_samples_;
-      return;
-    }
     latest_ = protocol::imu_sample_from_raw(pending_);
     fresh_ = true;
   }

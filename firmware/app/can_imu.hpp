@@ -3,10 +3,8 @@
 // an accel frame with the same sequence number make one sample. The bus owner hands every
 // frame to accept(); read() returns the latest complete sample, fresh only if it completed
 // since the previous read. A frame that fails to decode is counted and dropped, and so is a
-// sample whose sequence is not newer than the last one used (old_samples). A sample equal in
-// all six values to the previous one for kMaxIdenticalSamples in a row is not fresh
-// (stuck_samples): a sensor stuck behind a live interface, since a real BMI088's noise is
-// several LSB on every axis (the supervisor then faults it as a stale IMU).
+// sample whose sequence is not newer than the last one used (old_samples). A stuck sensor
+// (the same six values again and again) is ImuPlausibility's check, for every IMU.
 
 #include <cstdint>
 
@@ -18,8 +16,6 @@ namespace twip::app {
 
 class CanImu final : public hal::Imu {
  public:
-  static constexpr uint32_t kMaxIdenticalSamples = 3;  // samples in a row equal to the previous one, the last used
-
   // true when the frame is an IMU frame (decoded or malformed), false for any other id.
   bool accept(const hal::CanFrame& frame);
   ImuSample read() override;
@@ -28,7 +24,6 @@ class CanImu final : public hal::Imu {
   uint32_t malformed_frames() const { return malformed_frames_; }
   uint32_t unpaired_frames() const { return unpaired_frames_; }  // a half replaced before its pair came
   uint32_t old_samples() const { return old_samples_; }          // a complete sample not newer than the last
-  uint32_t stuck_samples() const { return stuck_samples_; }      // a sample repeated too often, not fresh
 
  private:
   void take(const protocol::ImuAxes& axes, bool gyro);
@@ -41,9 +36,6 @@ class CanImu final : public hal::Imu {
   bool have_sequence_ = false;
   uint16_t latest_sequence_ = 0;
   uint32_t old_samples_ = 0;
-  protocol::ImuRaw previous_{};  // the last sample used
-  uint32_t identical_ = 0;       // samples in a row equal to the one before
-  uint32_t stuck_samples_ = 0;
   uint32_t malformed_frames_ = 0;
   uint32_t unpaired_frames_ = 0;
 };

@@ -26,6 +26,15 @@ bool ImuPlausibility::jumped(const ImuSample& s) const {
 ImuSample ImuPlausibility::check(const ImuSample& sample) {
   if (!sample.fresh) return sample;
   ImuSample out = sample;
+  const bool same = have_previous_ && sample.gyro_radps == previous_.gyro_radps && sample.accel_mps2 == previous_.accel_mps2;
+  identical_ = same ? identical_ + 1u : 0u;
+  previous_ = sample;
+  have_previous_ = true;
+  if (identical_ > params_.max_identical_samples) {
+    ++stuck_samples_;
+    out.fresh = false;
+    return out;
+  }
   if (!have_reference_) {
     have_reference_ = true;
     reference_ = sample;

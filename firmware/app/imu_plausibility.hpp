@@ -4,8 +4,11 @@
 // as not fresh, and counted). The supervisor then sees an IMU that went quiet: a short burst
 // is bridged like lost frames, a long one faults as kImuStale
 // (Supervisor::Params::max_stale_s). After reanchor_samples rejected samples in a row
-// the new level becomes the reference, so a robot that has faulted can be reset. (A stuck
-// IMU behind a live CAN interface is CanImu's check.)
+// the new level becomes the reference, so a robot that has faulted can be reset. A sample
+// equal in all six values to the previous one for more than max_identical_samples in a row is
+// not used either (stuck_samples): a sensor stuck behind a live interface (CAN, or a BMI088
+// whose registers freeze while SPI works), since a real BMI088's noise is several LSB on
+// every axis.
 
 #include <cstdint>
 
@@ -19,6 +22,7 @@ class ImuPlausibility {
     float max_gyro_step_radps = 1.0f;    // rad/s, largest change of a rate from the last accepted sample (paper grounds: <= 0.08 per 1 ms tick)
     float max_accel_step_mps2 = 200.0f;  // m/s^2, largest change of a specific force from the last accepted sample: the wheel's impacts in paper-piecewise's x = 9 m valley step it by up to 61 m/s^2 in one sample (30 faulted a balancing robot there); a BMI088 reads +-24 g
     uint32_t reanchor_samples = 10;      // rejected jumps in a row after which the new level is accepted
+    uint32_t max_identical_samples = 2;  // repeats of the previous sample still used; the next is stuck
 
     const char* validate() const;  // nullptr, or the bad field
   };
@@ -28,7 +32,8 @@ class ImuPlausibility {
   // `sample` as the loop may use it: fresh only if it passed.
   ImuSample check(const ImuSample& sample);
 
-  uint32_t jump_samples() const { return jump_samples_; }  // rejected as a jump
+  uint32_t jump_samples() const { return jump_samples_; }    // rejected as a jump
+  uint32_t stuck_samples() const { return stuck_samples_; }  // rejected as a repeat of the previous sample
 
  private:
   bool jumped(const ImuSample& s) const;
@@ -38,6 +43,10 @@ class ImuPlausibility {
   bool have_reference_ = false;
   uint32_t rejected_in_row_ = 0;
   uint32_t jump_samples_ = 0;
+  ImuSample previous_{};        // the last fresh sample received, used or not
+  bool have_previous_ = false;
+  uint32_t identical_ = 0;      // fresh samples in a row equal to the one before
+  uint32_t stuck_samples_ = 0;
 };
 
 }  // namespace twip::app

@@ -6,6 +6,7 @@
 #include "firmware/app/cansimple_motors.hpp"
 #include "firmware/app/encoder_monitor.hpp"
 #include "firmware/app/imu_plausibility.hpp"
+#include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
 #include "platform/linux/loopback_can_bus.hpp"
@@ -54,7 +55,8 @@ TEST_CASE("GIVEN accepted IMU samples WHEN one jumps by more than the step limit
   CHECK(check.check(imu(0.2f, 0.3f)).fresh);
   // WHEN a new level holds: 10 rejections in a row, then it is the reference
   int rejected = 0;
-  for (int i = 0; i < 12; ++i) rejected += check.check(imu(5.0f, 0.3f)).fresh ? 0 : 1;
+  // (with the noise of a live sensor: an exactly repeated sample would be stuck)
+  for (int i = 0; i < 12; ++i) rejected += check.check(imu(5.0f + static_cast<float>(i % 2) * gyro_from_raw(1), 0.3f)).fresh ? 0 : 1;
   CHECK(rejected == 10);
   // AND a sample that is not fresh passes through untouched
   ImuSample stale = imu(100.0f, 0.0f);
@@ -62,20 +64,24 @@ TEST_CASE("GIVEN accepted IMU samples WHEN one jumps by more than the step limit
   CHECK_FALSE(check.check(stale).fresh);
 }
 
-TEST_CASE("GIVEN a CAN IMU WHEN a sample repeats all six values THEN two repeats are used and from the third none is fresh until the values move") {
+TEST_CASE("GIVEN an IMU WHEN a sample repeats all six values THEN two repeats are used and from the third none is fresh until the values move") {
+  app::ImuPlausibility check(app::ImuPlausibility::Params{});
+  CHECK(check.check(imu(0.1f, 0.2f)).fresh);
+  for (int i = 0; i < 2; ++i) CHECK(check.check(imu(0.1f, 0.2f)).fresh);
+  CHECK_FALSE(check.check(imu(0.1f, 0.2f)).fresh);
+  CHECK_FALSE(check.check(imu(0.1f, 0.2f)).fresh);
+  CHECK(check.stuck_samples() == 2u);
+  // THEN one LSB of change is a live sensor again
+  CHECK(check.check(imu(0.1f + gyro_from_raw(1), 0.2f)).fresh);
+  CHECK(check.stuck_samples() == 2u);
+}
+
+TEST_CASE("GIVEN a CAN IMU WHEN a sample repeats all six values THEN CanImu still delivers it (the stuck check is ImuPlausibility's, for every IMU)") {
   app::CanImu imu;
-  feed(imu, raw_sample(1, 10));
-  CHECK(imu.read().fresh);
-  for (uint16_t seq = 2; seq <= 3; ++seq) {
+  for (uint16_t seq = 1; seq <= 5; ++seq) {
     feed(imu, raw_sample(seq, 10));
     CHECK(imu.read().fresh);
   }
-  feed(imu, raw_sample(4, 10));
-  CHECK_FALSE(imu.read().fresh);
-  CHECK(imu.stuck_samples() == 1u);
-  // THEN one LSB of change is a live sensor again
-  feed(imu, raw_sample(5, 11));
-  CHECK(imu.read().fresh);
 }
 
 TEST_CASE("GIVEN a CAN IMU WHEN a sample arrives after a newer one (overtaken or duplicated) THEN it is not used and counted") {

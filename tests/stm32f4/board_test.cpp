@@ -1,8 +1,8 @@
 // The board's composition (platform/stm32f4/board.hpp: the drivers main.cpp wires and the
 // tick it runs) on fake register blocks: CAN frames enter through bxCAN's FIFO0 registers
 // and its receive interrupt. The BMI088 driver runs over a SPI block that always reports
-// TXE/RXNE and echoes each byte, so that sensor reads zero (weightless): the IMU calibration
-// refuses it and the board never gets ready to arm. For the rest a still, level sensor
+// TXE/RXNE and echoes each byte, so that sensor reads the same zeros every time: the IMU check
+// refuses it as stuck and the board never gets ready to arm. For the rest a still, level sensor
 // stands in for it (Board's hal::Imu seam). Driven through power-up, an operator's arm, a
 // drive command, and a driver fault.
 #include <doctest/doctest.h>
@@ -58,16 +58,21 @@ void drivers_report(FakeRegs& r, Board& b, uint32_t tick, uint32_t error = 0) {
   }
 }
 
-// A BMI088 standing level and still: gravity on z at the driver's resolution, a fresh sample
-// every read.
+// A BMI088 standing level and still: gravity on z at the driver's resolution and one LSB of
+// noise on the pitch gyro (a real one's is several; an exactly repeated sample reads as
+// stuck), a fresh sample every read.
 class StillImu final : public hal::Imu {
  public:
   ImuSample read() override {
     ImuSample s;
+    s.gyro_radps = {0.0f, gyro_from_raw(static_cast<int16_t>(n_++ % 2)), 0.0f};
     s.accel_mps2 = {accel_from_raw(0), accel_from_raw(0), accel_from_raw(5460)};
     s.fresh = true;
     return s;
   }
+
+ private:
+  uint32_t n_ = 0;
 };
 
 hal::CanFrame drive_frame(uint8_t counter, protocol::OperatorRequest r, float speed_mps = 0.0f) {
@@ -152,8 +157,8 @@ TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed
   }
 }
 
-TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros WHEN powered up and armed THEN the IMU "
-          "calibration refuses the weightless reading: never ready, a press never balances") {
+TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros WHEN powered up and armed THEN the "
+          "constant reading is refused as a stuck IMU: the board never leaves BOOT, never gets ready, a press never balances") {
   FakeRegs regs;
   Board board(regs.board());
   REQUIRE(board.app.config_error() == nullptr);
@@ -168,6 +173,6 @@ TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros W
     REQUIRE_FALSE(out.actuator.enable);
     REQUIRE_FALSE(out.telemetry.arm_ready);
   }
-  CHECK(out.telemetry.mode == Mode::kStandby);
-  CHECK(board.app.loop().calibration().status == ImuCalibrationStatus::kGravityImplausible);
+  CHECK(out.telemetry.mode == Mode::kBoot);
+  CHECK(board.app.imu_check().stuck_samples() > 2990u);  // every sample after the first two repeats
 }
