@@ -105,29 +105,21 @@ TEST_CASE("GIVEN a scenario with eight scheduled faults WHEN run in lockstep ove
   const int held = held_ticks(p.plant->out());
   REQUIRE(held >= 0);
   const auto lines = candump_lines(read_file(dir + "/plant.candump"));
-  int babble = 0, syncs = 0, torques_after = 0, nonzero_after = 0;
-  bool left_idle = false, right_idle = false;
-  const uint64_t fault_us = static_cast<uint64_t>(held + fault) * 1000u;
+  int babble = 0, syncs = 0;
   for (const DumpLine& d : lines) {
     if (d.id == 0x7F0) ++babble;
     if (d.id == 0x080) ++syncs;
-    if (d.time_us < fault_us) continue;
-    if (d.id == 0x02E || d.id == 0x04E) {
-      ++torques_after;
-      if (!zero_torque(d.data)) ++nonzero_after;
-    }
-    if (d.id == 0x027 && d.data == "0100000000000000") left_idle = true;
-    if (d.id == 0x047 && d.data == "0100000000000000") right_idle = true;
   }
+  const MotorStop stop = motor_stop_after(lines, static_cast<uint64_t>(held + fault) * 1000u);
   // AND the candump holds the babbler's 20 frames a tick for 100 ticks, and one SYNC a tick
   // (held ticks included) but for the 2 paused, plus the 100 duplicates
   CHECK(babble == 2000);
   const int ticks = static_cast<int>(rows.size());
   CHECK(syncs == held + ticks - 2 + 100);
-  CHECK(torques_after > 0);
-  CHECK(nonzero_after == 0);
-  CHECK(left_idle);
-  CHECK(right_idle);
+  CHECK(stop.torque_frames > 0);
+  CHECK(stop.nonzero_torques == 0);
+  CHECK(stop.left_idle);
+  CHECK(stop.right_idle);
   CHECK(p.plant->out().find("faults: ") != std::string::npos);
   std::filesystem::remove_all(dir);
 }

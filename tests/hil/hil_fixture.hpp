@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 #include <regex>
@@ -146,6 +147,29 @@ inline bool ends_with_zero_torque_and_idle(const std::vector<DumpLine>& lines) {
   const DumpLine* t = &lines[lines.size() - 4];
   return t[0].id == 0x02E && zero_torque(t[0].data) && t[1].id == 0x027 && t[1].data == "0100000000000000" &&
          t[2].id == 0x04E && zero_torque(t[2].data) && t[3].id == 0x047 && t[3].data == "0100000000000000";
+}
+
+// What the drivers were sent from `from_us` on: the torque frames, how many of them were not
+// zero, and whether each axis was commanded to IDLE.
+struct MotorStop {
+  int torque_frames = 0;
+  int nonzero_torques = 0;
+  bool left_idle = false;
+  bool right_idle = false;
+};
+
+inline MotorStop motor_stop_after(const std::vector<DumpLine>& lines, uint64_t from_us) {
+  MotorStop m;
+  for (const DumpLine& d : lines) {
+    if (d.time_us < from_us) continue;
+    if (d.id == 0x02E || d.id == 0x04E) {
+      ++m.torque_frames;
+      if (!zero_torque(d.data)) ++m.nonzero_torques;
+    }
+    if (d.id == 0x027 && d.data == "0100000000000000") m.left_idle = true;
+    if (d.id == 0x047 && d.data == "0100000000000000") m.right_idle = true;
+  }
+  return m;
 }
 
 }  // namespace twip::test

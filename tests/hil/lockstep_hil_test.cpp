@@ -37,21 +37,11 @@ void check_fault_stops_the_motors(const std::string& dir, const HilPair& p) {
   const int held = held_ticks(p.plant->out());
   REQUIRE(held >= 0);
   const uint64_t fault_us = static_cast<uint64_t>(held + fault_row) * 1000u;
-  int torques_after = 0, nonzero_after = 0;
-  bool left_idle = false, right_idle = false;
-  for (const DumpLine& d : candump_lines(read_file(dir + "/plant.candump"))) {
-    if (d.time_us < fault_us) continue;
-    if (d.id == 0x02E || d.id == 0x04E) {
-      ++torques_after;
-      if (!zero_torque(d.data)) ++nonzero_after;
-    }
-    if (d.id == 0x027 && d.data == "0100000000000000") left_idle = true;
-    if (d.id == 0x047 && d.data == "0100000000000000") right_idle = true;
-  }
-  CHECK(torques_after > 0);
-  CHECK(nonzero_after == 0);
-  CHECK(left_idle);
-  CHECK(right_idle);
+  const MotorStop stop = motor_stop_after(candump_lines(read_file(dir + "/plant.candump")), fault_us);
+  CHECK(stop.torque_frames > 0);
+  CHECK(stop.nonzero_torques == 0);
+  CHECK(stop.left_idle);
+  CHECK(stop.right_idle);
 }
 
 }  // namespace
