@@ -50,18 +50,15 @@ const char* Supervisor::Params::validate() const {
 
 Supervisor::Supervisor() : Supervisor(Params{}) {}
 
-namespace {
-// A duration of `params` in its ticks; 0 for parameters that fail validation (never used then).
-uint32_t ticks_of(const Supervisor::Params& params, float duration_s) {
-  return params.validate() == nullptr ? static_cast<uint32_t>(std::lround(duration_s / params.dt_s)) : 0u;
+// The durations in ticks of dt_s, once; parameters that fail validation are never run, so
+// their durations stay at the defaults below.
+Supervisor::Supervisor(const Params& params) : params_(params) {
+  if (params.validate() != nullptr) return;
+  const auto ticks = [&params](float duration_s) { return static_cast<uint32_t>(std::lround(duration_s / params.dt_s)); };
+  disarm_hold_ticks_ = ticks(params.disarm_hold_s);
+  boot_fresh_ticks_ = std::max<uint32_t>(1u, ticks(params.boot_fresh_s));
+  max_stale_ticks_ = ticks(params.max_stale_s);
 }
-}  // namespace
-
-Supervisor::Supervisor(const Params& params)
-    : params_(params),
-      disarm_hold_ticks_(ticks_of(params, params.disarm_hold_s)),
-      boot_fresh_ticks_(std::max<uint32_t>(1u, ticks_of(params, params.boot_fresh_s))),
-      max_stale_ticks_(ticks_of(params, params.max_stale_s)) {}
 
 void Supervisor::reset() {
   mode_ = Mode::kBoot;

@@ -95,9 +95,9 @@ class Supervisor {
   void enter_standby();
 
   Params params_;
-  uint32_t disarm_hold_ticks_;  // disarm_hold_s in ticks, derived once
-  uint32_t boot_fresh_ticks_;   // boot_fresh_s in ticks (at least 1)
-  uint32_t max_stale_ticks_;    // max_stale_s in ticks
+  uint32_t disarm_hold_ticks_ = 0;  // disarm_hold_s in ticks, derived once
+  uint32_t boot_fresh_ticks_ = 1;   // boot_fresh_s in ticks (at least 1)
+  uint32_t max_stale_ticks_ = 0;    // max_stale_s in ticks
   Mode mode_ = Mode::kBoot;
   FaultCode fault_ = FaultCode::kNone;
   uint32_t healthy_ticks_ = 0;  // consecutive all-fresh, healthy ticks (for BOOT)
