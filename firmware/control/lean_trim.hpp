@@ -14,9 +14,13 @@
 //
 //   trim += (clamp(theta_b - asin(d / n12), +-max_trim_rad) - trim) * dt / tau_s
 //
-// Frozen while the torque is saturated, reset at each release. tau_s = 1 s: slower (2 s, 5 s)
-// learns the offset too late for the error after release, faster (0.5 s) follows the corners'
-// transients and costs position on the piecewise grounds (README, issue 12 measurements).
+// Frozen while the torque is saturated, reset at each release. tau_s = 1 s, from smc-epe-plus's
+// RMS position error (m, paper-sine / paper-piecewise / slope-updown, seeds 1-2, measured
+// before the slope EKF's curvature state), nominal and with a 0.3 m/s^2 accelerometer x offset:
+//   tau 0.5 s: 0.131 / 0.074 / 0.060, offset 0.147 / 0.076 / 0.063 (follows the corners)
+//   tau 1 s:   0.145 / 0.066 / 0.049, offset 0.162 / 0.070 / 0.053
+//   tau 2 s:   0.157 / 0.067 / 0.045, offset 0.190 / 0.090 / 0.053
+//   tau 5 s:   0.161 / 0.071 / 0.047, offset 0.252 / 0.146 / 0.104 (learns too late)
 //
 //   LeanTrim trim(LeanTrim::Params{});                  // params.validate() == nullptr
 //   const float offset_rad = trim.update(theta_b - theta_eq, saturated);
@@ -27,7 +31,7 @@ class LeanTrim {
  public:
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    float tau_s = 1.0f;         // s, low-pass time constant of the learnt offset (0.5 / 1 / 2 / 5 s measured: README)
+    float tau_s = 1.0f;         // s, low-pass time constant of the learnt offset (0.5 / 1 / 2 / 5 s measured above)
     float max_trim_rad = 0.1f;  // rad, |offset| it learns (0.1 rad: a 1 m/s^2 accelerometer offset)
     const char* validate() const;
   };
