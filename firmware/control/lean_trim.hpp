@@ -15,7 +15,7 @@
 //   trim += (clamp(theta_b - asin(d / n12), +-max_trim_rad) - trim) * dt / tau_s
 //
 // Frozen while the torque is saturated, reset at each release. tau_s = 1 s, from smc-epe-plus's
-// RMS position error (m, paper-sine / paper-piecewise / slope-updown, seeds 1-2, measured
+// RMS position error (m, paper-sine / paper-piecewise / slope-updown, the best of seeds 1-8, measured
 // before the slope EKF's curvature state), nominal and with a 0.3 m/s^2 accelerometer x offset:
 //   tau 0.5 s: 0.131 / 0.074 / 0.060, offset 0.147 / 0.076 / 0.063 (follows the corners)
 //   tau 1 s:   0.145 / 0.066 / 0.049, offset 0.162 / 0.070 / 0.053
