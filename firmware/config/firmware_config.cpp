@@ -1,0 +1,106 @@
+#include "firmware/config/firmware_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include "firmware/app/firmware_app.hpp"
+#include "firmware/config/param_table.hpp"
+#include "firmware/control/smc_epe.hpp"
+
+namespace twip::config {
+
+namespace {
+
+uint32_t ticks_of(float duration_s, float dt_s, uint32_t at_least) {
+  return std::max(at_least, static_cast<uint32_t>(std::lround(duration_s / dt_s)));
+}
+
+// A sliding mode's bad field (Smc::Params::validate) as its table name.
+const char* surface_field(const char* bad, const char* rho_field) {
+  const std::string_view f(bad);
+  if (f == "c1") return "gains.c1";
+  if (f == "c2") return "gains.c2";
+  if (f == "c3") return "gains.c3";
+  if (f == "rho") return rho_field;
+  if (f == "phi") return "gains.phi";
+  return "robot";  // the model it was built from
+}
+
+// A supervisor's bad field as its table name (its durations and counts are not settable).
+const char* supervisor_field(const char* bad) {
+  const std::string_view f(bad);
+  if (f == "tilt_limit_rad") return "supervisor.tilt_limit";
+  if (f == "arm_max_pitch_rate_radps") return "supervisor.arm_max_pitch_rate";
+  if (f == "arm_max_speed_mps") return "supervisor.arm_max_speed";
+  if (f == "disarm_hold_s") return "supervisor.disarm_hold";
+  return "supervisor.balance_entry";
+}
+
+}  // namespace
+
+ControllerGains FirmwareConfig::default_gains() {
+  ControllerGains g;
+  g.surface = surface_for_robot(RobotParams{});
+  return g;
+}
+
+ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c) {
+  ControllerGains g = c.gains;
+  g.surface = surface_for_robot(c.robot);
+  return g;
+}
+
+app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) {
+  app::FirmwareAppParams p;
+  p.loop = ControlLoop::Params::for_robot(c.robot, dt_s);
+  p.loop.attitude.imu_height_m = c.imu_height_m;
+  Controllers::Params& k = p.loop.controllers;
+  k.set_balance_gain(c.gains.lqr);
+  k.smc.c1 = c.gains.surface.c1;
+  k.smc.c2 = c.gains.surface.c2;
+  k.smc.c3 = c.gains.surface.c3;
+  k.smc.rho = c.gains.smc_rho;
+  k.smc.phi = c.gains.phi;
+  k.smc_epe.smc = k.smc;
+  k.smc_epe.smc.rho = c.gains.smc_epe_rho;
+  p.loop.allocator.max_torque_nm = c.torque_limit_nm;
+  p.loop.allocator.slew_nmps = c.torque_slew_nmps;
+  Supervisor::Params& s = p.loop.supervisor;
+  s.balance_entry_rad = c.balance_entry_rad;
+  s.arm_max_pitch_rate_radps = c.arm_max_pitch_rate_radps;
+  s.arm_max_speed_mps = c.arm_max_speed_mps;
+  s.tilt_limit_rad = c.tilt_limit_rad;
+  s.disarm_hold_s = c.disarm_hold_s;
+  p.motors.motor = c.motor;
+  // Both wheels must count alike (validate()); the loop's odometry takes the left one's.
+  p.loop.odometry.counts_per_rev = static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(c.motor[0])));
+  p.motors.heartbeat_timeout_ticks = ticks_of(c.heartbeat_timeout_s, dt_s, 3);
+  p.telemetry.every_ticks = ticks_of(c.telemetry_period_s, dt_s, 1);
+  p.drive.controller = c.controller;
+  p.drive.reference = ReferenceMode::kRemote;
+  return p;
+}
+
+const char* validate(const FirmwareConfig& c) {
+  for (const ParamField& f : param_fields())
+    if (check_field(f, f.get(c)) != SetResult::kOk) return f.name;
+  const float left_cpr = protocol::wheel_counts_per_rev(c.motor[0]);
+  const float right_cpr = protocol::wheel_counts_per_rev(c.motor[1]);
+  if (left_cpr != std::nearbyint(left_cpr) || !(left_cpr >= 64.0f) || !(left_cpr <= 16777216.0f))
+    return "motor.left.gear_ratio";  // gear_ratio x encoder_cpr: whole wheel counts, within the odometry's range
+  if (right_cpr != left_cpr) return "motor.right.gear_ratio";  // both wheels count alike
+  if (c.motor[0].node_id == c.motor[1].node_id) return "motor.right.node_id";
+  if (c.robot.validate() != nullptr) return "robot";
+  const app::FirmwareAppParams p = firmware_app_params(c, ControlLoop::kDefaultDt);
+  const Controllers::Params& k = p.loop.controllers;
+  if (const char* bad = k.smc.validate()) return surface_field(bad, "gains.smc_rho");
+  if (const char* bad = k.smc_epe.validate()) return surface_field(bad, "gains.smc_epe_rho");
+  // A gain set whose closed loop on this robot is unstable (state_feedback_check.hpp).
+  if (k.lqr.validate() != nullptr || k.smc_epe_plus.validate() != nullptr) return "gains.lqr";
+  if (const char* bad = p.loop.supervisor.validate()) return supervisor_field(bad);
+  if (const char* bad = p.validate()) return bad;  // a derived component's own limit
+  return nullptr;
+}
+
+}  // namespace twip::config

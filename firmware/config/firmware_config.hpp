@@ -1,0 +1,76 @@
+#pragma once
+// FirmwareConfig: every setting the owner of a robot chooses, in one value (issue 13). A robot
+// file (robots/*.toml) is this value written down; the board gets it at build time from a
+// generated header, host runners at start-up, and the parameter store keeps it across power
+// cycles. Every component's Params is derived from it by one function (firmware_app_params);
+// durations are in seconds here and become ticks of the loop's dt there, once.
+//
+//   twip::config::FirmwareConfig c;                       // the paper's WIP-Bot
+//   c.robot.m_b = 31.5f;                                  // a heavier body
+//   c.gains = twip::config::derived_gains_keeping_lqr(c);  // surfaces for it (LQR: the host's CARE)
+//   const char* bad = twip::config::validate(c);         // nullptr, or the first bad field
+//   twip::app::FirmwareAppParams p = twip::config::firmware_app_params(c, dt_s);
+//
+// The settable fields, with unit, range and meaning, are the table in param_table.hpp.
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/control/lqr_gains.hpp"
+#include "firmware/control/sliding_surface.hpp"
+#include "firmware/loop/command.hpp"
+#include "firmware/model/robot_params.hpp"
+#include "firmware/protocol/motor_mapping.hpp"
+
+namespace twip::app {
+struct FirmwareAppParams;
+}
+
+namespace twip::config {
+
+// The gains the controllers run with. A robot file may give them; when it does not, the host
+// derives them for its robot (the LQR set by CARE, the sliding surfaces by surface_for_robot).
+struct ControllerGains {
+  std::array<float, 4> lqr = lqr_gains::kGain;  // N m/rad, N m s/rad, N m/rad, N m s/rad on
+                                                // [theta_b, dtheta_b, theta_w, dtheta_w]; also smc-epe-plus's feedback
+  SurfaceGains surface{};                       // c1 1/s, c2 -, c3 1/s: smc's and smc-epe's sliding surface
+  float smc_rho = 10.0f;                        // rad/s^2, plain SMC's switching gain, eq (20) (paper Sec IV: 10)
+  float smc_epe_rho = 5.0f;                     // rad/s^2, smc-epe's switching gain (paper Sec IV: 5)
+  float phi = 0.5f;                             // rad/s, boundary layer of both sliding modes
+};
+
+struct FirmwareConfig {
+  RobotParams robot{};  // masses, inertias, geometry: the model every estimator and controller uses
+  std::array<protocol::MotorParams, kWheelCount> motor{protocol::left_motor_defaults(),
+                                                       protocol::right_motor_defaults()};
+  float torque_limit_nm = 19.0f;     // N m per wheel (paper Sec V: the RV reducer's limit)
+  float torque_slew_nmps = 1000.0f;  // N m/s per wheel: 0 -> 19 N m in 19 ms
+  float heartbeat_timeout_s = 0.3f;  // s without a driver heartbeat before it counts as missing (3 ODrive beats)
+  float telemetry_period_s = 0.01f;  // s between status/state telemetry frames (100 Hz)
+  float imu_height_m = 0.05f;        // m, the IMU up the body axis from the axle
+  float balance_entry_rad = 0.25f;   // rad, |theta_b| allowed at arming
+  float arm_max_pitch_rate_radps = 0.5f;  // rad/s, |dtheta_b| allowed at arming
+  float arm_max_speed_mps = 0.2f;    // m/s, |path speed| allowed at arming
+  float tilt_limit_rad = 0.8f;       // rad, |theta_b| beyond which BALANCE faults
+  float disarm_hold_s = 0.5f;        // s at rest after a disarm before torque off
+  ControllerKind controller = ControllerKind::kSmcEpe;  // the controller the robot runs
+  ControllerGains gains = default_gains();
+
+  // The gains the firmware's designs give the paper's robot (the compiled-in LQR set is its CARE design).
+  static ControllerGains default_gains();
+};
+
+// The sliding surface designed for `c.robot` (surface_for_robot) and the given LQR set; the
+// host replaces `lqr` by its CARE design (sim_host/tools/lqr_design) when the robot changed.
+ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c);
+
+// nullptr when `c` can run, else the first bad field's table name ("robot.m_b", "gains.c2"; "gains.lqr"
+// for an LQR set that does not stabilise the robot).
+// Every field within its table range, then the whole: the derived component Params validate
+// (the surface against the robot, the LQR closed loop stable on it, the motors' encoders).
+const char* validate(const FirmwareConfig& c);
+
+// Every component's Params from `c`, durations turned into ticks of `dt_s` here and nowhere else.
+app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s);
+
+}  // namespace twip::config
