@@ -81,6 +81,8 @@ constexpr std::array kFields{
     TWIP_REAL("gains.phi", "rad/s", 1e-3f, 100.0f, "boundary-layer width of both sliding modes", gains.phi),
 };
 
+static_assert(kFields.size() == kParamCount, "kParamCount (param_table.hpp) must count the table's rows");
+
 #undef TWIP_MOTOR
 #undef TWIP_REAL
 #undef TWIP_FIELD
@@ -167,17 +169,32 @@ SetResult set_field(FirmwareConfig& c, const ParamField& f, float value) {
   return r;
 }
 
+namespace {
+
+// The next name of a comma list, taken off its front (no substr: nothing here can throw).
+std::string_view next_choice(std::string_view& rest) {
+  std::string_view name = rest;
+  const std::size_t comma = rest.find(',');
+  if (comma == std::string_view::npos) {
+    rest = std::string_view{};
+  } else {
+    name.remove_suffix(name.size() - comma);
+    rest.remove_prefix(comma + 1);
+  }
+  return name;
+}
+
+}  // namespace
+
 bool choice_name(const ParamField& f, float value, std::string_view& out) {
   if (f.type != FieldType::kChoice || f.choices == nullptr || check_field(f, value) != SetResult::kOk) return false;
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
-    const std::size_t comma = rest.find(',');
-    const std::string_view name = rest.substr(0, comma);
+    const std::string_view name = next_choice(rest);
     if (i == static_cast<int>(value)) {
       out = name;
       return true;
     }
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
   }
   return false;
 }
@@ -186,14 +203,23 @@ bool choice_value(const ParamField& f, std::string_view name, float& value) {
   if (f.type != FieldType::kChoice || f.choices == nullptr) return false;
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
-    const std::size_t comma = rest.find(',');
-    if (rest.substr(0, comma) == name) {
+    if (next_choice(rest) == name) {
       value = static_cast<float>(i);
       return true;
     }
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
   }
   return false;
+}
+
+void to_values(const FirmwareConfig& c, std::span<float, kParamCount> out) {
+  for (std::size_t i = 0; i < kParamCount; ++i) out[i] = kFields[i].get(c);
+}
+
+int from_values(FirmwareConfig& c, std::span<const float, kParamCount> values) {
+  for (std::size_t i = 0; i < kParamCount; ++i)
+    if (check_field(kFields[i], values[i]) != SetResult::kOk) return static_cast<int>(i);
+  for (std::size_t i = 0; i < kParamCount; ++i) kFields[i].put(c, values[i]);
+  return -1;
 }
 
 }  // namespace twip::config

@@ -12,6 +12,7 @@
 // Every value travels as a float (the store's and the bus's 32-bit word): integer fields are
 // whole numbers below 2^24, which a float holds exactly.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -40,6 +41,8 @@ struct ParamField {
 };
 
 std::span<const ParamField> param_fields();
+// The number of rows: a stored copy's payload words, a generated robot header's values.
+inline constexpr std::size_t kParamCount = 39;
 // nullptr when no field has this name.
 const ParamField* find_field(std::string_view name);
 // The field's position in the table (its CAN parameter index), or -1.
@@ -68,5 +71,11 @@ SetResult set_field(FirmwareConfig& c, const ParamField& f, float value);
 bool choice_name(const ParamField& f, float value, std::string_view& out);
 // The value of a choice by its name; false when no choice has it.
 bool choice_value(const ParamField& f, std::string_view name, float& value);
+
+// Every field of `c` in table order, and back: the store's payload and a generated robot
+// header are this list. from_values() checks each value (check_field) and returns the index
+// of the first it refuses, or -1 with every field written.
+void to_values(const FirmwareConfig& c, std::span<float, kParamCount> out);
+int from_values(FirmwareConfig& c, std::span<const float, kParamCount> values);
 
 }  // namespace twip::config

@@ -29,13 +29,14 @@ ControllerKind controller(const std::string& name) {
 const char* fw_usage() {
   return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|smc-epe-plus]\n"
          "               [--lockstep] [--log FILE] [--candump FILE] [--duration S]\n"
-         "               [--scenario FILE.toml] [--speed MPS] [--priority N] [--no-trace]\n"
+         "               [--scenario FILE.toml | --robot ROBOT.toml] [--speed MPS] [--priority N] [--no-trace]\n"
          "               [--odrive 0.5|0.6]\n"
          "  --bus        socketcan:IFNAME | udp:HOST:PORT[,peer=HOST:PORT] (default udp:127.0.0.1:0,peer=127.0.0.1:11898)\n"
          "               | slcan:/dev/ttyACM0[,bitrate=1000000] (a USB-CAN adapter speaking SLCAN)\n"
          "  --odrive     the wheel drivers' ODrive firmware generation (default 0.6; 0.5 = ODrive v3.x)\n"
          "  --lockstep   tick on the time master's SYNC (twip-plant); default: real time on CLOCK_MONOTONIC\n"
          "  --scenario   take robot, encoder, torque limit, controller and reference from a scenario file\n"
+         "  --robot      take the firmware's whole configuration from a robot file (robots/wip-bot.toml is the default)\n"
          "  --log        per-tick telemetry CSV; --candump every frame in candump -L format\n"
          "exit: 0 done or stopped (SIGINT/SIGTERM, NMT Stop), 2 bad input, 3 lost the bus peer\n";
 }
@@ -72,6 +73,8 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       a.duration_s = flag_seconds<FwUsageError>(f, value());
     } else if (f == "--scenario") {
       a.scenario_file = file_value();
+    } else if (f == "--robot") {
+      a.robot_file = file_value();
     } else if (f == "--speed") {
       a.speed_mps = number(f, value());
       const double limit = ReferenceGenerator::Params{}.max_speed_mps;
@@ -88,6 +91,8 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       throw FwUsageError("unknown flag '" + f + "' (try --help)");
     }
   }
+  if (!a.scenario_file.empty() && !a.robot_file.empty())
+    throw FwUsageError("--robot and --scenario both configure the robot: a scenario names its robot file ([robot] file)");
   return a;
 }
 

@@ -23,12 +23,13 @@ class FwUsageError : public std::runtime_error {
 struct FwArgs {
   std::string bus = "udp:127.0.0.1:0,peer=127.0.0.1:11898";  // --bus URL (can_bus_url.hpp)
   uint32_t rate_hz = 1000;                    // --rate: control rate
-  std::optional<ControllerKind> controller;   // --controller (default: the scenario's, else smc-epe)
+  std::optional<ControllerKind> controller;   // --controller (default: the scenario's, else the robot file's)
   bool lockstep = false;                      // --lockstep: tick on the time master's SYNC
   std::string log_file;                       // --log: per-tick telemetry CSV
   std::string candump_file;                   // --candump: every frame, candump -L
   std::optional<double> duration_s;           // --duration: stop after this many seconds of ticks
   std::string scenario_file;                  // --scenario: configure robot/controller/reference from it
+  std::string robot_file;                     // --robot: the firmware's configuration from a robot file
   std::optional<double> speed_mps;            // --speed: reference path speed
   int priority = 80;                          // --priority: SCHED_FIFO priority (real time)
   bool trace = true;                          // --no-trace: no full-resolution trace frames

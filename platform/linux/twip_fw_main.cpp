@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "firmware/app/firmware_app.hpp"
+#include "firmware/config/firmware_config.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
@@ -18,6 +19,7 @@
 #include "platform/linux/fw_log.hpp"
 #include "platform/linux/rt_clock.hpp"
 #include "sim_host/report/run_log.hpp"
+#include "sim_host/scenario/robot_file.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 #include "sim_host/sil/firmware_in_the_loop.hpp"
 
@@ -50,7 +52,11 @@ Config configure(const FwArgs& a) {
   Config c;
   const float dt = 1.0f / static_cast<float>(a.rate_hz);
   c.tick_s = 1.0 / a.rate_hz;
-  ControllerKind kind = a.controller.value_or(ControllerKind::kSmcEpe);
+  config::FirmwareConfig fc;  // the compiled-in defaults: robots/wip-bot.toml
+  if (!a.robot_file.empty()) fc = sim::load_robot_file(a.robot_file).config;
+  ControllerKind kind = a.controller.value_or(fc.controller);
+  Command drive;
+  drive.reference = ReferenceMode::kVelocity;
   if (!a.scenario_file.empty()) {
     const sim::Scenario s = sim::load_scenario(a.scenario_file);
     if (!a.controller && !sim::firmware_kind(s.controller, kind))
@@ -62,22 +68,14 @@ Config configure(const FwArgs& a) {
       throw FwUsageError(a.scenario_file + ": reference.yaw_rate_from is a time line twip-fw cannot follow "
                          "(it runs one constant command); run the scenario with twip-sim");
     const auto p = sim::FirmwareInTheLoop::Params::for_scenario(s, kind);
-    c.app = p.app(a.rate_hz);
-  } else {
-    c.app.drive.controller = kind;
-    c.app.drive.reference = ReferenceMode::kVelocity;
+    fc = p.config;
+    drive = p.command;
   }
-  if (dt != c.app.loop.dt_s) {
-    const ControlLoop::Params keep = c.app.loop;
-    c.app.loop = ControlLoop::Params::for_robot(keep.slope.robot, dt);
-    c.app.loop.controllers = keep.controllers;  // the gains for_scenario designed for the robot
-    c.app.loop.allocator.max_torque_nm = keep.allocator.max_torque_nm;
-    c.app.loop.odometry.counts_per_rev = keep.odometry.counts_per_rev;
-  }
+  c.app = config::firmware_app_params(fc, dt);  // every duration in ticks of this rate
+  c.app.drive = drive;
   if (a.speed_mps) c.app.drive.target_speed_mps = static_cast<float>(*a.speed_mps);
   c.app.drive.controller = kind;
   c.app.motors.generation = a.odrive;
-  sim::set_app_rate(c.app, a.rate_hz);
   c.app.telemetry.trace = a.trace;
   if (const char* bad = c.app.validate()) throw FwUsageError(std::string("firmware configuration rejected: ") + bad);
   return c;

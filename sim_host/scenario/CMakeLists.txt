@@ -5,6 +5,7 @@ target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/terrain_section.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fault_section.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter_sections.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/robot_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_loader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operator_timeline.cpp
 )

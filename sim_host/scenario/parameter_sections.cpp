@@ -60,9 +60,9 @@ void read_robot_fields(TomlFields& f, PlantRobotParams& p) {
 
 }  // namespace
 
-void read_robot(TomlFields& f, PlantRobotParams& p) {
+void read_robot(TomlFields& f, PlantRobotParams& p, std::string_view extra_keys) {
   read_robot_fields(f, p);
-  f.reject_unknown("m_w, m_b, I_b, I_w, r, l_c, g, c_w, track, I_bz");
+  f.reject_unknown(std::string(extra_keys) + (extra_keys.empty() ? "" : ", ") + "m_w, m_b, I_b, I_w, r, l_c, g, c_w, track, I_bz");
 }
 
 void read_plant_robot(TomlFields& f, PlantRobotParams& p) {

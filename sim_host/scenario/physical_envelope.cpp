@@ -3,8 +3,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
+
+#include "firmware/config/param_table.hpp"
 
 #include "firmware/control/reference_generator.hpp"
 #include "firmware/supervisor/supervisor.hpp"
@@ -16,20 +20,10 @@ namespace {
 
 constexpr double kHalfPi = std::numbers::pi / 2;
 
-// Wide enough for every robot a sweep perturbs (+-40 % of the paper's, a payload), narrow
-// enough that a units mistake (mm for m, mNm for Nm) or a typo in the exponent is caught.
+// The robot's ranges and the motor torque limit are the parameter table's
+// (firmware/config/param_table.cpp): the firmware and every file share them. The rest: wide
+// enough for every case a sweep draws, narrow enough that a units mistake is caught.
 constexpr std::array kEnvelope{
-    PhysicalRange{"robot.m_w", 0.1, 100.0, "kg", "the wheels of a robot between a toy and a 1 t cart"},
-    PhysicalRange{"robot.m_b", 1.0, 1000.0, "kg", "a body between a toy and a 1 t cart"},
-    PhysicalRange{"robot.I_b", 1e-3, 1000.0, "kg m^2", "the body's pitch inertia for those masses and lengths"},
-    PhysicalRange{"robot.I_w", 0.0, 100.0, "kg m^2", "the wheels' inertia for those masses and radii"},
-    PhysicalRange{"robot.r", 0.02, 1.0, "m", "a wheel between 4 cm and 2 m across; the ground model needs r >> surface texture"},
-    PhysicalRange{"robot.l_c", 0.01, 3.0, "m", "the centre of mass between 1 cm and 3 m above the axle"},
-    PhysicalRange{"robot.g", 1.0, 30.0, "m/s^2", "gravity between the Moon's (1.6) and Jupiter's (24.8)"},
-    PhysicalRange{"robot.c_w", 0.0, 100.0, "N m s/rad", "viscous wheel damping of a geared hub motor at most"},
-    PhysicalRange{"robot.track", 0.05, 5.0, "m", "the wheels between 5 cm and 5 m apart"},
-    PhysicalRange{"robot.I_bz", 1e-3, 1000.0, "kg m^2", "the body's yaw inertia for those masses and lengths"},
-    PhysicalRange{"motor.torque_limit", 0.1, 500.0, "N m", "per motor; below 0.1 N m is a units mistake (mN m), above 500 no wheel motor"},
     PhysicalRange{"motor.lag", 0.0, 0.1, "s", "a torque loop slower than 100 control ticks is not a torque source"},
     PhysicalRange{"motor.coulomb", 0.0, 50.0, "N m", "dry friction of a geared motor at most"},
     PhysicalRange{"motor.coulomb_width", 1e-4, 100.0, "rad/s", "the smoothing of the friction's sign"},
@@ -73,11 +67,38 @@ struct Checker {
   }
 };
 
+// A float bound as the decimal it was written as (1e-3f is 1.00000005e-3 in double).
+double decimal(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", static_cast<double>(v));
+  return std::strtod(buf, nullptr);
+}
+
+// The parameter table's rows a scenario also sets: [robot] and [motor] torque_limit.
+const std::vector<PhysicalRange>& table_ranges() {
+  static const std::vector<PhysicalRange> ranges = [] {
+    std::vector<PhysicalRange> out;
+    for (const config::ParamField& f : config::param_fields()) {
+      const std::string_view name(f.name);
+      if (name.starts_with("robot.") || name == "motor.torque_limit")
+        out.push_back(PhysicalRange{f.name, decimal(f.min), decimal(f.max), f.unit, f.meaning});
+    }
+    return out;
+  }();
+  return ranges;
+}
+
 }  // namespace
 
-std::span<const PhysicalRange> physical_envelope() { return kEnvelope; }
+std::vector<PhysicalRange> physical_envelope() {
+  std::vector<PhysicalRange> all = table_ranges();
+  all.insert(all.end(), kEnvelope.begin(), kEnvelope.end());
+  return all;
+}
 
 const PhysicalRange& physical_range(std::string_view key) {
+  for (const PhysicalRange& r : table_ranges())
+    if (key == r.key) return r;
   for (const PhysicalRange& r : kEnvelope)
     if (key == r.key) return r;
   throw std::logic_error("physical envelope: no range for '" + std::string(key) + "'");

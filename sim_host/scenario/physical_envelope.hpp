@@ -5,7 +5,7 @@
 // time, so the loader refuses it with the usual one-line error instead of running it.
 // README.md "Physical envelope" is this table.
 
-#include <span>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -21,7 +21,8 @@ struct PhysicalRange {
   const char* why;  // the reason, for the error message and the README
 };
 
-std::span<const PhysicalRange> physical_envelope();
+// Every range: the parameter table's robot rows and motor torque limit, then the scenario's own.
+std::vector<PhysicalRange> physical_envelope();
 // The range of `key`; std::logic_error when the table has none (a loader bug).
 const PhysicalRange& physical_range(std::string_view key);
 bool within(const PhysicalRange& range, double value);

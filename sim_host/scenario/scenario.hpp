@@ -12,6 +12,7 @@
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/scenario/operator_timeline.hpp"
+#include "sim_host/scenario/robot_file.hpp"
 
 namespace twip::sim {
 
@@ -52,6 +53,10 @@ struct Scenario {
   // is the robot the firmware is told about ([robot] alone). Equal unless the file mismatches them.
   PlantConfig plant{};
   PlantRobotParams firmware_robot{};
+  // [robot] file = "PATH" (relative to the scenario's folder): the firmware's configuration
+  // and the robot's defaults; the other [robot] keys, [motor] torque_limit and
+  // sensors.counts_per_rev override it. Without one: the compiled-in defaults (robots/wip-bot.toml).
+  RobotFile robot_file{};
   InitialCondition initial{};
   ReferenceSpec reference{};
   ControllerChoice controller = ControllerChoice::kNone;

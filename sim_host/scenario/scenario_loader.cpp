@@ -112,7 +112,17 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
 
   if (const toml::table* t = root.optional_table("robot")) {
     TomlFields robot(file, "robot", *t);
-    read_robot(robot, s.plant.robot);
+    if (const auto robot_path = robot.optional_string("file")) {
+      std::filesystem::path p(*robot_path);
+      if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+      s.robot_file = load_robot_file(p.lexically_normal().string());
+      s.plant.robot = s.robot_file.robot;
+      s.plant.motor.torque_limit_nm = s.robot_file.config.torque_limit_nm;
+      s.sensors.wheel.counts_per_rev =
+          static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(s.robot_file.config.motor[0])));
+      s.sensors.imu.mount_along_m = s.robot_file.config.imu_height_m;
+    }
+    read_robot(robot, s.plant.robot, "file");
   }
   s.firmware_robot = s.plant.robot;
   if (const toml::table* t = root.optional_table("plant_robot")) {
@@ -131,7 +141,12 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   s.sensors.wheel.sample_period_s = s.plant.tick_s;
   if (const toml::table* t = root.optional_table("sensors")) {
     TomlFields sensors(file, "sensors", *t);
+    const int32_t file_counts = s.sensors.wheel.counts_per_rev;
     read_sensors(sensors, s.sensors);
+    if (!s.robot_file.path.empty() && s.sensors.wheel.counts_per_rev != file_counts &&
+        s.robot_file.config.motor[0].gear_ratio != 1.0f)
+      sensors.fail("counts_per_rev", "overrides the encoders of a geared robot file (" + s.robot_file.path +
+                                         "): set motor.*.encoder_cpr there instead");
   }
   s.sensors.imu.gravity_mps2 = s.plant.robot.g;
   s.commands_given = root.node("command") != nullptr;

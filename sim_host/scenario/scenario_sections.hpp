@@ -13,7 +13,8 @@ namespace twip::sim {
 double enveloped(TomlFields& f, std::string_view key, double value);
 
 TerrainSpec read_terrain(TomlFields& terrain);
-void read_robot(TomlFields& robot, PlantRobotParams& params);
+// `extra_keys` (a comma list) are read by the caller and listed in the unknown-key hint.
+void read_robot(TomlFields& robot, PlantRobotParams& params, std::string_view extra_keys = "");
 // [plant_robot]: the [robot] keys plus payload_mass (kg) at payload_height (m, payload.hpp).
 void read_plant_robot(TomlFields& robot, PlantRobotParams& params);
 void read_plant(TomlFields& plant, PlantConfig& config);

@@ -6,49 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "firmware/control/sliding_surface.hpp"
+#include "firmware/config/param_table.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/tools/lqr_design/lqr_design.hpp"
 
 namespace twip::sim {
-
-namespace {
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-// Why the controllers cannot run on `robot` ("" when they can), with the limit crossed.
-std::string surface_rejection(const char* mode, const RobotParams& robot, const Smc::Params& smc) {
-  const char* field = smc.validate();
-  if (field == nullptr) return "";
-  const std::string name = std::string(mode) + "." + field;
-  const SurfaceCheck k = check_surface(robot, smc.surface());
-  const std::string f(field);
-  if (f == "c2" && !(smc.c2 > k.c2_singular))
-    return name + " = " + number(smc.c2) + " must exceed (m11 + m12) / (m22 + m12) = " + number(k.c2_singular) +
-           " of this robot (else c g-hat changes sign at upright and the zero dynamics are unstable)";
-  if (f == "c2")
-    return name + " = " + number(smc.c2) + ": c g-hat is singular at " + number(k.singular_tilt_rad * 57.29578) +
-           " deg of tilt, inside min_singular_tilt " + number(smc.min_singular_tilt_rad * 57.29578) + " deg";
-  if (f == "c1")
-    return name + " = " + number(smc.c1) + " must exceed " + number(k.c1_min) +
-           " for this robot (else the zero dynamics are unstable)";
-  return name + " is rejected";
-}
-
-std::string controller_rejection(const RobotParams& robot, const Controllers::Params& c) {
-  if (std::string why = surface_rejection("smc", robot, c.smc); !why.empty()) return why;
-  if (std::string why = surface_rejection("smc_epe", robot, c.smc_epe.smc); !why.empty()) return why;
-  if (const char* bad = c.lqr.validate())
-    return std::string("lqr.") + bad + " does not stabilise this robot at upright";
-  if (const char* bad = c.smc_epe_plus.validate())
-    return std::string("smc_epe_plus.") + bad + " does not stabilise this robot at upright";
-  return "";
-}
-
-}  // namespace
 
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   switch (choice) {
@@ -61,23 +23,29 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
   return false;
 }
 
+config::FirmwareConfig firmware_config(const Scenario& s) {
+  config::FirmwareConfig c = s.robot_file.config;
+  c.robot = s.firmware_robot.as<float>();
+  c.torque_limit_nm = static_cast<float>(s.plant.motor.torque_limit_nm);  // the number the plant saturates at
+  // The scenario's encoders count sensors.counts_per_rev per wheel turn (the loader allows an
+  // override only for direct-drive motors).
+  const float gear = c.motor[0].gear_ratio;
+  for (protocol::MotorParams& m : c.motor)
+    m.encoder_cpr = static_cast<int32_t>(std::lround(static_cast<double>(s.sensors.wheel.counts_per_rev) / gear));
+  if (const char* bad = config::validate(c); bad != nullptr && std::string_view(bad).find("encoder_cpr") != std::string_view::npos)
+    throw ScenarioError(s.path + ": key 'sensors.counts_per_rev': the motor drivers reject it (" + config_rejection(c) + ")");
+  c = with_derived_gains(c, s.robot_file.lqr_given, s.robot_file.surface_given, s.path);
+  if (const std::string why = config_rejection(c); !why.empty()) throw ScenarioError(s.path + ": [robot]: " + why);
+  return c;
+}
+
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
-  const RobotParams robot = s.firmware_robot.as<float>();
-  p.loop = ControlLoop::Params::for_robot(robot);
-  // The compiled-in LQR set is for lqr_gains::kRobot; any other robot gets its own CARE design.
-  try {
-    p.loop.controllers.set_balance_gain(lqr::balance_gain_for(robot));
-  } catch (const std::runtime_error& e) {
-    throw ScenarioError(s.path + ": [robot]: no LQR design for this robot (" + e.what() + ")");
-  }
-  if (const std::string why = controller_rejection(robot, p.loop.controllers); !why.empty())
-    throw ScenarioError(s.path + ": [robot]: " + why);
-  p.loop.allocator.max_torque_nm = static_cast<float>(s.plant.motor.torque_limit_nm);
-  p.motors = MotorDrivers::Params::with_encoder_cpr(s.sensors.wheel.counts_per_rev);
-  if (const char* bad = p.motors.validate())
-    throw ScenarioError(s.path + ": key 'sensors.counts_per_rev': the motor drivers reject it (" + bad + ")");
-  p.loop.odometry.counts_per_rev = MotorDrivers(p.motors).wheel_counts_per_rev();
+  p.config = firmware_config(s);
+  const app::FirmwareAppParams derived = config::firmware_app_params(p.config, ControlLoop::kDefaultDt);
+  p.loop = derived.loop;
+  p.motors.left = p.config.motor[0];
+  p.motors.right = p.config.motor[1];
   p.command.controller = kind;
   if (s.commands_given) {
     p.command.reference = ReferenceMode::kRemote;
@@ -100,17 +68,11 @@ const char* FirmwareInTheLoop::Params::validate() const {
   return nullptr;
 }
 
-void set_app_rate(app::FirmwareAppParams& a, uint32_t rate_hz) {
-  a.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms
-  a.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
-}
-
 app::FirmwareAppParams FirmwareInTheLoop::Params::app(uint32_t rate_hz) const {
-  app::FirmwareAppParams a;
+  app::FirmwareAppParams a = config::firmware_app_params(config, 1.0f / static_cast<float>(rate_hz));
   a.loop = loop;
   a.motors.motor = {motors.left, motors.right};
   a.drive = command;
-  set_app_rate(a, rate_hz);
   a.telemetry.trace = true;
   return a;
 }

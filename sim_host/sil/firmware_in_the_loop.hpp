@@ -26,6 +26,7 @@
 #include <cstdint>
 
 #include "firmware/app/firmware_app.hpp"
+#include "firmware/config/firmware_config.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
 #include "sim_host/bus/bus_controller.hpp"
@@ -40,6 +41,9 @@ namespace twip::sim {
 class FirmwareInTheLoop {
  public:
   struct Params {
+    // What the rest is derived from (config::firmware_app_params): the scenario's robot file
+    // with its [robot], motor limit and encoder overrides, gains derived where not given.
+    config::FirmwareConfig config{};
     ControlLoop::Params loop = ControlLoop::Params::for_robot(RobotParams{});
     MotorDrivers::Params motors{};
     // Controller and reference. kRemote (follow the operator's speed and yaw rate) when the
@@ -53,8 +57,9 @@ class FirmwareInTheLoop {
     static Params for_scenario(const Scenario& scenario, ControllerKind kind);
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;
-    // The FirmwareApp around `loop`, `motors` and `command` at `rate_hz` (set_app_rate),
-    // trace frames on (the lockstep log is read from them).
+    // The FirmwareApp around `loop`, `motors` and `command` at `rate_hz` (the driver timeout
+    // and telemetry period of `config` in ticks of it), trace frames on (the lockstep log is
+    // read from them).
     app::FirmwareAppParams app(uint32_t rate_hz) const;
   };
 
@@ -95,9 +100,11 @@ class FirmwareInTheLoop {
   bool stopped_ = false;
 };
 
-// The FirmwareApp settings that count ticks at `rate_hz`, shared by twip-fw and the
-// in-process run: 300 ms heartbeat timeout, telemetry at 100 Hz.
-void set_app_rate(app::FirmwareAppParams& app, uint32_t rate_hz);
+// The firmware's configuration for a scenario: its robot file (or the compiled-in defaults)
+// with the scenario's [robot], motor torque limit and encoder resolution, the gains the file
+// does not give derived for that robot. ScenarioError naming the field and the limit when the
+// firmware cannot run it.
+config::FirmwareConfig firmware_config(const Scenario& scenario);
 
 // The firmware's ControllerKind for a scenario's controller choice (false for kNone).
 bool firmware_kind(ControllerChoice choice, ControllerKind& kind);

@@ -48,6 +48,9 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
 }
 
 TickController scenario_controller(const Scenario& scenario) {
+  // Overrides since loading (--torque-limit) are checked before the firmware is configured for them.
+  if (const EnvelopeViolation v = envelope_violation(scenario); !v.ok())
+    throw ScenarioError(scenario.path + ": " + v.text());
   ControllerKind kind{};
   if (!firmware_kind(scenario.controller, kind)) return zero_torque_controller(scenario);
   auto fw = std::make_shared<FirmwareInTheLoop>(scenario, FirmwareInTheLoop::Params::for_scenario(scenario, kind));

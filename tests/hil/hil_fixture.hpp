@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <regex>
@@ -40,6 +41,9 @@ inline std::string scenario_copy(const std::string& dir, const std::string& name
   std::string text = read_file("sim_host/scenarios/" + name + ".toml");
   const std::regex duration(R"(\nduration = [^\n]*)");
   text = std::regex_replace(text, duration, "\nduration = " + std::to_string(duration_s));
+  // A robot file named relative to the scenario's folder, named from the copy's.
+  const std::regex robot_file(R"(\nfile = "\.\./\.\./robots/)");
+  text = std::regex_replace(text, robot_file, "\nfile = \"" + std::filesystem::absolute("robots").string() + "/");
   const std::string path = dir + "/" + name + ".toml";
   std::ofstream(path) << text;
   return path;

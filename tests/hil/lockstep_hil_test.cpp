@@ -70,6 +70,26 @@ TEST_CASE("GIVEN paper-piecewise for 10 s with smc-epe WHEN run in lockstep over
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("GIVEN a 20 % heavier and taller robot from its robot file WHEN run in lockstep THEN it balances with gains derived at start-up and logs twip-sim's run byte for byte") {
+  const std::string dir = scratch_dir("heavy");
+  const std::string scenario = scenario_copy(dir, "heavy-tall-sine", 10.0);
+  {
+    ChildProcess sim({TWIP_SIM_BIN, "run", scenario, "--controller", "smc-epe", "--out", dir + "/sim"});
+    const auto rc = sim.wait(120s);
+    INFO("twip-sim: " << sim.out() << sim.err());
+    REQUIRE(rc.has_value());
+    REQUIRE(*rc == 0);
+  }
+  HilPair p = start_lockstep(scenario, {"--log", dir + "/run.csv"}, {});
+  run_to_end(p, 120s);
+  const std::string hil = read_file(dir + "/run.csv");
+  const auto rows = csv_rows(hil);
+  CHECK(rows.size() == 10000);
+  CHECK(first_row_in(rows, "fault") < 0);
+  CHECK(hil == read_file(dir + "/sim/heavy-tall-sine/smc-epe.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("GIVEN the drivers emulated as ODrive 0.5 and as 0.6 WHEN paper-piecewise runs in lockstep THEN both balance the whole study and log twip-sim's run byte for byte") {
   const std::string dir = scratch_dir("odrive");
   const std::string scenario = scenario_copy(dir, "paper-piecewise", 48.0);

@@ -78,14 +78,14 @@ TEST_CASE("a robot no surface with the paper's zero dynamics can steer is refuse
   // GIVEN a body with I_b = 20 kg m^2: the surface with the paper's zero dynamics has c2 = 19.9,
   // and c g-hat changes sign at 22.9 deg of tilt
   const Scenario s = parse_scenario(std::string(kFlat) + "[robot]\nI_b = 20\n", "slow.toml");
-  // WHEN the firmware is configured for it THEN one error names smc.c2, the tilt and the margin
+  // WHEN the firmware is configured for it THEN one error names gains.c2, the tilt and the margin
   std::string what;
   try {
     (void)FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr);
   } catch (const ScenarioError& e) {
     what = e.what();
   }
-  CHECK(what.find("slow.toml: [robot]: smc.c2 = 19.86: c g-hat is singular at 22.87 deg of tilt, inside "
+  CHECK(what.find("slow.toml: [robot]: gains.c2 = 19.86: c g-hat is singular at 22.87 deg of tilt, inside "
                   "min_singular_tilt 30 deg") != std::string::npos);
 }
 
