@@ -47,6 +47,9 @@ struct FirmwareAppParams {
   Command drive{};
   uint32_t max_frames_per_tick = 64;  // frames drain() takes per tick: a flood cannot stall the loop
   ImuPlausibility::Params imu_check{};     // stuck and jumping IMU samples are not used
+  // The robot header the image was built with was refused (config::compiled_config's error:
+  // "schema" or a field): validate() fails, so the drivers are never armed.
+  const char* build_config_error = nullptr;
   float max_encoder_step_error_rad = 0.05f;  // rad, a wheel count off its velocity by more is a jump (EncoderMonitor)
 
   // nullptr, or the bad part: "loop", "motors", "max_frames_per_tick", "drive", "link",

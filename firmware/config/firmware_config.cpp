@@ -7,6 +7,7 @@
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/config/param_table.hpp"
 #include "firmware/control/smc_epe.hpp"
+#include "firmware/control/smc_epe_plus.hpp"
 
 namespace twip::config {
 
@@ -37,6 +38,35 @@ const char* supervisor_field(const char* bad) {
   return "supervisor.balance_entry";
 }
 
+// The controllers' Params straight from the config's gains (no surface design: the config
+// holds the surface it runs).
+Controllers::Params controller_params(const FirmwareConfig& c) {
+  Controllers::Params k;
+  k.lqr.robot = c.robot;
+  k.smc.robot = c.robot;
+  k.smc.c1 = c.gains.surface.c1;
+  k.smc.c2 = c.gains.surface.c2;
+  k.smc.c3 = c.gains.surface.c3;
+  k.smc.rho = c.gains.smc_rho;
+  k.smc.phi = c.gains.phi;
+  k.smc_epe.smc = k.smc;
+  k.smc_epe.smc.rho = c.gains.smc_epe_rho;
+  k.smc_epe_plus = SmcEpePlus::Params::for_robot(c.robot);
+  k.set_balance_gain(c.gains.lqr);
+  return k;
+}
+
+Supervisor::Params supervisor_params(const FirmwareConfig& c, float dt_s) {
+  Supervisor::Params s;
+  s.dt_s = dt_s;
+  s.balance_entry_rad = c.balance_entry_rad;
+  s.arm_max_pitch_rate_radps = c.arm_max_pitch_rate_radps;
+  s.arm_max_speed_mps = c.arm_max_speed_mps;
+  s.tilt_limit_rad = c.tilt_limit_rad;
+  s.disarm_hold_s = c.disarm_hold_s;
+  return s;
+}
+
 }  // namespace
 
 ControllerGains FirmwareConfig::default_gains() {
@@ -52,26 +82,14 @@ ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c) {
 }
 
 app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) {
-  app::FirmwareAppParams p;
-  p.loop = ControlLoop::Params::for_robot(c.robot, dt_s);
+  // The loop's Params built in place (no 800-byte temporary on the board's stack).
+  app::FirmwareAppParams p{ControlLoop::Params::for_robot(c.robot, dt_s)};
   p.loop.attitude.imu_height_m = c.imu_height_m;
-  Controllers::Params& k = p.loop.controllers;
-  k.set_balance_gain(c.gains.lqr);
-  k.smc.c1 = c.gains.surface.c1;
-  k.smc.c2 = c.gains.surface.c2;
-  k.smc.c3 = c.gains.surface.c3;
-  k.smc.rho = c.gains.smc_rho;
-  k.smc.phi = c.gains.phi;
-  k.smc_epe.smc = k.smc;
-  k.smc_epe.smc.rho = c.gains.smc_epe_rho;
+  p.loop.controllers = controller_params(c);
+  p.loop.controllers.smc_epe_plus.trim.dt_s = dt_s;
   p.loop.allocator.max_torque_nm = c.torque_limit_nm;
   p.loop.allocator.slew_nmps = c.torque_slew_nmps;
-  Supervisor::Params& s = p.loop.supervisor;
-  s.balance_entry_rad = c.balance_entry_rad;
-  s.arm_max_pitch_rate_radps = c.arm_max_pitch_rate_radps;
-  s.arm_max_speed_mps = c.arm_max_speed_mps;
-  s.tilt_limit_rad = c.tilt_limit_rad;
-  s.disarm_hold_s = c.disarm_hold_s;
+  p.loop.supervisor = supervisor_params(c, dt_s);
   p.motors.motor = c.motor;
   // Both wheels must count alike (validate()); the loop's odometry takes the left one's.
   p.loop.odometry.counts_per_rev = static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(c.motor[0])));
@@ -92,14 +110,14 @@ const char* validate(const FirmwareConfig& c) {
   if (right_cpr != left_cpr) return "motor.right.gear_ratio";  // both wheels count alike
   if (c.motor[0].node_id == c.motor[1].node_id) return "motor.right.node_id";
   if (c.robot.validate() != nullptr) return "robot";
-  const app::FirmwareAppParams p = firmware_app_params(c, ControlLoop::kDefaultDt);
-  const Controllers::Params& k = p.loop.controllers;
+  // The whole: the gains against the robot (the parts FirmwareApp's own validation would name
+  // only as "loop"); every other derived component takes table fields already in range.
+  const Controllers::Params k = controller_params(c);
   if (const char* bad = k.smc.validate()) return surface_field(bad, "gains.smc_rho");
   if (const char* bad = k.smc_epe.validate()) return surface_field(bad, "gains.smc_epe_rho");
   // A gain set whose closed loop on this robot is unstable (state_feedback_check.hpp).
   if (k.lqr.validate() != nullptr || k.smc_epe_plus.validate() != nullptr) return "gains.lqr";
-  if (const char* bad = p.loop.supervisor.validate()) return supervisor_field(bad);
-  if (const char* bad = p.validate()) return bad;  // a derived component's own limit
+  if (const char* bad = supervisor_params(c, ControlLoop::kDefaultDt).validate()) return supervisor_field(bad);
   return nullptr;
 }
 

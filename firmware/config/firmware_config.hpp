@@ -66,8 +66,10 @@ ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c);
 
 // nullptr when `c` can run, else the first bad field's table name ("robot.m_b", "gains.c2"; "gains.lqr"
 // for an LQR set that does not stabilise the robot).
-// Every field within its table range, then the whole: the derived component Params validate
-// (the surface against the robot, the LQR closed loop stable on it, the motors' encoders).
+// Every field within its table range, then the whole: the sliding surfaces and the LQR set
+// against the robot (zero dynamics, c g-hat singularity, closed-loop stability), the
+// supervisor's limits together, both wheels counting alike on distinct node ids. A config it
+// accepts derives Params that FirmwareApp accepts (tests/config).
 const char* validate(const FirmwareConfig& c);
 
 // Every component's Params from `c`, durations turned into ticks of `dt_s` here and nowhere else.

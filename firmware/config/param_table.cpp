@@ -40,7 +40,8 @@ constexpr T from_float(float v) {
 
 // The robot's ranges: wide enough for every robot a sweep perturbs (+-40 % of the paper's and a
 // payload), narrow enough that a units mistake (mm for m) or a typo in the exponent is caught.
-constexpr std::array kFields{
+// The element type is spelled out: GCC 12 puts a deduced std::array of these in .data (RAM).
+constexpr std::array<ParamField, kParamCount> kFields{
     TWIP_REAL("robot.m_w", "kg", 0.1f, 100.0f, "mass of the two wheels together", robot.m_w),
     TWIP_REAL("robot.m_b", "kg", 1.0f, 1000.0f, "mass of the body", robot.m_b),
     TWIP_REAL("robot.I_b", "kg m^2", 1e-3f, 1000.0f, "body pitch inertia about its centre of mass", robot.I_b),
@@ -81,7 +82,12 @@ constexpr std::array kFields{
     TWIP_REAL("gains.phi", "rad/s", 1e-3f, 100.0f, "boundary-layer width of both sliding modes", gains.phi),
 };
 
-static_assert(kFields.size() == kParamCount, "kParamCount (param_table.hpp) must count the table's rows");
+constexpr bool rows_filled() {
+  for (const ParamField& f : kFields)
+    if (f.name == nullptr) return false;
+  return true;
+}
+static_assert(rows_filled(), "kParamCount (param_table.hpp) is larger than the table: count its rows");
 
 #undef TWIP_MOTOR
 #undef TWIP_REAL

@@ -3,16 +3,15 @@
 // host harness (sim_host/pil), which replays the recorded frames through a host build of the
 // same FirmwareApp with the same configuration and refuses a scenario the image was not
 // built for. It is what twip-fw --lockstep --scenario derives (platform/linux) for a
-// scenario with the paper's robot, 19 Nm motors and 8192-count encoders, such as
-// paper-piecewise: smc-epe following the operator's speed from drive frames (the harness
+// scenario with the image's compiled-in robot (robots/wip-bot.toml: the paper's, 19 Nm motors,
+// 8192-count encoders), such as paper-piecewise: smc-epe following the operator's speed from drive frames (the harness
 // sends the scenario's [reference] speed over SLCAN), telemetry at 100 Hz, trace frames every tick.
 
-#include <algorithm>
 #include <cstdint>
 
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/command.hpp"
-#include "firmware/protocol/motor_mapping.hpp"
+#include "firmware/config/compiled_config.hpp"
 
 namespace twip::qemu {
 
@@ -26,16 +25,13 @@ inline Command pil_command() {
   return c;
 }
 
+// The image's robot is the one it was built with (config::compiled_config, robots/wip-bot.toml
+// by default); a refused header never arms.
 inline app::FirmwareAppParams pil_app_params() {
-  app::FirmwareAppParams p;
+  const config::CompiledConfig c = config::compiled_config();
+  app::FirmwareAppParams p = config::firmware_app_params(c.config, 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ));
+  p.build_config_error = c.error;
   p.drive = pil_command();
-  p.loop = ControlLoop::Params::for_robot(RobotParams{});
-  p.loop.allocator.max_torque_nm = 19.0f;
-  p.motors.motor = {protocol::left_motor_defaults(), protocol::right_motor_defaults()};
-  p.loop.odometry.counts_per_rev = static_cast<int32_t>(protocol::wheel_counts_per_rev(p.motors.motor[0]));
-  const uint32_t rate_hz = static_cast<uint32_t>(TWIP_CONTROL_RATE_HZ);
-  p.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms
-  p.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
   p.telemetry.trace = true;  // the time master logs the firmware's side from the trace
   return p;
 }

@@ -2,23 +2,16 @@
 
 #include <algorithm>
 
-#include "firmware/protocol/motor_mapping.hpp"
+#include "firmware/config/compiled_config.hpp"
 #include "platform/stm32f4/board_config.hpp"
 #include "platform/stm32f4/text_line.hpp"
 
 namespace twip::stm32f4 {
 
 app::FirmwareAppParams board_app_params() {
-  app::FirmwareAppParams p;
-  p.loop = ControlLoop::Params::for_robot(RobotParams{});
-  p.loop.allocator.max_torque_nm = 19.0f;
-  p.motors.motor = {protocol::left_motor_defaults(), protocol::right_motor_defaults()};
-  p.loop.odometry.counts_per_rev = static_cast<int32_t>(protocol::wheel_counts_per_rev(p.motors.motor[0]));
-  const uint32_t rate_hz = static_cast<uint32_t>(TWIP_CONTROL_RATE_HZ);
-  p.motors.heartbeat_timeout_ticks = std::max<uint32_t>(3, rate_hz * 3 / 10);  // 300 ms: three ODrive beats
-  p.telemetry.every_ticks = std::max<uint32_t>(1, rate_hz / 100);               // 100 Hz
-  p.drive.controller = ControllerKind::kSmcEpe;
-  p.drive.reference = ReferenceMode::kRemote;
+  const config::CompiledConfig c = config::compiled_config();
+  app::FirmwareAppParams p = config::firmware_app_params(c.config, ControlLoop::kDefaultDt);
+  p.build_config_error = c.error;  // a refused header never arms (the console says which field)
   return p;
 }
 
@@ -33,7 +26,7 @@ Board::Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams&
       app(can, params, imu),
       timer(regs.timer),
       watchdog(regs.watchdog),
-      loop_error_(params.loop.validate()) {}
+      loop_error_(params.build_config_error != nullptr ? params.build_config_error : params.loop.validate()) {}
 
 void Board::report(const char* what, bool ok) {
   console.write(TextLine{}.text(what).text(ok ? " ok\r\n" : " FAILED\r\n").c_str());

@@ -73,7 +73,8 @@ class Board {
 
   uint32_t seen_ = 0;       // TIM2 updates at the previous tick
   uint32_t ticks_ = 0;      // ticks run
-  const char* loop_error_;  // the loop component that failed validation, or nullptr
+  const char* loop_error_;  // the refused field of the compiled robot header, else the loop component
+                            // that failed validation, or nullptr
 };
 
 }  // namespace twip::stm32f4

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "sim_host/scenario/robot_file.hpp"
+
 namespace twip::sim {
 
 namespace {
@@ -64,6 +66,8 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
     s.out_dir = value;
   } else if (take_option(args, i, "--seed", value)) {
     s.overrides.seed = parse_seed(value);
+  } else if (take_option(args, i, "--robot", value)) {
+    s.overrides.robot = load_robot_file(value);  // a bad file is the usual one-line error, exit 2
   } else if (take_option(args, i, "--torque-limit", value)) {
     s.overrides.planar_torque_limit_nm = parse_positive("--torque-limit", value, 1000.0);
   } else if (take_option(args, i, "--duration", value)) {
@@ -260,6 +264,8 @@ const char* usage_text() {
          "OPTIONS\n"
          "  --out DIR          output directory (default: out)\n"
          "  --seed N           overrides [run] seed (sensor noise)\n"
+         "  --robot FILE       a robot file (robots/*.toml) replaces every scenario's robot, plant\n"
+         "                     and firmware alike, with gains derived for it: the study for your robot\n"
          "  --torque-limit NM  the PLANAR torque budget, the sum of both motors: each motor\n"
          "                     is limited to NM/2 (default 38 = 2 x 19 N m). --torque-limit 19\n"
          "                     is the paper's 19 N m read as the whole robot's budget.\n"

@@ -12,6 +12,7 @@
 namespace twip::sim {
 
 void apply_overrides(Scenario& s, const ScenarioOverrides& o) {
+  if (o.robot) use_robot_file(s, *o.robot);  // first: the flags below override the file's values
   if (o.seed) s.run.seed = *o.seed;
   if (o.planar_torque_limit_nm) s.plant.motor.torque_limit_nm = 0.5 * *o.planar_torque_limit_nm;
   if (o.duration_s) s.run.duration_s = *o.duration_s;

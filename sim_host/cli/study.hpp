@@ -22,6 +22,7 @@ struct ScenarioOverrides {
   std::optional<double> duration_s;             // [run] duration
   std::optional<DynamicsModel> plant_model;     // [plant] model
   bool oracle_slope = false;                    // --oracle-slope: [controller] oracle_slope = true
+  std::optional<RobotFile> robot;               // --robot FILE: replaces the scenario's robot (plant and firmware)
 };
 
 void apply_overrides(Scenario& s, const ScenarioOverrides& o);

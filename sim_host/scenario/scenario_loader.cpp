@@ -85,6 +85,16 @@ void check_terrain(TomlFields& root, TomlFields& terrain, const Scenario& s) {
 
 }  // namespace
 
+void use_robot_file(Scenario& s, const RobotFile& file) {
+  s.robot_file = file;
+  s.plant.robot = file.robot;
+  s.firmware_robot = file.robot;
+  s.plant.motor.torque_limit_nm = file.config.torque_limit_nm;
+  s.sensors.wheel.counts_per_rev = static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(file.config.motor[0])));
+  s.sensors.imu.mount_along_m = file.config.imu_height_m;
+  s.sensors.imu.gravity_mps2 = file.robot.g;
+}
+
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   toml::table doc;
   try {
@@ -115,12 +125,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     if (const auto robot_path = robot.optional_string("file")) {
       std::filesystem::path p(*robot_path);
       if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
-      s.robot_file = load_robot_file(p.lexically_normal().string());
-      s.plant.robot = s.robot_file.robot;
-      s.plant.motor.torque_limit_nm = s.robot_file.config.torque_limit_nm;
-      s.sensors.wheel.counts_per_rev =
-          static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(s.robot_file.config.motor[0])));
-      s.sensors.imu.mount_along_m = s.robot_file.config.imu_height_m;
+      use_robot_file(s, load_robot_file(p.lexically_normal().string()));
     }
     read_robot(robot, s.plant.robot, "file");
   }

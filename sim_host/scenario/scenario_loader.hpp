@@ -16,4 +16,9 @@ Scenario load_scenario(const std::string& path);
 // The same from text already in memory; `file` names it in messages and gives the name.
 Scenario parse_scenario(std::string_view text, const std::string& file);
 
+// `s` with `file`'s robot for plant and firmware alike, its motor torque limit, encoder
+// resolution, IMU height and gravity: what [robot] file = "..." does before the scenario's
+// own [robot], [motor] and [sensors] keys, and what twip-sim --robot does after loading.
+void use_robot_file(Scenario& s, const RobotFile& file);
+
 }  // namespace twip::sim

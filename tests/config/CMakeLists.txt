@@ -1,2 +1,4 @@
 twip_add_test(config_param_store_test LABEL unit SOURCES param_store_test.cpp LIBS twip_firmware)
 twip_add_test(config_firmware_config_test LABEL unit SOURCES firmware_config_test.cpp LIBS twip_firmware)
+twip_add_test(config_compiled_config_test LABEL unit SOURCES compiled_config_test.cpp LIBS twip_robot_header)
+target_compile_definitions(config_compiled_config_test PRIVATE TWIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

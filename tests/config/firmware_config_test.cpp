@@ -118,5 +118,6 @@ TEST_CASE("GIVEN a config each field in range WHEN the whole does not hold toget
     c.robot.m_b *= 1.2f;
     c.gains = twip::config::derived_gains_keeping_lqr(c);
     CHECK(twip::config::validate(c) == nullptr);
+    CHECK(twip::config::firmware_app_params(c, twip::ControlLoop::kDefaultDt).validate() == nullptr);
   }
 }
