@@ -10,6 +10,9 @@
 #   dev.sh fuzz [SECONDS]  every libFuzzer target for SECONDS each (default 60): new
 #                  coverage merged into tests/fuzz/corpus/, crashes into tests/fuzz/crashes/
 #   dev.sh bench   build and run the benchmarks (figures quoted in README.md)
+#   dev.sh board [ROBOT.toml]  the board image for a robot file (default robots/wip-bot.toml,
+#                  the checked-in header): twip-robot-header writes its header, the image is
+#                  built with it in build/stm32f4-<robot> (build/stm32f4 for the default)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -63,8 +66,28 @@ case "${1:-}" in
       [ -x "$b" ] && "$b" --benchmark_min_time=0.5
     done
     ;;
+  board)
+    robot="${2:-robots/wip-bot.toml}"
+    [ -f "$robot" ] || { echo "dev.sh board: $robot: no such robot file" >&2; exit 2; }
+    "$root/toolchain/install-deps.sh" cross
+    if [ "$(realpath "$robot")" = "$root/robots/wip-bot.toml" ]; then
+      configure_build stm32f4   # the checked-in firmware/config/generated/wip_bot.hpp (a test keeps it current)
+      echo "dev.sh: board image for $robot in build/stm32f4/platform/stm32f4/"
+    else
+      "$root/toolchain/install-deps.sh" host
+      cmake --preset host >/dev/null
+      cmake --build --preset host -j "$jobs" --target twip-robot-header
+      name="$(basename "$robot" .toml)"
+      mkdir -p "$root/build/robots"
+      header="$root/build/robots/$name.hpp"
+      "$root/build/host/sim_host/tools/robot_header/twip-robot-header" "$robot" --out "$header"
+      cmake --preset stm32f4 -B "$root/build/stm32f4-$name" -DTWIP_ROBOT_HEADER="$header" >/dev/null
+      cmake --build "$root/build/stm32f4-$name" -j "$jobs"
+      echo "dev.sh: board image for $robot in build/stm32f4-$name/platform/stm32f4/"
+    fi
+    ;;
   *)
-    echo "usage: toolchain/dev.sh study|test|asan|fuzz [SECONDS]|bench" >&2
+    echo "usage: toolchain/dev.sh study|test|asan|fuzz [SECONDS]|bench|board [ROBOT.toml]" >&2
     exit 2
     ;;
 esac

@@ -266,3 +266,28 @@ TEST_CASE("twip-sim sweep: a small sweep writes its outputs and plots; bad sweep
   CHECK(e.exit_code == 2);
   CHECK(e.err.find(file.string() + ":8: key 'perturbations.m_b': lo must not exceed hi") != std::string::npos);
 }
+
+TEST_CASE("run --robot FILE: the scenario runs the robot file's robot with gains derived for it") {
+  // GIVEN paper-sine for 3 s and the heavier, taller robot file
+  const fs::path dir = scratch();
+  const std::string robot = std::string(TWIP_SOURCE_DIR) + "/robots/heavy-tall.toml";
+  const std::string sc = std::string(TWIP_SOURCE_DIR) + "/sim_host/scenarios/paper-sine.toml";
+  // WHEN it runs with and without --robot
+  const Outcome paper = twip_sim("run '" + sc + "' --controller lqr --duration 3 --no-plots --out '" + (dir / "p").string() + "'");
+  const Outcome heavy = twip_sim("run '" + sc + "' --controller lqr --duration 3 --no-plots --robot '" + robot +
+                                 "' --out '" + (dir / "h").string() + "'");
+  INFO(paper.err << heavy.err);
+  REQUIRE(paper.exit_code == 0);
+  REQUIRE(heavy.exit_code == 0);
+  // THEN both balance, and the runs differ (another robot, another CARE gain)
+  const std::string p = slurp(dir / "p" / "paper-sine" / "lqr.csv");
+  const std::string h = slurp(dir / "h" / "paper-sine" / "lqr.csv");
+  CHECK(p.find(",fault,") == std::string::npos);
+  CHECK(h.find(",fault,") == std::string::npos);
+  CHECK(p != h);
+  // AND a robot file with a mistake is one line naming it, exit 2
+  write(dir / "bad.toml", "[robot]\nm_b = 26\n");
+  const Outcome bad = twip_sim("run '" + sc + "' --robot '" + (dir / "bad.toml").string() + "'");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("bad.toml:1: key 'robot.m_w': missing") != std::string::npos);
+}

@@ -46,3 +46,20 @@ TEST_CASE("GIVEN the heavier robot's file WHEN its header is generated THEN it h
   CHECK(text.find("156.03365f,  // gains.lqr_k1") == std::string::npos);
   CHECK(text.find("LQR derived by CARE") != std::string::npos);
 }
+
+TEST_CASE("GIVEN the parameter table WHEN written as markdown THEN README.md holds it as it is today") {
+  const std::string readme = read(TWIP_SOURCE_DIR "/README.md");
+  const std::string begin = "<!-- parameter-table:begin -->\n", end = "<!-- parameter-table:end -->";
+  const std::size_t a = readme.find(begin), b = readme.find(end);
+  REQUIRE_MESSAGE(a != std::string::npos, "README.md has no parameter table markers");
+  REQUIRE(b != std::string::npos);
+  const std::string have = readme.substr(a + begin.size(), b - a - begin.size());
+  CHECK_MESSAGE(have == twip::sim::parameter_table_markdown(),
+                "README.md's parameter table is stale: paste the output of twip-robot-header --table");
+  // Every row of the table is in it.
+  for (const twip::config::ParamField& f : twip::config::param_fields()) {
+    const std::string name(f.name);
+    const std::size_t dot = name.rfind('.');
+    CHECK(have.find("`[" + name.substr(0, dot) + "] " + name.substr(dot + 1) + "`") != std::string::npos);
+  }
+}

@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "firmware/config/compiled_config.hpp"
 #include "firmware/protocol/can_id_map.hpp"
 #include "firmware/protocol/drive_command.hpp"
 #include "firmware/loop/sensor_scaling.hpp"
@@ -145,6 +146,31 @@ TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed
   bad.loop.supervisor.disarm_hold_s = -1.0f;
   Board board(regs.board(), bad);
   CHECK(std::string(board.app.config_error()) == "loop");
+  uint32_t updates = 0;
+  for (uint8_t n = 0; n < 200; ++n) {
+    drivers_report(regs, board, updates);
+    const hal::CanFrame f = drive_frame(static_cast<uint8_t>(n % 16),
+                                        n % 2 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone);
+    deliver(regs, board, f);
+    const ControlOutput out = board.tick(++updates);
+    REQUIRE_FALSE(out.actuator.enable);
+    REQUIRE(out.telemetry.fault == FaultCode::kConfigInvalid);
+  }
+}
+
+TEST_CASE("GIVEN the board's default parameters WHEN built THEN they are the compiled-in robot header's, accepted whole") {
+  const app::FirmwareAppParams p = board_app_params();
+  CHECK(p.build_config_error == nullptr);
+  CHECK(p.validate() == nullptr);
+  CHECK(p.loop.controllers.lqr.gain == config::compiled_config().config.gains.lqr);
+}
+
+TEST_CASE("GIVEN a robot header the firmware refuses WHEN the board is armed over CAN THEN it never balances and names the field") {
+  FakeRegs regs;
+  app::FirmwareAppParams bad = board_app_params();
+  bad.build_config_error = "gains.c2";  // what config::compiled_config reports for a refused header
+  Board board(regs.board(), bad);
+  CHECK(std::string(board.app.config_error()) == "build_config");
   uint32_t updates = 0;
   for (uint8_t n = 0; n < 200; ++n) {
     drivers_report(regs, board, updates);

@@ -1,6 +1,7 @@
 // twip-robot-header: writes the C++ header a board or PIL image is built with from a robot
 // file (robot_header.hpp).
 //   twip-robot-header ROBOT.toml --out FILE.hpp [--source NAME]
+//   twip-robot-header --table      README.md's parameter table (markdown) on stdout
 // exit: 0 written, 2 bad input (one line on stderr).
 #include <cstdio>
 #include <exception>
@@ -13,7 +14,9 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: twip-robot-header ROBOT.toml --out FILE.hpp [--source NAME]\n";
+constexpr const char* kUsage =
+    "usage: twip-robot-header ROBOT.toml --out FILE.hpp [--source NAME]\n"
+    "       twip-robot-header --table   (README.md's parameter table, markdown)\n";
 
 int fail(const std::string& why) {
   std::fprintf(stderr, "twip-robot-header: %s\n", twip::sim::one_line(why).c_str());
@@ -29,6 +32,11 @@ int main(int argc, char** argv) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (a == "--table") {
+      if (args.size() != 1) return fail("--table takes no other argument");
+      std::fputs(twip::sim::parameter_table_markdown().c_str(), stdout);
       return 0;
     }
     if (a == "--out" || a == "--source") {

@@ -51,4 +51,36 @@ std::string robot_header_text(const RobotFile& file, const std::string& source) 
   return out.str();
 }
 
+std::string parameter_table_markdown() {
+  const config::FirmwareConfig defaults;
+  std::ostringstream out;
+  out << "| field | unit | range | default | meaning |\n|---|---|---|---|---|\n";
+  for (const config::ParamField& f : config::param_fields()) {
+    const float v = f.get(defaults);
+    std::string value = shortest_literal(v);
+    value.pop_back();  // no "f"
+    std::string_view choice;
+    if (config::choice_name(f, v, choice)) value = std::string(1, '"').append(choice).append(1, '"');
+    std::string range;
+    if (f.type == config::FieldType::kSign) {
+      range = "-1 or +1";
+    } else if (f.type == config::FieldType::kChoice) {
+      for (const char* ch = f.choices; *ch != '\0'; ++ch) {
+        range.push_back(*ch);
+        if (*ch == ',') range.push_back(' ');
+      }
+    } else {
+      std::string lo = shortest_literal(f.min), hi = shortest_literal(f.max);
+      lo.pop_back();
+      hi.pop_back();
+      range = lo + " .. " + hi + (f.type == config::FieldType::kInteger ? " (whole)" : "");
+    }
+    const std::string_view name(f.name);
+    const std::size_t dot = name.rfind('.');
+    out << "| `[" << name.substr(0, dot) << "] " << name.substr(dot + 1) << "` | " << f.unit << " | " << range
+        << " | " << value << " | " << f.meaning << " |\n";
+  }
+  return out.str();
+}
+
 }  // namespace twip::sim

@@ -18,4 +18,9 @@ namespace twip::sim {
 // `source` is the name the header cites (a path relative to the repository for the checked-in one).
 std::string robot_header_text(const RobotFile& file, const std::string& source);
 
+// README.md's parameter table, one row per parameter table field: file key (section and key),
+// unit, range, compiled-in default, meaning. The README holds it between the markers
+// <!-- parameter-table:begin --> and <!-- parameter-table:end --> (a test fails when stale).
+std::string parameter_table_markdown();
+
 }  // namespace twip::sim
