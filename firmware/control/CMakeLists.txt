@@ -8,7 +8,7 @@ target_sources(twip_firmware PRIVATE
   controllers.cpp
   reference_generator.cpp
   torque_allocator.cpp
-  smc_epe_plus.cpp
+  lqr_epe.cpp
   lean_trim.cpp
   wheel_disturbance_observer.cpp
   yaw_rate_controller.cpp)

@@ -24,7 +24,7 @@ struct ControllerInput {
   // keep no integral state, so nothing can wind up and they ignore it; a controller kind
   // that integrates must freeze its integrator while this is set.
   bool saturated = false;
-  // N m, the ground's torque on the wheel equation (WheelDisturbanceObserver): SmcEpePlus
+  // N m, the ground's torque on the wheel equation (WheelDisturbanceObserver): LqrEpe
   // feeds it forward and leans for it; the other kinds ignore it.
   float wheel_disturbance_nm = 0.0f;
 };

@@ -7,20 +7,20 @@ Controllers::Params Controllers::Params::for_robot(const RobotParams& robot) {
   p.lqr.robot = robot;
   p.smc = Smc::Params::for_robot(robot);
   p.smc_epe = SmcEpe::Params::for_robot(robot);
-  p.smc_epe_plus = SmcEpePlus::Params::for_robot(robot);
+  p.lqr_epe = LqrEpe::Params::for_robot(robot);
   return p;
 }
 
 void Controllers::Params::set_balance_gain(const std::array<float, 4>& gain) {
   lqr.gain = gain;
-  smc_epe_plus.gain = gain;
+  lqr_epe.gain = gain;
 }
 
 const char* Controllers::Params::validate() const {
   if (lqr.validate() != nullptr) return "lqr";
   if (smc.validate() != nullptr) return "smc";
   if (smc_epe.validate() != nullptr) return "smc_epe";
-  if (smc_epe_plus.validate() != nullptr) return "smc_epe_plus";
+  if (lqr_epe.validate() != nullptr) return "lqr_epe";
   return nullptr;
 }
 
@@ -28,7 +28,7 @@ void Controllers::reset() {
   lqr_.reset();
   smc_.reset();
   smc_epe_.reset();
-  smc_epe_plus_.reset();
+  lqr_epe_.reset();
 }
 
 ControllerOutput Controllers::update(ControllerKind kind, const ControllerInput& in) {
@@ -39,8 +39,8 @@ ControllerOutput Controllers::update(ControllerKind kind, const ControllerInput&
       return smc_.update(in);
     case ControllerKind::kSmcEpe:
       return smc_epe_.update(in);
-    case ControllerKind::kSmcEpePlus:
-      return smc_epe_plus_.update(in);
+    case ControllerKind::kLqrEpe:
+      return lqr_epe_.update(in);
   }
   ControllerOutput out;
   out.status = ControllerStatus::kUnknownKind;

@@ -13,7 +13,7 @@
 #include "firmware/control/lqr.hpp"
 #include "firmware/control/smc.hpp"
 #include "firmware/control/smc_epe.hpp"
-#include "firmware/control/smc_epe_plus.hpp"
+#include "firmware/control/lqr_epe.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/model/robot_params.hpp"
 
@@ -25,21 +25,21 @@ class Controllers {
     Lqr::Params lqr{};
     Smc::Params smc{};
     SmcEpe::Params smc_epe{};
-    SmcEpePlus::Params smc_epe_plus{};
+    LqrEpe::Params lqr_epe{};
 
     // Every controller's model and wheel radius set from one robot description, the sliding
     // surfaces designed for it (Smc::Params::for_robot); the LQR gain set stays the
     // compiled-in one (lqr_gains.hpp), which a host runner replaces by set_balance_gain().
     static Params for_robot(const RobotParams& robot);
-    // The state feedback of lqr and of smc-epe-plus (one CARE design serves both).
+    // The state feedback of lqr and of lqr-epe (one CARE design serves both).
     void set_balance_gain(const std::array<float, 4>& gain);
-    // nullptr, or the mode whose params are bad: "lqr", "smc", "smc_epe", "smc_epe_plus"
+    // nullptr, or the mode whose params are bad: "lqr", "smc", "smc_epe", "lqr_epe"
     // (that mode's Params::validate() names the field).
     const char* validate() const;
   };
 
   explicit Controllers(const Params& params)
-      : lqr_(params.lqr), smc_(params.smc), smc_epe_(params.smc_epe), smc_epe_plus_(params.smc_epe_plus) {}
+      : lqr_(params.lqr), smc_(params.smc), smc_epe_(params.smc_epe), lqr_epe_(params.lqr_epe) {}
   void reset();
   ControllerOutput update(ControllerKind kind, const ControllerInput& in);
 
@@ -47,7 +47,7 @@ class Controllers {
   Lqr lqr_;
   Smc smc_;
   SmcEpe smc_epe_;
-  SmcEpePlus smc_epe_plus_;
+  LqrEpe lqr_epe_;
 };
 
 }  // namespace twip

@@ -4,7 +4,7 @@
 // 0.2 m/s^2) tilts the estimate's vertical by b / g (0.3 m/s^2: 31 mrad, 1.75 deg), and a
 // centre of mass off the body axis does the same to the true equilibrium; neither can be told
 // from a tilt in one still pose, so the standstill calibration cannot take it out. Balanced on
-// a false vertical, smc-epe-plus (whose position term is clipped at 4.5 cm) drove away at every
+// a false vertical, lqr-epe (whose position term is clipped at 4.5 cm) drove away at every
 // seed until the RunawayMonitor stopped it.
 //
 // While the robot balances, the ground's torque d on the wheel (WheelDisturbanceObserver)
@@ -14,7 +14,7 @@
 //
 //   trim += (clamp(theta_b - asin(d / n12), +-max_trim_rad) - trim) * dt / tau_s
 //
-// Frozen while the torque is saturated, reset at each release. tau_s = 1 s, from smc-epe-plus's
+// Frozen while the torque is saturated, reset at each release. tau_s = 1 s, from lqr-epe's
 // RMS position error (m, paper-sine / paper-piecewise / slope-updown, the best of seeds 1-8, measured
 // before the slope EKF's curvature state), nominal and with a 0.3 m/s^2 accelerometer x offset:
 //   tau 0.5 s: 0.131 / 0.074 / 0.060, offset 0.147 / 0.076 / 0.063 (follows the corners)

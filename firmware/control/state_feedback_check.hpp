@@ -2,7 +2,7 @@
 // Does a balancing state feedback tau = K (x - x_ref), x = [th_b, dth_b, th_w, dth_w],
 // stabilise the robot it will run on? The closed loop of eq (1)-(2) linearised at upright on
 // flat ground (UprightLinearT, with the robot's damping c_w) and the Routh-Hurwitz test of
-// its characteristic polynomial. The LQR gains and smc-epe-plus's feedback are checked with
+// its characteristic polynomial. The LQR gains and lqr-epe's feedback are checked with
 // it, because the compiled-in set (lqr_gains.hpp) was designed for one robot.
 //
 // Usage:

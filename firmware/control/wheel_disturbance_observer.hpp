@@ -1,7 +1,7 @@
 #pragma once
 // WheelDisturbanceObserver: the torque the ground takes out of the wheel equation, estimated
 // from the motion and the applied torque (a generalised-momentum observer, no acceleration
-// is differentiated). smc-epe-plus feeds it forward and leans for it.
+// is differentiated). lqr-epe feeds it forward and leans for it.
 //
 //   WheelDisturbanceObserver dob(WheelDisturbanceObserver::Params{});
 //   dob.reset(in);                              // when balancing starts

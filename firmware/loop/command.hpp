@@ -5,7 +5,7 @@
 
 namespace twip {
 
-enum class ControllerKind : uint8_t { kLqr = 0, kSmc = 1, kSmcEpe = 2, kSmcEpePlus = 3 };
+enum class ControllerKind : uint8_t { kLqr = 0, kSmc = 1, kSmcEpe = 2, kLqrEpe = 3 };
 
 // The operator's request as a LEVEL held this tick (a button held down), the same values as
 // the drive-command frame's request byte (protocol::OperatorRequest). The supervisor acts on

@@ -35,7 +35,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.disturbance.robot = robot;
   p.disturbance.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
-  p.controllers.smc_epe_plus.trim.dt_s = dt_s;
+  p.controllers.lqr_epe.trim.dt_s = dt_s;
   p.yaw.dt_s = dt_s;
   p.yaw.robot = robot;
   p.allocator.dt_s = dt_s;
@@ -64,7 +64,7 @@ const char* ControlLoop::Params::validate() const {
   if (disturbance.validate() != nullptr) return "disturbance";
   if (disturbance.dt_s != dt_s) return "disturbance.dt_s";
   if (controllers.validate() != nullptr) return "controllers";
-  if (controllers.smc_epe_plus.trim.dt_s != dt_s) return "controllers.smc_epe_plus.trim.dt_s";
+  if (controllers.lqr_epe.trim.dt_s != dt_s) return "controllers.lqr_epe.trim.dt_s";
   if (yaw.validate() != nullptr) return "yaw";
   if (yaw.dt_s != dt_s) return "yaw.dt_s";
   if (allocator.validate() != nullptr) return "allocator";

@@ -55,7 +55,7 @@ class ControlLoop {
     SlopeEkf::Params slope{};
     EquilibriumPointEstimator::Params epe{};
     ReferenceGenerator::Params reference{};
-    // The ground's torque on the wheel, for smc-epe-plus (runs while balancing).
+    // The ground's torque on the wheel, for lqr-epe (runs while balancing).
     WheelDisturbanceObserver::Params disturbance{};
     Controllers::Params controllers = Controllers::Params::for_robot(RobotParams{});
     YawRateController::Params yaw{};

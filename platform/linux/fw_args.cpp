@@ -19,7 +19,7 @@ ControllerKind controller(const std::string& name) {
   const std::optional<sim::ControllerChoice> choice = sim::controller_from_name(name);
   ControllerKind kind = ControllerKind::kSmcEpe;
   if (choice && sim::firmware_kind(*choice, kind)) return kind;
-  const std::string expected = " (expected lqr, smc, smc-epe, smc-epe-plus)";
+  const std::string expected = " (expected lqr, smc, smc-epe, lqr-epe)";
   if (choice) throw FwUsageError("--controller: '" + name + "' is not a firmware controller" + expected);
   throw FwUsageError("--controller: unknown controller '" + name + "'" + expected);
 }
@@ -27,7 +27,7 @@ ControllerKind controller(const std::string& name) {
 }  // namespace
 
 const char* fw_usage() {
-  return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|smc-epe-plus]\n"
+  return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|lqr-epe]\n"
          "               [--lockstep] [--log FILE] [--candump FILE] [--duration S]\n"
          "               [--scenario FILE.toml] [--speed MPS] [--priority N] [--no-trace]\n"
          "               [--odrive 0.5|0.6]\n"

@@ -31,7 +31,7 @@ struct StudyArgs {
 struct RunArgs {
   std::string scenario_file;
   std::optional<ControllerChoice> controller;  // overrides [controller] kind
-  bool all_controllers = false;                // --controller all: lqr smc smc-epe smc-epe-plus
+  bool all_controllers = false;                // --controller all: lqr smc smc-epe lqr-epe
 };
 
 // `animate RUN.csv`: the run log as a GIF (sim_host/report/animate.py).

@@ -98,14 +98,14 @@ int study_command(const CliArgs& cli, const std::string& command) {
   ctx.plots = plots.made;
   ctx.out_dir = spec.out_dir;
   if (cli.study.animate) {
-    // One per scenario: its smc-epe-plus run (the best mode), else its first controller's.
+    // One per scenario: its lqr-epe run (the best mode), else its first controller's.
     std::string last;
     for (const RunMetrics& m : runs) {
       if (m.scenario == last) continue;
       last = m.scenario;
       std::string controller = m.controller;
       for (const RunMetrics& n : runs)
-        if (n.scenario == m.scenario && n.controller == "smc-epe-plus") controller = n.controller;
+        if (n.scenario == m.scenario && n.controller == "lqr-epe") controller = n.controller;
       const std::string rel = m.scenario + "/" + controller + ".gif";
       const std::filesystem::path dir(spec.out_dir);
       const PlotOutcome a = make_animation((dir / (m.scenario + "/" + controller + ".csv")).string(),

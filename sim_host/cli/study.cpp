@@ -20,7 +20,7 @@ void apply_overrides(Scenario& s, const ScenarioOverrides& o) {
 }
 
 std::vector<ControllerChoice> study_controllers() {
-  return {ControllerChoice::kLqr, ControllerChoice::kSmc, ControllerChoice::kSmcEpe, ControllerChoice::kSmcEpePlus};
+  return {ControllerChoice::kLqr, ControllerChoice::kSmc, ControllerChoice::kSmcEpe, ControllerChoice::kLqrEpe};
 }
 
 StudySpec default_study(const std::string& scenario_dir) {

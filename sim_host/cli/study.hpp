@@ -42,7 +42,7 @@ using StudyProgress = std::function<void(int done, int total, const RunMetrics& 
 std::vector<RunMetrics> run_study(const StudySpec& spec, const StudyProgress& progress = {});
 
 // The default study of issue 4: paper-sine, paper-piecewise, slope-updown from
-// `scenario_dir`, with lqr, smc, smc-epe, smc-epe-plus.
+// `scenario_dir`, with lqr, smc, smc-epe, lqr-epe.
 StudySpec default_study(const std::string& scenario_dir);
 std::vector<ControllerChoice> study_controllers();
 

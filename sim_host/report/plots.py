@@ -22,7 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {"none": "tab:gray", "lqr": "tab:blue", "smc": "tab:orange", "smc-epe": "tab:green",
-         "smc-epe-plus": "tab:red"}
+         "lqr-epe": "tab:red"}
 COLUMNS = ("t_s", "x_m", "z_m", "alpha_rad", "tau_applied_nm", "pos_m", "pos_ref_m", "vel_mps",
            "vel_ref_mps", "alpha_hat_rad", "dpsi_radps", "dpsi_ref_radps", "plane_x_m", "plane_y_m")
 DECIMATE = 10

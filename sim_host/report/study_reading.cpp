@@ -94,17 +94,17 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
     const RunMetrics* lqr = find(runs, sc, "lqr");
     const RunMetrics* smc = find(runs, sc, "smc");
     const RunMetrics* epe = find(runs, sc, "smc-epe");
-    const RunMetrics* plus = find(runs, sc, "smc-epe-plus");
+    const RunMetrics* lqr_epe = find(runs, sc, "lqr-epe");
     if (lqr && smc && epe) {
       out += "- " + paper_order(*lqr, *smc, *epe, &RunMetrics::rms_pos_err_m, "RMS position error") + "\n";
       out += "- " + paper_order(*lqr, *smc, *epe, &RunMetrics::rms_vel_err_mps, "RMS velocity error") + "\n";
     }
-    if (plus && lqr && lqr->rms_pos_err_m > 0.0 && lqr->rms_vel_err_mps > 0.0) {
-      out += "- `smc-epe-plus` against `lqr`: position error x" + fmt("%.3f", plus->rms_pos_err_m / lqr->rms_pos_err_m) +
-             ", velocity error x" + fmt("%.3f", plus->rms_vel_err_mps / lqr->rms_vel_err_mps);
+    if (lqr_epe && lqr && lqr->rms_pos_err_m > 0.0 && lqr->rms_vel_err_mps > 0.0) {
+      out += "- `lqr-epe` against `lqr`: position error x" + fmt("%.3f", lqr_epe->rms_pos_err_m / lqr->rms_pos_err_m) +
+             ", velocity error x" + fmt("%.3f", lqr_epe->rms_vel_err_mps / lqr->rms_vel_err_mps);
       if (epe && epe->torque_tv_nmps > 0.0)
-        out += ", torque variation x" + fmt("%.3f", plus->torque_tv_nmps / epe->torque_tv_nmps) + " of `smc-epe`'s";
-      out += beats_all(runs, sc, "smc-epe-plus", {"lqr", "smc", "smc-epe"})
+        out += ", torque variation x" + fmt("%.3f", lqr_epe->torque_tv_nmps / epe->torque_tv_nmps) + " of `smc-epe`'s";
+      out += beats_all(runs, sc, "lqr-epe", {"lqr", "smc", "smc-epe"})
                  ? "; it beats all three on both errors with no more torque variation than `smc-epe`.\n"
                  : "; it does **not** beat all three on both errors at no more torque variation than `smc-epe`.\n";
     }

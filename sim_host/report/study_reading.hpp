@@ -1,7 +1,7 @@
 #pragma once
 // The "honest reading" of a study for out/report.md, phrased from the measured numbers only:
 // falls, the rank of every controller on RMS position and velocity error, whether the
-// paper's ordering (SMC+EPE best, then SMC, then LQR) holds, how smc-epe-plus compares
+// paper's ordering (SMC+EPE best, then SMC, then LQR) holds, how lqr-epe compares
 // (ratios against LQR, its torque variation against smc-epe), and the slope estimate.
 
 #include <string>

@@ -22,7 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-STYLE = {"lqr": "tab:blue", "smc": "tab:orange", "smc-epe": "tab:green", "smc-epe-plus": "tab:red"}
+STYLE = {"lqr": "tab:blue", "smc": "tab:orange", "smc-epe": "tab:green", "lqr-epe": "tab:red"}
 BINS = 8
 WORST = 5
 

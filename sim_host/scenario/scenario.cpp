@@ -11,7 +11,7 @@ constexpr std::array<std::pair<ControllerChoice, const char*>, 5> kNames{{
     {ControllerChoice::kLqr, "lqr"},
     {ControllerChoice::kSmc, "smc"},
     {ControllerChoice::kSmcEpe, "smc-epe"},
-    {ControllerChoice::kSmcEpePlus, "smc-epe-plus"},
+    {ControllerChoice::kLqrEpe, "lqr-epe"},
 }};
 }  // namespace
 

@@ -17,11 +17,11 @@ namespace twip::sim {
 
 // The controller a run uses. kNone runs the plant with zero torque; the others are the
 // firmware's controllers, recognised in files before every one of them is available.
-enum class ControllerChoice { kNone, kLqr, kSmc, kSmcEpe, kSmcEpePlus };
+enum class ControllerChoice { kNone, kLqr, kSmc, kSmcEpe, kLqrEpe };
 
-const char* controller_name(ControllerChoice c);  // "none", "lqr", "smc", "smc-epe", "smc-epe-plus"
+const char* controller_name(ControllerChoice c);  // "none", "lqr", "smc", "smc-epe", "lqr-epe"
 std::optional<ControllerChoice> controller_from_name(std::string_view name);
-inline constexpr const char* kControllerNames = "none, lqr, smc, smc-epe, smc-epe-plus";
+inline constexpr const char* kControllerNames = "none, lqr, smc, smc-epe, lqr-epe";
 
 struct InitialCondition {
   double x_m = 0.0;             // x of the wheel-ground contact point at t = 0

@@ -43,8 +43,8 @@ std::string controller_rejection(const RobotParams& robot, const Controllers::Pa
   if (std::string why = surface_rejection("smc_epe", robot, c.smc_epe.smc); !why.empty()) return why;
   if (const char* bad = c.lqr.validate())
     return std::string("lqr.") + bad + " does not stabilise this robot at upright";
-  if (const char* bad = c.smc_epe_plus.validate())
-    return std::string("smc_epe_plus.") + bad + " does not stabilise this robot at upright";
+  if (const char* bad = c.lqr_epe.validate())
+    return std::string("lqr_epe.") + bad + " does not stabilise this robot at upright";
   return "";
 }
 
@@ -56,7 +56,7 @@ bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
     case ControllerChoice::kLqr: kind = ControllerKind::kLqr; return true;
     case ControllerChoice::kSmc: kind = ControllerKind::kSmc; return true;
     case ControllerChoice::kSmcEpe: kind = ControllerKind::kSmcEpe; return true;
-    case ControllerChoice::kSmcEpePlus: kind = ControllerKind::kSmcEpePlus; return true;
+    case ControllerChoice::kLqrEpe: kind = ControllerKind::kLqrEpe; return true;
   }
   return false;
 }

@@ -39,7 +39,7 @@ void read_sweep(TomlFields& f, SweepSpec& s) {
   s.theta_b_rad = f.optional_number("theta_b", Bound::kFinite).value_or(0.0);
   if (std::fabs(s.theta_b_rad) >= 0.5) f.fail("theta_b", "must be within (-0.5, 0.5) rad");
   s.controllers = {ControllerChoice::kLqr, ControllerChoice::kSmc, ControllerChoice::kSmcEpe,
-                   ControllerChoice::kSmcEpePlus};
+                   ControllerChoice::kLqrEpe};
   if (const toml::array* a = f.optional_array("controllers")) {
     if (a->empty()) f.fail("controllers", "needs at least one controller");
     s.controllers.clear();
@@ -47,7 +47,7 @@ void read_sweep(TomlFields& f, SweepSpec& s) {
       const auto* name = a->get(i)->as_string();
       const auto c = name ? controller_from_name(name->get()) : std::nullopt;
       if (!c || *c == ControllerChoice::kNone)
-        fail_at(f.file(), a->get(i), f.key_path("controllers"), "expected one of lqr, smc, smc-epe, smc-epe-plus");
+        fail_at(f.file(), a->get(i), f.key_path("controllers"), "expected one of lqr, smc, smc-epe, lqr-epe");
       s.controllers.push_back(*c);
     }
   }

@@ -62,6 +62,6 @@ void bench_step(benchmark::State& state, twip::ControllerKind kind) {
 BENCHMARK_CAPTURE(bench_step, lqr, twip::ControllerKind::kLqr);
 BENCHMARK_CAPTURE(bench_step, smc, twip::ControllerKind::kSmc);
 BENCHMARK_CAPTURE(bench_step, smc_epe, twip::ControllerKind::kSmcEpe);
-BENCHMARK_CAPTURE(bench_step, smc_epe_plus, twip::ControllerKind::kSmcEpePlus);
+BENCHMARK_CAPTURE(bench_step, lqr_epe, twip::ControllerKind::kLqrEpe);
 
 BENCHMARK_MAIN();

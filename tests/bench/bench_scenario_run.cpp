@@ -30,6 +30,6 @@ void run(benchmark::State& bench, ControllerChoice controller) {
 BENCHMARK_CAPTURE(run, lqr, ControllerChoice::kLqr)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run, smc, ControllerChoice::kSmc)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run, smc_epe, ControllerChoice::kSmcEpe)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, smc_epe_plus, ControllerChoice::kSmcEpePlus)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, lqr_epe, ControllerChoice::kLqrEpe)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

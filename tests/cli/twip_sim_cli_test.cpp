@@ -205,14 +205,14 @@ TEST_CASE("twip-sim with only --out runs the default study: table, logs, summary
   CHECK(o.err.empty());
   // THEN the table has all twelve runs and every output is there
   for (const char* sc : {"paper-sine", "paper-piecewise", "slope-updown"})
-    for (const char* c : {"lqr", "smc", "smc-epe", "smc-epe-plus"}) {
+    for (const char* c : {"lqr", "smc", "smc-epe", "lqr-epe"}) {
       INFO(sc << "/" << c);
       CHECK(o.out.find(std::string(sc) + std::string(17 - std::string(sc).size(), ' ') + c) != std::string::npos);
       CHECK(fs::exists(out / sc / (std::string(c) + ".csv")));
     }
   CHECK(fs::exists(out / "summary.json"));
   const std::string report = slurp(out / "report.md");
-  CHECK(report.find("| paper-sine | smc-epe-plus |") != std::string::npos);
+  CHECK(report.find("| paper-sine | lqr-epe |") != std::string::npos);
   CHECK(report.find("## Reading") != std::string::npos);
   // AND the plots exist when Debian's python has matplotlib; otherwise stdout says how to get them
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
@@ -229,7 +229,7 @@ TEST_CASE("run --controller all runs the four controllers on one scenario file")
   const std::string sc = std::string(TWIP_SCENARIO_DIR) + "/slope-updown.toml";
   const Outcome o = twip_sim("run '" + sc + "' --controller all --duration 4 --no-plots --out '" + out.string() + "'");
   REQUIRE(o.exit_code == 0);
-  for (const char* c : {"lqr", "smc", "smc-epe", "smc-epe-plus"}) CHECK(fs::exists(out / "slope-updown" / (std::string(c) + ".csv")));
+  for (const char* c : {"lqr", "smc", "smc-epe", "lqr-epe"}) CHECK(fs::exists(out / "slope-updown" / (std::string(c) + ".csv")));
   // AND --duration shortened every log to 4000 rows plus the header
   std::istringstream csv(slurp(out / "slope-updown" / "lqr.csv"));
   int lines = 0;

@@ -184,10 +184,10 @@ TEST_CASE("GIVEN SMC driving at 0.3 m/s on flat ground WHEN a 0.05 rad/s gyro of
   CHECK(max_speed < 2.0);  // the monitor's 1.5 m/s for 0.5 s, plus what builds up in that time
 }
 
-TEST_CASE("the runaway monitor stays quiet on a nominal run: SMC+EPE-plus 20 s at 1.0 m/s on flat ground") {
+TEST_CASE("the runaway monitor stays quiet on a nominal run: lqr-epe 20 s at 1.0 m/s on flat ground") {
   PlantConfig c;
   PlantState s0;
-  ClosedLoop cl(c, 0.0, s0, ControllerKind::kSmcEpePlus);
+  ClosedLoop cl(c, 0.0, s0, ControllerKind::kLqrEpe);
   cl.command.target_speed_mps = 1.0f;
   for (int k = 1; k <= 20000; ++k) {
     cl.tick();

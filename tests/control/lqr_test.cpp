@@ -81,16 +81,16 @@ TEST_CASE("a gain set that does not stabilise the robot it runs on is refused as
   CHECK(twip::check_state_feedback(lp.robot, lp.gain).stable);
   // WHEN the pitch gain drops to 60 N m/rad (closed-loop poles +0.80 +- 4.0i)
   lp.gain[0] = 60.0f;
-  // THEN validate names the gain, and so does smc-epe-plus's (the same feedback)
+  // THEN validate names the gain, and so does lqr-epe's (the same feedback)
   CHECK(std::string(lp.validate()) == "gain");
-  twip::SmcEpePlus::Params plus;
-  plus.gain = lp.gain;
-  CHECK(std::string(plus.validate()) == "gain");
-  // AND set_balance_gain gives lqr and smc-epe-plus the one design
+  twip::LqrEpe::Params lqr_epe;
+  lqr_epe.gain = lp.gain;
+  CHECK(std::string(lqr_epe.validate()) == "gain");
+  // AND set_balance_gain gives lqr and lqr-epe the one design
   auto cp = Controllers::Params::for_robot(twip::RobotParams{});
   cp.set_balance_gain({160.0f, 42.0f, 6.0f, 5.0f});
   CHECK(cp.lqr.gain[0] == 160.0f);
-  CHECK(cp.smc_epe_plus.gain[3] == 5.0f);
+  CHECK(cp.lqr_epe.gain[3] == 5.0f);
   cp.set_balance_gain(lp.gain);
   CHECK(std::string(cp.validate()) == "lqr");
 }

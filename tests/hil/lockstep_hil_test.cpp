@@ -324,7 +324,7 @@ TEST_CASE("GIVEN a bad flag WHEN twip-fw or twip-plant starts THEN exit 2 with o
   const auto none_rc = none.wait(10s);
   REQUIRE(none_rc.has_value());
   CHECK(*none_rc == 2);
-  CHECK(none.err() == "twip-fw: --controller: 'none' is not a firmware controller (expected lqr, smc, smc-epe, smc-epe-plus)\n");
+  CHECK(none.err() == "twip-fw: --controller: 'none' is not a firmware controller (expected lqr, smc, smc-epe, lqr-epe)\n");
   ChildProcess plant({TWIP_PLANT_BIN, "sim_host/scenarios/paper-piecewise.toml", "--drop-sensor", "150"});
   const auto plant_rc = plant.wait(10s);
   REQUIRE(plant_rc.has_value());

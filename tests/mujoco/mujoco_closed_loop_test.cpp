@@ -16,7 +16,7 @@ struct Errors {
 
 Errors run(DynamicsModel model) {
   Scenario s = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
-  s.controller = ControllerChoice::kSmcEpePlus;
+  s.controller = ControllerChoice::kLqrEpe;
   s.plant.model = model;
   double sum = 0.0;
   int n = 0;
@@ -31,7 +31,7 @@ Errors run(DynamicsModel model) {
 }  // namespace
 
 // 15 %: the target for the two plants' errors (README "Cross-check" has the study).
-TEST_CASE("GIVEN slope-updown and smc-epe-plus WHEN the firmware drives the MuJoCo plant THEN it balances and tracks within 15 % of the planar plant") {
+TEST_CASE("GIVEN slope-updown and lqr-epe WHEN the firmware drives the MuJoCo plant THEN it balances and tracks within 15 % of the planar plant") {
   const Errors mj = run(DynamicsModel::kMujoco);
   const Errors pl = run(DynamicsModel::kTerrain);
   CHECK_FALSE(mj.fell);

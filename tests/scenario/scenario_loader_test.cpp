@@ -95,7 +95,7 @@ encoder_offset = 2147483600
 }
 
 TEST_CASE("controller kinds are recognised by name and round-trip") {
-  for (const char* name : {"none", "lqr", "smc", "smc-epe", "smc-epe-plus"}) {
+  for (const char* name : {"none", "lqr", "smc", "smc-epe", "lqr-epe"}) {
     const auto c = controller_from_name(name);
     REQUIRE(c.has_value());
     CHECK(std::string(controller_name(*c)) == name);

@@ -63,10 +63,10 @@ TEST_CASE("the firmware's robot gets its own LQR design and sliding surface; the
   const Scenario heavy = parse_scenario(std::string(kFlat) + "[robot]\nm_b = 31.5516\n", "heavy.toml");
   const FirmwareInTheLoop::Params p = FirmwareInTheLoop::Params::for_scenario(heavy, twip::ControllerKind::kLqr);
   const twip::RobotParams robot = heavy.firmware_robot.as<float>();
-  // THEN lqr and smc-epe-plus run the CARE design for it, not the paper's K
+  // THEN lqr and lqr-epe run the CARE design for it, not the paper's K
   CHECK(p.loop.controllers.lqr.gain == twip::lqr::balance_gain_for(robot));
   CHECK(p.loop.controllers.lqr.gain[0] > 1.01f * twip::lqr_gains::kGain[0]);
-  CHECK(p.loop.controllers.smc_epe_plus.gain == p.loop.controllers.lqr.gain);
+  CHECK(p.loop.controllers.lqr_epe.gain == p.loop.controllers.lqr.gain);
   // AND smc and smc-epe the surface with the paper's zero dynamics on it
   CHECK(p.loop.controllers.smc.c2 == twip::surface_for_robot(robot).c2);
   CHECK(p.loop.controllers.smc_epe.smc.c2 == twip::surface_for_robot(robot).c2);

@@ -1,6 +1,6 @@
 // The default study of issue 4 at its full durations (it runs in about a second): no falls,
 // the summary's exact keys and the run-log columns hold finite numbers, runs are byte for
-// byte reproducible, and smc-epe-plus beats lqr, smc and smc-epe on every study.
+// byte reproducible, and lqr-epe beats lqr, smc and smc-epe on every study.
 
 #include <doctest/doctest.h>
 
@@ -48,7 +48,7 @@ const Study& study() {
 }
 
 const std::vector<std::string> kScenarios = {"paper-sine", "paper-piecewise", "slope-updown", "turn-sine"};
-const std::vector<std::string> kControllers = {"lqr", "smc", "smc-epe", "smc-epe-plus"};
+const std::vector<std::string> kControllers = {"lqr", "smc", "smc-epe", "lqr-epe"};
 
 }  // namespace
 
@@ -171,15 +171,15 @@ TEST_CASE("the paper's law, smc-epe, beats lqr and smc on RMS position error on 
   }
 }
 
-TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and the up-down ramps, smc-epe-plus on the "
-          "piecewise ground; smc-epe-plus with less torque variation than smc-epe everywhere") {
+TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and the up-down ramps, lqr-epe on the "
+          "piecewise ground; lqr-epe with less torque variation than smc-epe everywhere") {
   // Seeds 1-8 (README): with the slope EKF's curvature state the paper's law leads where the
-  // slope estimate is good (paper-sine 0.103-0.105 m against smc-epe-plus's 0.145); on the
-  // piecewise ground, where no causal estimator follows the corners, smc-epe-plus's own
+  // slope estimate is good (paper-sine 0.103-0.105 m against lqr-epe's 0.145); on the
+  // piecewise ground, where no causal estimator follows the corners, lqr-epe's own
   // wheel-torque observer leads (0.066-0.067 against 0.074-0.077 m).
   for (const std::string& sc : kScenarios) {
     INFO(sc);
-    const RunMetrics& plus = run_of(sc, "smc-epe-plus");
+    const RunMetrics& plus = run_of(sc, "lqr-epe");
     const RunMetrics& epe = run_of(sc, "smc-epe");
     const RunMetrics& lqr = run_of(sc, "lqr");
     CHECK_FALSE(plus.fell);
@@ -193,7 +193,7 @@ TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and t
       CHECK(epe.rms_pos_err_m < plus.rms_pos_err_m);
     }
     if (sc == "paper-sine" || sc == "turn-sine") {
-      for (const char* other : {"lqr", "smc", "smc-epe-plus"}) CHECK(epe.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
+      for (const char* other : {"lqr", "smc", "lqr-epe"}) CHECK(epe.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
     }
     if (sc == "slope-updown") {
       // LQR keeps the lowest velocity error on the ramps; both EPE modes within 10 % of it

@@ -54,7 +54,7 @@ TEST_CASE("issue 12 reproduction: paper-piecewise at 1.0 m/s drives past the las
 TEST_CASE("the shipped studies at their own speed are judged upright by the failure monitor") {
   for (const char* name : {"paper-sine", "paper-piecewise", "slope-updown"}) {
     Scenario s = shipped(name);
-    s.controller = ControllerChoice::kSmcEpePlus;
+    s.controller = ControllerChoice::kLqrEpe;
     const RunMetrics m = measured_run(s, 2.0, nullptr);
     INFO(name);
     CHECK_FALSE(m.ran_away);

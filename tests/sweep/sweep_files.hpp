@@ -34,7 +34,7 @@ inline const std::string kSmallSweep = R"([sweep]
 cases = 6
 seed = 7
 duration = 4.0
-controllers = ["lqr", "smc-epe-plus"]
+controllers = ["lqr", "lqr-epe"]
 
 [ground]
 kinds = ["harmonic", "piecewise"]

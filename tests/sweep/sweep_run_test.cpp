@@ -47,7 +47,7 @@ TEST_CASE("a sweep gives byte-identical runs.csv and sweep.json on 1 and 2 threa
   CHECK(sweep_json(one, summarise_sweep(one)) == sweep_json(two, summarise_sweep(two)));
   // AND the rows are in case order, controller order within a case
   CHECK(two.runs[0].sweep_case->index == 0);
-  CHECK(two.runs[1].controller == ControllerChoice::kSmcEpePlus);
+  CHECK(two.runs[1].controller == ControllerChoice::kLqrEpe);
   CHECK(two.runs[11].sweep_case->index == 5);
 }
 
@@ -68,7 +68,7 @@ TEST_CASE("a sweep case re-run as a single scenario gives the sweep's numbers") 
     CHECK(m.duration_s == run.metrics.duration_s);
   }
   // AND the printed command names that file and controller
-  CHECK(rerun_command(r, r.runs[7]).find("case-0003.toml --controller smc-epe-plus") != std::string::npos);
+  CHECK(rerun_command(r, r.runs[7]).find("case-0003.toml --controller lqr-epe") != std::string::npos);
 }
 
 TEST_CASE("the sweep's outputs: a CSV row per run, per-controller counts that add up, the report's commands") {
@@ -95,5 +95,5 @@ TEST_CASE("the sweep's outputs: a CSV row per run, per-controller counts that ad
   const std::string md = slurp(r.out_dir + "/report.md");
   CHECK(md.find("twip-sim run " + r.case_path(r.runs[summary[0].worst[0]].sweep_case->index)) != std::string::npos);
   CHECK(std::filesystem::exists(r.case_path(5)));
-  CHECK(slurp(r.out_dir + "/sweep.json").find("\"controller\": \"smc-epe-plus\"") != std::string::npos);
+  CHECK(slurp(r.out_dir + "/sweep.json").find("\"controller\": \"lqr-epe\"") != std::string::npos);
 }

@@ -59,7 +59,7 @@ TEST_CASE("bad sweep files are one-line errors naming file, line and key") {
   check_rejected(edited("speed = [0.1, 0.5]", "speed = [0.1, 1.5]"), 35, "perturbations.speed", "must lie within");
   check_rejected(edited("m_b = [0.8, 1.2]", "mass = [0.8, 1.2]"), 20, "perturbations.mass", "unknown key");
   check_rejected(edited("kinds = [\"harmonic\", \"piecewise\"]", "kinds = [\"flat\"]"), 8, "ground.kinds", "expected");
-  check_rejected(edited("controllers = [\"lqr\", \"smc-epe-plus\"]", "controllers = [\"pid\"]"), 5,
+  check_rejected(edited("controllers = [\"lqr\", \"lqr-epe\"]", "controllers = [\"pid\"]"), 5,
                  "sweep.controllers", "expected one of");
   check_rejected(edited("terms = [1, 2]", "terms = [1, 2]\nphase = [0, 1]"), 12, "ground.harmonic.phase",
                  "unknown key");

@@ -74,7 +74,7 @@ twip_target_test(target_control_tests
           ${tests_dir}/control/reference_generator_test.cpp
           ${tests_dir}/control/torque_allocator_test.cpp
           ${tests_dir}/control/closed_loop_test.cpp
-          ${tests_dir}/control/smc_epe_plus_test.cpp
+          ${tests_dir}/control/lqr_epe_test.cpp
           ${tests_dir}/control/wheel_disturbance_observer_test.cpp
           ${tests_dir}/control/yaw_rate_controller_test.cpp)
 twip_target_test(target_loop_supervisor_tests

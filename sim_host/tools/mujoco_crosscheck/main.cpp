@@ -40,14 +40,14 @@ std::vector<std::array<double, 2>> replay(const char* path) {
   return tau;
 }
 
-// The firmware (smc-epe-plus) on slope-updown's robot, sensors and seed, but on flat ground
+// The firmware (lqr-epe) on slope-updown's robot, sensors and seed, but on flat ground
 // with a 3D feature, on the free-body MuJoCo plant: 10 s at 0.3 m/s.
 void row3d(const char* name, const Scenario& base, const MujocoParams& p) {
   Scenario s = base;
   s.plant.model = DynamicsModel::kMujoco;
   s.plant.terrain = TerrainSpec{};
   s.plant.mujoco = p;
-  s.controller = ControllerChoice::kSmcEpePlus;
+  s.controller = ControllerChoice::kLqrEpe;
   s.run.duration_s = 10.0;
   const std::unique_ptr<SimPlant> plant = make_sim_plant(s.plant, s.initial.x_m, s.initial_state());
   SensorSuite sensors(s.sensors, s.run.seed);
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     row("replayed torques (flat), MuJoCo dt vs dt/2", mj, mj_half, PlantState{}, tau);
   }
   const Scenario base = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
-  std::printf("\n| 3D ground (free body, smc-epe-plus, 0.3 m/s, 10 s) | fell | t (s) | max roll disturbance (rad) | max |yaw| (rad) | max |y| (m) | rms pos err after 2 s (m) |\n");
+  std::printf("\n| 3D ground (free body, lqr-epe, 0.3 m/s, 10 s) | fell | t (s) | max roll disturbance (rad) | max |yaw| (rad) | max |y| (m) | rms pos err after 2 s (m) |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   MujocoParams p;
   p.free_body = true;

@@ -21,7 +21,7 @@ import re
 import subprocess
 import sys
 
-CONTROLLERS = ["lqr", "smc", "smc-epe", "smc-epe-plus"]
+CONTROLLERS = ["lqr", "smc", "smc-epe", "lqr-epe"]
 
 
 def merged(text, overrides):

@@ -1,11 +1,13 @@
 #pragma once
-// smc-epe-plus: the paper's idea (lean to the equilibrium of the slope, eq 10/27, and use the
-// slope in the model) with what the issue 4 study found it needs on our plant.
+// lqr-epe: LQR state feedback around the equilibrium the paper's EPE idea gives (lean to the
+// equilibrium of the slope, eq 10/27), the slope torque taken from a wheel disturbance
+// observer and fed forward, with a learnt lean trim: what the issue 4 study found the paper's
+// idea needs on our plant. Not a sliding-mode law (it was called smc-epe-plus before).
 //
 // Usage:
-//   twip::SmcEpePlus plus{twip::SmcEpePlus::Params::for_robot(robot)};
-//   twip::ControllerOutput out = plus.update(input);  // input.wheel_disturbance_nm from
-//                                                     // the WheelDisturbanceObserver
+//   twip::LqrEpe lqr_epe{twip::LqrEpe::Params::for_robot(robot)};
+//   twip::ControllerOutput out = lqr_epe.update(input);  // input.wheel_disturbance_nm from
+//                                                        // the WheelDisturbanceObserver
 //
 // Law, with d = input.wheel_disturbance_nm (n22 sin(alpha) on steady ground):
 //   theta_b_ref = asin(d / n12) + trim                     equilibrium lean, eq (10) with d,
@@ -35,7 +37,7 @@
 
 namespace twip {
 
-class SmcEpePlus {
+class LqrEpe {
  public:
   struct Params {
     RobotParams robot{};  // n12 (the lean) and r (the path reference)
@@ -50,7 +52,7 @@ class SmcEpePlus {
     const char* validate() const;
   };
 
-  explicit SmcEpePlus(const Params& params);
+  explicit LqrEpe(const Params& params);
   void reset() { trim_.reset(); }  // at each release; the observer belongs to the ControlLoop
   ControllerOutput update(const ControllerInput& in);
   float trim_rad() const { return trim_.trim_rad(); }

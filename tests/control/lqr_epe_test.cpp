@@ -4,23 +4,23 @@
 #include <string>
 
 #include "firmware/control/controllers.hpp"
-#include "firmware/control/smc_epe_plus.hpp"
+#include "firmware/control/lqr_epe.hpp"
 
 using twip::ControllerInput;
 using twip::InertiaTerms;
 using twip::RobotParams;
-using twip::SmcEpePlus;
+using twip::LqrEpe;
 
-TEST_CASE("at the equilibrium of a slope, smc-epe-plus asks exactly the slope torque and leans for it") {
+TEST_CASE("at the equilibrium of a slope, lqr-epe asks exactly the slope torque and leans for it") {
   // GIVEN the observer reads the 15 deg slope torque n22 sin(alpha) and the robot stands at
   // the lean eq (10) gives for it, on its reference
   const InertiaTerms m = InertiaTerms::from(RobotParams{});
   const float d = m.n22 * std::sin(15.0f * 3.14159265f / 180.0f);
-  SmcEpePlus plus{SmcEpePlus::Params{}};
+  LqrEpe lqr_epe{LqrEpe::Params{}};
   ControllerInput in;
   in.wheel_disturbance_nm = d;
   in.theta_b_rad = std::asin(d / m.n12);
-  const twip::ControllerOutput out = plus.update(in);
+  const twip::ControllerOutput out = lqr_epe.update(in);
   // THEN the lean reference is that equilibrium (6.74 deg) and the torque is the feed-forward alone
   CHECK(out.theta_b_ref_rad == doctest::Approx(std::asin(d / m.n12)));
   CHECK(out.theta_b_ref_rad * 180.0f / 3.14159265f == doctest::Approx(6.74f).epsilon(0.01));
@@ -28,9 +28,9 @@ TEST_CASE("at the equilibrium of a slope, smc-epe-plus asks exactly the slope to
 }
 
 TEST_CASE("with no disturbance its first tick is the LQR law with the softer, clipped position term and one tick of lean trim") {
-  const SmcEpePlus::Params p;
+  const LqrEpe::Params p;
   // each call on a robot just released: the trim has seen one tick of the 0.05 rad offset
-  const auto first_tick = [&p](const ControllerInput& in) { return SmcEpePlus{p}.update(in); };
+  const auto first_tick = [&p](const ControllerInput& in) { return LqrEpe{p}.update(in); };
   ControllerInput in;
   in.theta_b_rad = 0.05f;
   in.dtheta_b_radps = -0.1f;
@@ -53,32 +53,32 @@ TEST_CASE("with no disturbance its first tick is the LQR law with the softer, cl
   CHECK(first_tick(far).tau_nm < first_tick(in).tau_nm);  // behind: drive forward (less braking)
 }
 
-TEST_CASE("Controllers dispatches kSmcEpePlus, and its params name the bad field") {
+TEST_CASE("Controllers dispatches kLqrEpe, and its params name the bad field") {
   twip::Controllers ctl{twip::Controllers::Params::for_robot(RobotParams{})};
   ControllerInput in;
   in.theta_b_rad = 0.1f;
   in.wheel_disturbance_nm = 3.0f;
-  CHECK(ctl.update(twip::ControllerKind::kSmcEpePlus, in).tau_nm ==
-        SmcEpePlus{SmcEpePlus::Params{}}.update(in).tau_nm);
-  SmcEpePlus::Params p;
+  CHECK(ctl.update(twip::ControllerKind::kLqrEpe, in).tau_nm ==
+        LqrEpe{LqrEpe::Params{}}.update(in).tau_nm);
+  LqrEpe::Params p;
   CHECK(p.validate() == nullptr);
   p.position_error_limit_m = 0.0f;
   CHECK(std::string(p.validate()) == "position_error_limit_m");
-  p = SmcEpePlus::Params{};
+  p = LqrEpe::Params{};
   p.position_gain_scale = -1.0f;
   CHECK(std::string(p.validate()) == "position_gain_scale");
 }
 
 TEST_CASE("GIVEN the pitch estimate reads 31 mrad more than the ground's equilibrium (an accelerometer x offset) WHEN "
           "it balances for 5 s THEN the lean reference has moved onto the offset, so the torque no longer fights it") {
-  SmcEpePlus plus{SmcEpePlus::Params{}};
+  LqrEpe lqr_epe{LqrEpe::Params{}};
   ControllerInput in;
   in.theta_b_rad = 0.3f / 9.8f;
   twip::ControllerOutput out;
-  for (int k = 0; k < 5000; ++k) out = plus.update(in);
+  for (int k = 0; k < 5000; ++k) out = lqr_epe.update(in);
   CHECK(out.theta_b_ref_rad == doctest::Approx(in.theta_b_rad).epsilon(0.01));
-  CHECK(std::fabs(out.tau_nm) < 0.01f * SmcEpePlus::Params{}.gain[0] * in.theta_b_rad);
+  CHECK(std::fabs(out.tau_nm) < 0.01f * LqrEpe::Params{}.gain[0] * in.theta_b_rad);
   // AND a release starts from no trim
-  plus.reset();
-  CHECK(plus.trim_rad() == 0.0f);
+  lqr_epe.reset();
+  CHECK(lqr_epe.trim_rad() == 0.0f);
 }

@@ -1,4 +1,4 @@
-#include "firmware/control/smc_epe_plus.hpp"
+#include "firmware/control/lqr_epe.hpp"
 
 #include <cmath>
 
@@ -12,13 +12,13 @@ float clamp(float v, float lim) { return v > lim ? lim : (v < -lim ? -lim : v); 
 
 }  // namespace
 
-SmcEpePlus::Params SmcEpePlus::Params::for_robot(const RobotParams& robot) {
+LqrEpe::Params LqrEpe::Params::for_robot(const RobotParams& robot) {
   Params p;
   p.robot = robot;
   return p;
 }
 
-const char* SmcEpePlus::Params::validate() const {
+const char* LqrEpe::Params::validate() const {
   if (robot.validate() != nullptr) return "robot";
   for (float k : gain)
     if (!std::isfinite(k)) return "gain";
@@ -31,10 +31,10 @@ const char* SmcEpePlus::Params::validate() const {
   return nullptr;
 }
 
-SmcEpePlus::SmcEpePlus(const Params& params)
+LqrEpe::LqrEpe(const Params& params)
     : p_(params), n12_(InertiaTerms::from(params.robot).n12), trim_(params.trim) {}
 
-ControllerOutput SmcEpePlus::update(const ControllerInput& in) {
+ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / p_.robot.r;
   const float d = in.wheel_disturbance_nm;
   const float s_max = std::sin(p_.lean_max_rad);
