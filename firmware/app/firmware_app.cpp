@@ -8,7 +8,7 @@ const char* FirmwareAppParams::validate() const {
   if (loop.validate() != nullptr) return "loop";
   if (motors.validate() != nullptr) return "motors";
   if (max_frames_per_tick == 0) return "max_frames_per_tick";
-  if (static_cast<uint8_t>(drive.controller) > static_cast<uint8_t>(ControllerKind::kLqrEpe) ||
+  if (!is_controller_kind(drive.controller) ||
       static_cast<uint8_t>(drive.reference) > static_cast<uint8_t>(ReferenceMode::kRemote)) {
     return "drive";
   }

@@ -5,16 +5,16 @@
 //   twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
 //   twip::ControllerOutput out = ctl.update(command.controller, input);
 //
-// To add a kind: add it to ControllerKind (firmware/loop/command.hpp), add its class as a
-// member with its Params here, and a case in update(). An unknown kind gives zero torque
-// and ControllerStatus::kUnknownKind.
+// To add a kind: its row in controller_kinds.hpp, its class as a member with its Params
+// here, and a case in update(). A number outside the table gives zero torque and
+// ControllerStatus::kUnknownKind.
 
 #include "firmware/control/controller_io.hpp"
+#include "firmware/control/controller_kinds.hpp"
 #include "firmware/control/lqr.hpp"
 #include "firmware/control/smc.hpp"
 #include "firmware/control/smc_epe.hpp"
 #include "firmware/control/lqr_epe.hpp"
-#include "firmware/loop/command.hpp"
 #include "firmware/model/robot_params.hpp"
 
 namespace twip {

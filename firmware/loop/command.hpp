@@ -3,9 +3,9 @@
 
 #include <cstdint>
 
-namespace twip {
+#include "firmware/control/controller_kinds.hpp"
 
-enum class ControllerKind : uint8_t { kLqr = 0, kSmc = 1, kSmcEpe = 2, kLqrEpe = 3 };
+namespace twip {
 
 // The operator's request as a LEVEL held this tick (a button held down), the same values as
 // the drive-command frame's request byte (protocol::OperatorRequest). The supervisor acts on

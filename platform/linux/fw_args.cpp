@@ -14,20 +14,20 @@ namespace {
 
 double number(const std::string& flag, const std::string& text) { return flag_number<FwUsageError>(flag, text); }
 
-// The scenario files' names; "none" (no controller) is not firmware.
+// The controller table's names (a deprecated one with its note); "none" (the simulator's zero
+// torque) is not firmware.
 ControllerKind controller(const std::string& name) {
-  const std::optional<sim::ControllerChoice> choice = sim::controller_from_name(name);
-  ControllerKind kind = ControllerKind::kSmcEpe;
-  if (choice && sim::firmware_kind(*choice, kind)) return kind;
-  const std::string expected = " (expected lqr, smc, smc-epe, lqr-epe)";
-  if (choice) throw FwUsageError("--controller: '" + name + "' is not a firmware controller" + expected);
+  if (const std::optional<ControllerKind> kind = sim::firmware_controller_from_name(name)) return *kind;
+  const std::string expected = " (expected " + std::string(kControllerKindNames) + ")";
+  if (name == sim::kNoControllerName)
+    throw FwUsageError("--controller: '" + name + "' is not a firmware controller" + expected);
   throw FwUsageError("--controller: unknown controller '" + name + "'" + expected);
 }
 
 }  // namespace
 
-const char* fw_usage() {
-  return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|lqr-epe]\n"
+std::string fw_usage() {
+  return "usage: twip-fw [--bus URL] [--rate HZ] [--controller " + std::string(kControllerKindChoices) + "]\n"
          "               [--lockstep] [--log FILE] [--candump FILE] [--duration S]\n"
          "               [--scenario FILE.toml] [--speed MPS] [--priority N] [--no-trace]\n"
          "               [--odrive 0.5|0.6]\n"

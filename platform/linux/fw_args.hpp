@@ -37,6 +37,6 @@ struct FwArgs {
 };
 
 FwArgs parse_fw_args(const std::vector<std::string>& args);  // without argv[0]
-const char* fw_usage();
+std::string fw_usage();
 
 }  // namespace twip::platform

@@ -53,8 +53,9 @@ Config configure(const FwArgs& a) {
   ControllerKind kind = a.controller.value_or(ControllerKind::kSmcEpe);
   if (!a.scenario_file.empty()) {
     const sim::Scenario s = sim::load_scenario(a.scenario_file);
-    if (!a.controller && !sim::firmware_kind(s.controller, kind))
+    if (!a.controller && !s.controller)
       throw FwUsageError(a.scenario_file + ": controller 'none' is not firmware; pass --controller");
+    if (!a.controller) kind = *s.controller;
     if (a.lockstep && std::abs(s.plant.tick_s - c.tick_s) > 1e-12)
       throw FwUsageError("--rate " + std::to_string(a.rate_hz) + " differs from the scenario's tick of " +
                          std::to_string(s.plant.tick_s) + " s");

@@ -39,11 +39,6 @@ SensorFrame leaning_frame(float theta) {
   return f;
 }
 
-struct Run {
-  const char* name;
-  ControllerKind kind;
-};
-
 }  // namespace
 
 extern "C" void HardFault_Handler() {
@@ -58,8 +53,7 @@ int main() {
   const SensorFrame frame = leaning_frame(kLeanRad);
   bool ok = true;
 
-  for (const Run run : {Run{"lqr", ControllerKind::kLqr}, Run{"smc", ControllerKind::kSmc},
-                        Run{"smc-epe", ControllerKind::kSmcEpe}}) {
+  for (const ControllerKindRow& run : kControllerKinds) {
     core.reset();
     Command command;
     command.controller = run.kind;

@@ -97,8 +97,7 @@ FaultSchedule campaign_faults(const CampaignSpec& spec, int index) {
 CampaignCase run_campaign_case(const Scenario& base, const FaultSchedule& faults, int index) {
   Scenario s = base;
   s.faults = faults;
-  ControllerKind kind = ControllerKind::kLqr;
-  firmware_kind(s.controller, kind);
+  const ControllerKind kind = s.controller.value_or(ControllerKind::kLqr);
   CampaignCase c;
   c.index = index;
   c.faults = faults;

@@ -103,7 +103,7 @@ CliArgs parse_run(const std::vector<std::string>& args) {
       }
       cli.run.controller = controller_from_name(value);
       if (!cli.run.controller)
-        throw UsageError("unknown controller '" + value + "' (expected all or one of " + kControllerNames + ")");
+        throw UsageError("unknown controller '" + value + "' (expected all or one of " + controller_choice_names() + ")");
       continue;
     }
     reject(args[i]);
@@ -227,7 +227,7 @@ CliArgs parse_cli(const std::vector<std::string>& args) {
   return cli;
 }
 
-const char* usage_text() {
+std::string usage_text() {
   return "usage: twip-sim [OPTIONS]          the default study (below)\n"
          "       twip-sim run FILE.toml [--controller NAME|all] [OPTIONS]\n"
          "       twip-sim animate RUN.csv [--out FILE.gif] [--fps N]\n"
@@ -237,15 +237,15 @@ const char* usage_text() {
          "       twip-sim demo              plant demo: zero torque on the paper's terrains\n"
          "       twip-sim --help\n"
          "\n"
-         "The default study runs lqr, smc, smc-epe and lqr-epe on paper-sine,\n"
+         "The default study runs every controller kind (" + std::string(kControllerKindNames) + ") on paper-sine,\n"
          "paper-piecewise, slope-updown and turn-sine (sim_host/scenarios), with the firmware's\n"
          "ControlLoop in the loop, prints the comparison table and writes OUT/:\n"
          "  <scenario>/<controller>.csv  one row per 1 ms tick (DESIGN.md section 5 layout)\n"
          "  summary.json                 the metrics of every run\n"
          "  <scenario>/*.png             plots (needs /usr/bin/python3 with matplotlib)\n"
          "  report.md                    the table, the plots and a reading of the result\n"
-         "run   the same for one scenario file, with the file's controller, NAME, or all four.\n"
-         "  --controller NAME  none (zero torque), lqr, smc, smc-epe, lqr-epe, or all\n"
+         "run   the same for one scenario file, with the file's controller, NAME, or all of them.\n"
+         "  --controller NAME  " + controller_choice_names() + " (none: zero torque), or all\n"
          "sweep the robustness sweep of a sweep file (sim_host/scenarios/sweeps/robustness.toml):\n"
          "  random grounds and perturbations, every controller on every case, on --jobs threads\n"
          "  (default: one per core); writes DIR (default out/sweep): sweep.json, runs.csv,\n"

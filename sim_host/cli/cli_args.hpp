@@ -31,7 +31,7 @@ struct StudyArgs {
 struct RunArgs {
   std::string scenario_file;
   std::optional<ControllerChoice> controller;  // overrides [controller] kind
-  bool all_controllers = false;                // --controller all: lqr smc smc-epe lqr-epe
+  bool all_controllers = false;                // --controller all: every kind (study_controllers)
 };
 
 // `animate RUN.csv`: the run log as a GIF (sim_host/report/animate.py).
@@ -72,6 +72,6 @@ struct CliArgs {
 };
 
 CliArgs parse_cli(const std::vector<std::string>& args);  // args without argv[0]
-const char* usage_text();
+std::string usage_text();
 
 }  // namespace twip::sim

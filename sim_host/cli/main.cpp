@@ -105,7 +105,7 @@ int study_command(const CliArgs& cli, const std::string& command) {
       last = m.scenario;
       std::string controller = m.controller;
       for (const RunMetrics& n : runs)
-        if (n.scenario == m.scenario && n.controller == "lqr-epe") controller = n.controller;
+        if (n.scenario == m.scenario && n.controller == twip::controller_kind_name(twip::ControllerKind::kLqrEpe)) controller = n.controller;
       const std::string rel = m.scenario + "/" + controller + ".gif";
       const std::filesystem::path dir(spec.out_dir);
       const PlotOutcome a = make_animation((dir / (m.scenario + "/" + controller + ".csv")).string(),

@@ -52,7 +52,7 @@ void run_plant_demo(const std::string& scenario_dir, std::ostream& out) {
                           Start{"paper-piecewise.toml", false, 0.95, 0.0, 0.5},
                           Start{"paper-piecewise.toml", false, 2.9, 0.0, 0.5}}) {
     Scenario s = load_scenario(scenario_dir + "/" + st.file);
-    s.controller = ControllerChoice::kNone;
+    s.controller = kNoController;
     if (!st.as_in_file) s.initial = InitialCondition{st.x0, st.theta0, 0.0, st.v0};
     print_row(out, s, run_scenario(s, zero_torque_controller(s), nullptr));
   }

@@ -20,7 +20,9 @@ void apply_overrides(Scenario& s, const ScenarioOverrides& o) {
 }
 
 std::vector<ControllerChoice> study_controllers() {
-  return {ControllerChoice::kLqr, ControllerChoice::kSmc, ControllerChoice::kSmcEpe, ControllerChoice::kLqrEpe};
+  std::vector<ControllerChoice> all;
+  for (const ControllerKind kind : all_controller_kinds()) all.push_back(kind);
+  return all;
 }
 
 StudySpec default_study(const std::string& scenario_dir) {

@@ -41,9 +41,10 @@ using StudyProgress = std::function<void(int done, int total, const RunMetrics& 
 // Throws ScenarioError (bad scenario) or std::runtime_error (output not writable).
 std::vector<RunMetrics> run_study(const StudySpec& spec, const StudyProgress& progress = {});
 
-// The default study of issue 4: paper-sine, paper-piecewise, slope-updown from
-// `scenario_dir`, with lqr, smc, smc-epe, lqr-epe.
+// The default study of issue 4: paper-sine, paper-piecewise, slope-updown, turn-sine from
+// `scenario_dir`, with study_controllers().
 StudySpec default_study(const std::string& scenario_dir);
+// Every kind of the controller table (firmware/control/controller_kinds.hpp), in its order.
 std::vector<ControllerChoice> study_controllers();
 
 }  // namespace twip::sim

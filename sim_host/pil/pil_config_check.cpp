@@ -23,10 +23,10 @@ bool same_robot(const RobotParams& a, const RobotParams& b) {
 }  // namespace
 
 std::string pil_config_mismatch(const Scenario& s) {
-  ControllerKind kind{};
-  if (!firmware_kind(s.controller, kind) || kind != qemu::kPilController)
-    return std::string("controller '") + controller_name(s.controller) + "' (the image runs smc-epe)";
-  const auto want = FirmwareInTheLoop::Params::for_scenario(s, kind);
+  if (s.controller != qemu::kPilController)
+    return std::string("controller '") + controller_name(s.controller) + "' (the image runs " +
+           controller_kind_name(qemu::kPilController) + ")";
+  const auto want = FirmwareInTheLoop::Params::for_scenario(s, qemu::kPilController);
   const app::FirmwareAppParams have = qemu::pil_app_params();
   const Command cmd = qemu::pil_command();
   if (std::abs(s.plant.tick_s * TWIP_CONTROL_RATE_HZ - 1.0) > 1e-12)

@@ -1,5 +1,6 @@
 target_sources(twip_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/controller_choice.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/physical_envelope.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/toml_fields.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/terrain_section.cpp

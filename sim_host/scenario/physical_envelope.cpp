@@ -140,7 +140,7 @@ EnvelopeViolation envelope_violation(const Scenario& s) {
   if (!(s.run.duration_s >= s.plant.tick_s))
     c.fail("run.duration", s.run.duration_s, "shorter than one control tick (" + format_value(s.plant.tick_s) + " s)");
   const double entry = Supervisor::Params{}.balance_entry_rad;
-  if (s.controller != ControllerChoice::kNone && !(std::fabs(s.initial.theta_b_rad) <= entry))
+  if (s.controller != kNoController && !(std::fabs(s.initial.theta_b_rad) <= entry))
     c.fail("initial.theta_b", s.initial.theta_b_rad,
            "with a controller, must be within +-" + format_value(entry) +
                " rad (the supervisor's balance entry tilt: the firmware would never release the robot)");

@@ -5,23 +5,15 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <string_view>
 
 #include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/plant/plant_config.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
+#include "sim_host/scenario/controller_choice.hpp"
 #include "sim_host/scenario/operator_timeline.hpp"
 
 namespace twip::sim {
-
-// The controller a run uses. kNone runs the plant with zero torque; the others are the
-// firmware's controllers, recognised in files before every one of them is available.
-enum class ControllerChoice { kNone, kLqr, kSmc, kSmcEpe, kLqrEpe };
-
-const char* controller_name(ControllerChoice c);  // "none", "lqr", "smc", "smc-epe", "lqr-epe"
-std::optional<ControllerChoice> controller_from_name(std::string_view name);
-inline constexpr const char* kControllerNames = "none, lqr, smc, smc-epe, lqr-epe";
 
 struct InitialCondition {
   double x_m = 0.0;             // x of the wheel-ground contact point at t = 0
@@ -54,7 +46,7 @@ struct Scenario {
   PlantRobotParams firmware_robot{};
   InitialCondition initial{};
   ReferenceSpec reference{};
-  ControllerChoice controller = ControllerChoice::kNone;
+  ControllerChoice controller = kNoController;
   // [controller] oracle_slope / --oracle-slope: the firmware is handed the true slope under
   // the wheel instead of its EKF estimate (a diagnostic; Command::slope_override).
   bool oracle_slope = false;

@@ -51,7 +51,7 @@ ReferenceSpec read_reference(TomlFields& f) {
 ControllerChoice read_controller(TomlFields& f, bool& oracle_slope) {
   const std::string kind = f.string("kind");
   const auto choice = controller_from_name(kind);
-  if (!choice) f.fail("kind", "unknown controller '" + kind + "' (expected one of " + kControllerNames + ")");
+  if (!choice) f.fail("kind", "unknown controller '" + kind + "' (expected one of " + controller_choice_names() + ")");
   oracle_slope = f.optional_bool("oracle_slope").value_or(false);
   f.reject_unknown("kind, oracle_slope");
   return *choice;

@@ -50,17 +50,6 @@ std::string controller_rejection(const RobotParams& robot, const Controllers::Pa
 
 }  // namespace
 
-bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
-  switch (choice) {
-    case ControllerChoice::kNone: return false;
-    case ControllerChoice::kLqr: kind = ControllerKind::kLqr; return true;
-    case ControllerChoice::kSmc: kind = ControllerKind::kSmc; return true;
-    case ControllerChoice::kSmcEpe: kind = ControllerKind::kSmcEpe; return true;
-    case ControllerChoice::kLqrEpe: kind = ControllerKind::kLqrEpe; return true;
-  }
-  return false;
-}
-
 FirmwareInTheLoop::Params FirmwareInTheLoop::Params::for_scenario(const Scenario& s, ControllerKind kind) {
   Params p;
   const RobotParams robot = s.firmware_robot.as<float>();

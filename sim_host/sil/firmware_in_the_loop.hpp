@@ -99,7 +99,4 @@ class FirmwareInTheLoop {
 // in-process run: 300 ms heartbeat timeout, telemetry at 100 Hz.
 void set_app_rate(app::FirmwareAppParams& app, uint32_t rate_hz);
 
-// The firmware's ControllerKind for a scenario's controller choice (false for kNone).
-bool firmware_kind(ControllerChoice choice, ControllerKind& kind);
-
 }  // namespace twip::sim

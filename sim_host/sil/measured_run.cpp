@@ -15,16 +15,16 @@ RunMetrics measured_run(const Scenario& s, double start_window_s, RunLog* log) {
   mp.segment_slopes_rad = MetricsAccumulator::segment_slopes(s.plant.terrain);
   MetricsAccumulator acc(mp);
   // The SMC law of the firmware's defaults, asked only whether it would guard its inversion.
-  const bool smc = c == ControllerChoice::kSmc || c == ControllerChoice::kSmcEpe;
+  const bool smc = c == ControllerKind::kSmc || c == ControllerKind::kSmcEpe;
   const ControlLoop::Params loop = ControlLoop::Params::for_robot(RobotParams{});
-  const Smc law(c == ControllerChoice::kSmc ? loop.controllers.smc : loop.controllers.smc_epe.smc);
+  const Smc law(c == ControllerKind::kSmc ? loop.controllers.smc : loop.controllers.smc_epe.smc);
   long guarded = 0, window = 0;
   auto sink = [&](const RunLogRow& row) {
     acc.add(row);
     if (!smc || row.t_s + 0.5 * mp.tick_s < mp.start_window_s) return;
     ControllerInput in;
     in.theta_b_rad = static_cast<float>(row.theta_b_rad);
-    const float alpha = c == ControllerChoice::kSmc ? 0.0f : static_cast<float>(row.alpha_hat_rad);
+    const float alpha = c == ControllerKind::kSmc ? 0.0f : static_cast<float>(row.alpha_hat_rad);
     guarded += law.law(in, 0.0f, 0.0f, alpha).status == ControllerStatus::kModelGuarded;
     ++window;
   };

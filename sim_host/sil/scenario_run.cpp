@@ -48,9 +48,9 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
 }
 
 TickController scenario_controller(const Scenario& scenario) {
-  ControllerKind kind{};
-  if (!firmware_kind(scenario.controller, kind)) return zero_torque_controller(scenario);
-  auto fw = std::make_shared<FirmwareInTheLoop>(scenario, FirmwareInTheLoop::Params::for_scenario(scenario, kind));
+  if (!scenario.controller) return zero_torque_controller(scenario);
+  auto fw = std::make_shared<FirmwareInTheLoop>(scenario,
+                                                FirmwareInTheLoop::Params::for_scenario(scenario, *scenario.controller));
   return [fw](const SensorFrame& frame, double t_s, const PlantState& plant, const PlantKinematics& kin) {
     return fw->step(frame, t_s, plant, kin);
   };

@@ -18,7 +18,7 @@ inline constexpr double kSweepStartWindowS = 2.0;  // s, the study's start windo
 
 struct SweepRun {
   const SweepCase* sweep_case = nullptr;
-  ControllerChoice controller = ControllerChoice::kLqr;
+  ControllerKind controller = ControllerKind::kLqr;
   RunMetrics metrics;
   bool failed() const { return metrics.fell || metrics.ran_away || metrics.left_ground; }
 };

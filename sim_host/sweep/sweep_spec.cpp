@@ -38,16 +38,15 @@ void read_sweep(TomlFields& f, SweepSpec& s) {
   if (s.duration_s > 3600.0) f.fail("duration", "must be at most 3600 s");
   s.theta_b_rad = f.optional_number("theta_b", Bound::kFinite).value_or(0.0);
   if (std::fabs(s.theta_b_rad) >= 0.5) f.fail("theta_b", "must be within (-0.5, 0.5) rad");
-  s.controllers = {ControllerChoice::kLqr, ControllerChoice::kSmc, ControllerChoice::kSmcEpe,
-                   ControllerChoice::kLqrEpe};
+  s.controllers = all_controller_kinds();
   if (const toml::array* a = f.optional_array("controllers")) {
     if (a->empty()) f.fail("controllers", "needs at least one controller");
     s.controllers.clear();
     for (std::size_t i = 0; i < a->size(); ++i) {
       const auto* name = a->get(i)->as_string();
-      const auto c = name ? controller_from_name(name->get()) : std::nullopt;
-      if (!c || *c == ControllerChoice::kNone)
-        fail_at(f.file(), a->get(i), f.key_path("controllers"), "expected one of lqr, smc, smc-epe, lqr-epe");
+      const auto c = name ? firmware_controller_from_name(name->get()) : std::nullopt;
+      if (!c)
+        fail_at(f.file(), a->get(i), f.key_path("controllers"), "expected one of " + std::string(kControllerKindNames));
       s.controllers.push_back(*c);
     }
   }

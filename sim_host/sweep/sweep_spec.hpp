@@ -26,7 +26,7 @@ struct SweepSpec {
   uint64_t seed = 1;                // [sweep] seed: every case's draws derive from it and its index
   double duration_s = 30.0;         // [sweep] duration, s per run
   double theta_b_rad = 0.0;         // [sweep] theta_b, release tilt
-  std::vector<ControllerChoice> controllers;  // [sweep] controllers (default: the four)
+  std::vector<ControllerKind> controllers;  // [sweep] controllers (default: every kind of the table)
   bool oracle_slope = false;        // [sweep] oracle_slope: every case's controllers get the true slope
 
   // [ground]: each case draws one of `kinds` with equal odds.

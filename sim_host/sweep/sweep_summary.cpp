@@ -57,7 +57,7 @@ bool worse(const SweepRun& a, const SweepRun& b) {
 
 std::vector<ControllerSummary> summarise_sweep(const SweepResult& result) {
   std::vector<ControllerSummary> out;
-  for (ControllerChoice c : result.spec.controllers) {
+  for (ControllerKind c : result.spec.controllers) {
     ControllerSummary s;
     s.controller = c;
     std::vector<const SweepRun*> runs;

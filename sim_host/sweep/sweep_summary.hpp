@@ -33,7 +33,7 @@ struct Envelope {
 };
 
 struct ControllerSummary {
-  ControllerChoice controller = ControllerChoice::kLqr;
+  ControllerKind controller = ControllerKind::kLqr;
   int runs = 0, fell = 0, ran_away = 0, left_ground = 0, failed = 0;
   int away_speed = 0, away_velocity = 0, away_position = 0;  // ran_away by the limit that fired
   Envelope envelope{};

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "firmware/loop/control_loop.hpp"
@@ -57,11 +58,13 @@ void bench_step(benchmark::State& state, twip::ControllerKind kind) {
   if (!balancing) state.SkipWithError("the loop left BALANCE: the timing is not of the full chain");
 }
 
-}  // namespace
+// One benchmark per kind of the controller table: bench_step/lqr, bench_step/smc, ...
+const bool registered = [] {
+  for (const twip::ControllerKindRow& row : twip::kControllerKinds)
+    benchmark::RegisterBenchmark((std::string("bench_step/") + row.name).c_str(), bench_step, row.kind);
+  return true;
+}();
 
-BENCHMARK_CAPTURE(bench_step, lqr, twip::ControllerKind::kLqr);
-BENCHMARK_CAPTURE(bench_step, smc, twip::ControllerKind::kSmc);
-BENCHMARK_CAPTURE(bench_step, smc_epe, twip::ControllerKind::kSmcEpe);
-BENCHMARK_CAPTURE(bench_step, lqr_epe, twip::ControllerKind::kLqrEpe);
+}  // namespace
 
 BENCHMARK_MAIN();

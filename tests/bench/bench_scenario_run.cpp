@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "sim_host/scenario/scenario_loader.hpp"
 #include "sim_host/sil/scenario_run.hpp"
 
@@ -25,11 +27,14 @@ void run(benchmark::State& bench, ControllerChoice controller) {
   bench.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
 }
 
-}  // namespace
+// One benchmark per kind of the controller table: run/lqr, run/smc, ...
+const bool registered = [] {
+  for (const twip::ControllerKindRow& row : twip::kControllerKinds)
+    benchmark::RegisterBenchmark((std::string("run/") + row.name).c_str(), run, ControllerChoice{row.kind})
+        ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
-BENCHMARK_CAPTURE(run, lqr, ControllerChoice::kLqr)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, smc, ControllerChoice::kSmc)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, smc_epe, ControllerChoice::kSmcEpe)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, lqr_epe, ControllerChoice::kLqrEpe)->Unit(benchmark::kMillisecond);
+}  // namespace
 
 BENCHMARK_MAIN();

@@ -16,7 +16,7 @@ struct Errors {
 
 Errors run(DynamicsModel model) {
   Scenario s = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
-  s.controller = ControllerChoice::kLqrEpe;
+  s.controller = twip::ControllerKind::kLqrEpe;
   s.plant.model = model;
   double sum = 0.0;
   int n = 0;

@@ -202,7 +202,7 @@ TEST_CASE("envelope_violation checks a scenario changed after loading (overrides
   s = parse_scenario(kGoodScenario, "good.toml");
   s.initial.theta_b_rad = 0.5;
   CHECK(envelope_violation(s).ok());  // no controller
-  s.controller = ControllerChoice::kLqr;
+  s.controller = twip::ControllerKind::kLqr;
   CHECK(envelope_violation(s).key == "initial.theta_b");
   s = parse_scenario(kGoodScenario, "good.toml");
   s.run.duration_s = 1e-4;

@@ -29,7 +29,7 @@ TEST_CASE("the shipped paper-sine scenario loads as the paper's Sec IV-A") {
   CHECK(s.initial.x_m == 0.0);
   CHECK(s.initial.theta_b_rad == 0.2);
   CHECK(s.reference.speed_mps == 0.3);
-  CHECK(s.controller == ControllerChoice::kSmcEpe);
+  CHECK(s.controller == twip::ControllerKind::kSmcEpe);
   CHECK(s.run.duration_s > 0.0);
   // AND the defaults it does not override are the paper's robot and the sensor defaults
   CHECK(s.plant.robot.m_b == PlantRobotParams{}.m_b);

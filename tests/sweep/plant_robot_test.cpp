@@ -91,7 +91,7 @@ TEST_CASE("oracle slope: the controllers get the true slope, so the logged estim
   // GIVEN a 0.15 rad ramp
   Scenario s = parse_scenario(std::string(kBase).replace(kBase.find("kind = \"flat\""), 13, "kind = \"flat\"\nslope = 0.15"),
                               "o.toml");
-  s.controller = ControllerChoice::kSmcEpe;
+  s.controller = twip::ControllerKind::kSmcEpe;
   const RunMetrics ekf = measured_run(s, 0.5, nullptr);
   s.oracle_slope = true;
   const RunMetrics oracle = measured_run(s, 0.5, nullptr);

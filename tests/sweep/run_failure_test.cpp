@@ -20,7 +20,7 @@ TEST_CASE("issue 12: paper-sine with a 0.05 rad/s gyro bias under smc ran away (
   // GIVEN the pitch gyro reads 0.05 rad/s too much
   Scenario s = shipped("paper-sine");
   s.sensors.imu.gyro_bias_radps[1] = 0.05;
-  s.controller = ControllerChoice::kSmc;
+  s.controller = twip::ControllerKind::kSmc;
   // WHEN it runs with the firmware in the loop
   const RunMetrics m = measured_run(s, 2.0, nullptr);
   MESSAGE("rms pos " << m.rms_pos_err_m << " m, duration " << m.duration_s << " s");
@@ -35,7 +35,7 @@ TEST_CASE("issue 12: paper-sine with a 0.05 rad/s gyro bias under smc ran away (
 TEST_CASE("issue 12 reproduction: paper-piecewise at 1.0 m/s drives past the last corner and is flagged") {
   Scenario s = shipped("paper-piecewise");
   s.reference.speed_mps = 1.0;
-  s.controller = ControllerChoice::kSmcEpe;
+  s.controller = twip::ControllerKind::kSmcEpe;
   std::string last_failure;
   double last_x = 0.0;
   const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
@@ -54,7 +54,7 @@ TEST_CASE("issue 12 reproduction: paper-piecewise at 1.0 m/s drives past the las
 TEST_CASE("the shipped studies at their own speed are judged upright by the failure monitor") {
   for (const char* name : {"paper-sine", "paper-piecewise", "slope-updown"}) {
     Scenario s = shipped(name);
-    s.controller = ControllerChoice::kLqrEpe;
+    s.controller = twip::ControllerKind::kLqrEpe;
     const RunMetrics m = measured_run(s, 2.0, nullptr);
     INFO(name);
     CHECK_FALSE(m.ran_away);

@@ -47,7 +47,7 @@ TEST_CASE("a sweep gives byte-identical runs.csv and sweep.json on 1 and 2 threa
   CHECK(sweep_json(one, summarise_sweep(one)) == sweep_json(two, summarise_sweep(two)));
   // AND the rows are in case order, controller order within a case
   CHECK(two.runs[0].sweep_case->index == 0);
-  CHECK(two.runs[1].controller == ControllerChoice::kLqrEpe);
+  CHECK(two.runs[1].controller == twip::ControllerKind::kLqrEpe);
   CHECK(two.runs[11].sweep_case->index == 5);
 }
 

@@ -47,7 +47,7 @@ void row3d(const char* name, const Scenario& base, const MujocoParams& p) {
   s.plant.model = DynamicsModel::kMujoco;
   s.plant.terrain = TerrainSpec{};
   s.plant.mujoco = p;
-  s.controller = ControllerChoice::kLqrEpe;
+  s.controller = twip::ControllerKind::kLqrEpe;
   s.run.duration_s = 10.0;
   const std::unique_ptr<SimPlant> plant = make_sim_plant(s.plant, s.initial.x_m, s.initial_state());
   SensorSuite sensors(s.sensors, s.run.seed);
