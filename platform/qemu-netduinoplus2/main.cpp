@@ -1,11 +1,12 @@
 // QEMU smoke image (netduinoplus2, STM32F405: same core and FPU as the board, no CAN).
-// Boots through the board's startup code, runs the firmware's ControlLoop for 1000 ticks
-// per controller on a synthetic sensor stream (robot at rest, leaning 0.05 rad forward),
-// prints the first balancing tick, the last tick and the instruction cost of step() over
-// semihosting, and exits with status 0 only if every torque was finite and the lean was
-// first answered by forward torque (the sign convention of DESIGN.md section 3). Later
-// ticks are not judged: with no plant the lean never changes, and the estimators (EPE,
-// slope EKF) come to take it for the equilibrium.
+// Boots through the board's startup code, runs the firmware's ControlLoop for 3000 ticks
+// (2 s calibrating, 1 s balancing) per kind of the controller table (controller_kinds.hpp)
+// on a synthetic sensor stream (robot at rest, leaning 0.05 rad forward), prints the first
+// balancing tick, the last tick and the instruction cost of step() over semihosting, and
+// exits with status 0 only if every torque was finite and the lean was first answered by
+// forward torque (the sign convention of DESIGN.md section 3). Later ticks are not judged:
+// with no plant the lean never changes, and the estimators (EPE, slope EKF) come to take it
+// for the equilibrium.
 
 #include <algorithm>
 #include <array>
