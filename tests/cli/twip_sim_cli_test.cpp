@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "firmware/control/controller_kinds.hpp"
 #include "sim_host/report/run_log.hpp"
 #include "tests/support/test_files.hpp"
 
@@ -224,17 +225,33 @@ TEST_CASE("twip-sim with only --out runs the default study: table, logs, summary
   }
 }
 
-TEST_CASE("run --controller all runs the four controllers on one scenario file") {
+TEST_CASE("run --controller all runs every kind of the controller table on one scenario file") {
   const fs::path out = scratch() / "all";
   const std::string sc = std::string(TWIP_SCENARIO_DIR) + "/slope-updown.toml";
   const Outcome o = twip_sim("run '" + sc + "' --controller all --duration 4 --no-plots --out '" + out.string() + "'");
   REQUIRE(o.exit_code == 0);
-  for (const char* c : {"lqr", "smc", "smc-epe", "lqr-epe"}) CHECK(fs::exists(out / "slope-updown" / (std::string(c) + ".csv")));
+  for (const twip::ControllerKindRow& row : twip::kControllerKinds)
+    CHECK(fs::exists(out / "slope-updown" / (std::string(row.name) + ".csv")));
   // AND --duration shortened every log to 4000 rows plus the header
   std::istringstream csv(slurp(out / "slope-updown" / "lqr.csv"));
   int lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
   CHECK(lines == 4001);
+}
+
+TEST_CASE("GIVEN the deprecated name smc-epe-plus in the file and on the command line WHEN run THEN it runs lqr-epe and says so once on stderr") {
+  const fs::path dir = scratch();
+  std::string text = kFlatScenario;
+  text.replace(text.find("kind = \"none\""), 13, "kind = \"smc-epe-plus\"");
+  text.replace(text.find("duration = 2.0"), 14, "duration = 4.0");
+  write(dir / "flat-old-name.toml", text);
+  const Outcome o = twip_sim("run '" + (dir / "flat-old-name.toml").string() + "' --controller smc-epe-plus --no-plots --out '" +
+                             (dir / "old-name").string() + "'");
+  REQUIRE(o.exit_code == 0);
+  CHECK(o.err == "smc-epe-plus is deprecated: use lqr-epe\n");
+  CHECK(fs::exists(dir / "old-name" / "flat-old-name" / "lqr-epe.csv"));
+  CHECK_FALSE(fs::exists(dir / "old-name" / "flat-old-name" / "smc-epe-plus.csv"));
+  CHECK(o.out.find("flat-old-name    lqr-epe") != std::string::npos);
 }
 
 TEST_CASE("twip-sim sweep: a small sweep writes its outputs and plots; bad sweep input exits 2 with one line") {

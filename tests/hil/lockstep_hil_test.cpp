@@ -325,6 +325,12 @@ TEST_CASE("GIVEN a bad flag WHEN twip-fw or twip-plant starts THEN exit 2 with o
   REQUIRE(none_rc.has_value());
   CHECK(*none_rc == 2);
   CHECK(none.err() == "twip-fw: --controller: 'none' is not a firmware controller (expected lqr, smc, smc-epe, lqr-epe)\n");
+  // AND the deprecated name is read as lqr-epe with its note (here with a bad flag after it)
+  ChildProcess old_name({TWIP_FW_BIN, "--controller", "smc-epe-plus", "--bogus"});
+  const auto old_rc = old_name.wait(10s);
+  REQUIRE(old_rc.has_value());
+  CHECK(*old_rc == 2);
+  CHECK(old_name.err() == "smc-epe-plus is deprecated: use lqr-epe\ntwip-fw: unknown flag '--bogus' (try --help)\n");
   ChildProcess plant({TWIP_PLANT_BIN, "sim_host/scenarios/paper-piecewise.toml", "--drop-sensor", "150"});
   const auto plant_rc = plant.wait(10s);
   REQUIRE(plant_rc.has_value());
