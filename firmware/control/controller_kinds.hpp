@@ -12,7 +12,8 @@
 //
 // To add a kind: a value here and its row in kControllerKinds, then its class in Controllers
 // (controllers.hpp: a member, its Params, a case in update(); the compiler flags the missing
-// case). tests/control/controller_kinds_test.cpp checks every consumer against this table.
+// case), and its row in README.md's "Controller kinds". tests/kinds/controller_kinds_test.cpp
+// checks every consumer against this table.
 
 #include <array>
 #include <cstddef>
@@ -31,14 +32,14 @@ struct ControllerKindRow {
   const char* what;  // what the law is, one line
 };
 
-inline constexpr std::array<ControllerKindRow, 4> kControllerKinds{{
+inline constexpr auto kControllerKinds = std::to_array<ControllerKindRow>({
     {ControllerKind::kLqr, "lqr", "the paper's baseline (eq 28-29): LQR state feedback, no slope model"},
     {ControllerKind::kSmc, "smc", "the paper's sliding-mode law (eq 17-18), upright reference, no slope model"},
     {ControllerKind::kSmcEpe, "smc-epe",
      "the paper's proposed law: SMC leaning to the EPE equilibrium pitch (eq 27), the slope EKF's estimate in its model"},
     {ControllerKind::kLqrEpe, "lqr-epe",
      "LQR feedback around the EPE equilibrium, the slope torque from a wheel disturbance observer, a lean trim"},
-}};
+});
 
 // A name a kind had before: still accepted where a name is parsed, with `note` on the host's
 // stderr. Never listed among the names.
@@ -48,9 +49,9 @@ struct DeprecatedControllerName {
   const char* note;  // one line
 };
 
-inline constexpr std::array<DeprecatedControllerName, 1> kDeprecatedControllerNames{{
+inline constexpr auto kDeprecatedControllerNames = std::to_array<DeprecatedControllerName>({
     {"smc-epe-plus", ControllerKind::kLqrEpe, "smc-epe-plus is deprecated: use lqr-epe"},
-}};
+});
 
 // The row of a kind; nullptr for a number outside the table (a corrupt parameter).
 constexpr const ControllerKindRow* controller_kind_row(ControllerKind kind) {

@@ -9,9 +9,9 @@ namespace {
 
 constexpr double kDegPerRad = 57.29577951308232;
 
-const RunMetrics* find(const std::vector<RunMetrics>& runs, const std::string& scenario, const std::string& c) {
+const RunMetrics* find(const std::vector<RunMetrics>& runs, const std::string& scenario, ControllerKind c) {
   for (const RunMetrics& m : runs)
-    if (m.scenario == scenario && m.controller == c) return &m;
+    if (m.scenario == scenario && m.controller == controller_kind_name(c)) return &m;
   return nullptr;
 }
 
@@ -50,15 +50,15 @@ std::string paper_order(const RunMetrics& lqr, const RunMetrics& smc, const RunM
 
 }  // namespace
 
-bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, const std::string& controller,
-               const std::vector<std::string>& others) {
+bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, ControllerKind controller,
+               const std::vector<ControllerKind>& others) {
   const RunMetrics* me = find(runs, scenario, controller);
   if (!me || me->fell || me->ran_away || me->left_ground) return false;
-  for (const std::string& o : others) {
+  for (const ControllerKind o : others) {
     const RunMetrics* m = find(runs, scenario, o);
     if (!m) return false;
     if (!(me->rms_pos_err_m < m->rms_pos_err_m) || !(me->rms_vel_err_mps < m->rms_vel_err_mps)) return false;
-    if (o == "smc-epe" && me->torque_tv_nmps > m->torque_tv_nmps) return false;
+    if (o == ControllerKind::kSmcEpe && me->torque_tv_nmps > m->torque_tv_nmps) return false;
   }
   return true;
 }
@@ -91,10 +91,10 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
     out += "- RMS velocity error, best first: " + ranking(here, &RunMetrics::rms_vel_err_mps, 100.0, "cm/s") + ".\n";
     out += "- Torque variation (chattering), lowest first: " + ranking(here, &RunMetrics::torque_tv_nmps, 1.0, "N m/s") + ".\n";
 
-    const RunMetrics* lqr = find(runs, sc, "lqr");
-    const RunMetrics* smc = find(runs, sc, "smc");
-    const RunMetrics* epe = find(runs, sc, "smc-epe");
-    const RunMetrics* lqr_epe = find(runs, sc, "lqr-epe");
+    const RunMetrics* lqr = find(runs, sc, ControllerKind::kLqr);
+    const RunMetrics* smc = find(runs, sc, ControllerKind::kSmc);
+    const RunMetrics* epe = find(runs, sc, ControllerKind::kSmcEpe);
+    const RunMetrics* lqr_epe = find(runs, sc, ControllerKind::kLqrEpe);
     if (lqr && smc && epe) {
       out += "- " + paper_order(*lqr, *smc, *epe, &RunMetrics::rms_pos_err_m, "RMS position error") + "\n";
       out += "- " + paper_order(*lqr, *smc, *epe, &RunMetrics::rms_vel_err_mps, "RMS velocity error") + "\n";
@@ -104,7 +104,7 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
              ", velocity error x" + fmt("%.3f", lqr_epe->rms_vel_err_mps / lqr->rms_vel_err_mps);
       if (epe && epe->torque_tv_nmps > 0.0)
         out += ", torque variation x" + fmt("%.3f", lqr_epe->torque_tv_nmps / epe->torque_tv_nmps) + " of `smc-epe`'s";
-      out += beats_all(runs, sc, "lqr-epe", {"lqr", "smc", "smc-epe"})
+      out += beats_all(runs, sc, ControllerKind::kLqrEpe, {ControllerKind::kLqr, ControllerKind::kSmc, ControllerKind::kSmcEpe})
                  ? "; it beats all three on both errors with no more torque variation than `smc-epe`.\n"
                  : "; it does **not** beat all three on both errors at no more torque variation than `smc-epe`.\n";
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/control/controller_kinds.hpp"
 #include "sim_host/report/metrics.hpp"
 
 namespace twip::sim {
@@ -17,7 +18,7 @@ std::string study_reading(const std::vector<RunMetrics>& runs);
 // True when `controller` has strictly lower RMS position and velocity error than each of
 // `others` on `scenario`, and (when smc-epe is among them) no higher torque variation than
 // smc-epe. False when any of them is missing.
-bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, const std::string& controller,
-               const std::vector<std::string>& others);
+bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, ControllerKind controller,
+               const std::vector<ControllerKind>& others);
 
 }  // namespace twip::sim
