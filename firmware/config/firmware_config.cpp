@@ -7,7 +7,7 @@
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/config/param_table.hpp"
 #include "firmware/control/smc_epe.hpp"
-#include "firmware/control/smc_epe_plus.hpp"
+#include "firmware/control/lqr_epe.hpp"
 
 namespace twip::config {
 
@@ -51,7 +51,7 @@ Controllers::Params controller_params(const FirmwareConfig& c) {
   k.smc.phi = c.gains.phi;
   k.smc_epe.smc = k.smc;
   k.smc_epe.smc.rho = c.gains.smc_epe_rho;
-  k.smc_epe_plus = SmcEpePlus::Params::for_robot(c.robot);
+  k.lqr_epe = LqrEpe::Params::for_robot(c.robot);
   k.set_balance_gain(c.gains.lqr);
   return k;
 }
@@ -86,7 +86,7 @@ app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) 
   app::FirmwareAppParams p{ControlLoop::Params::for_robot(c.robot, dt_s)};
   p.loop.attitude.imu_height_m = c.imu_height_m;
   p.loop.controllers = controller_params(c);
-  p.loop.controllers.smc_epe_plus.trim.dt_s = dt_s;
+  p.loop.controllers.lqr_epe.trim.dt_s = dt_s;
   p.loop.allocator.max_torque_nm = c.torque_limit_nm;
   p.loop.allocator.slew_nmps = c.torque_slew_nmps;
   p.loop.supervisor = supervisor_params(c, dt_s);
@@ -116,7 +116,7 @@ const char* validate(const FirmwareConfig& c) {
   if (const char* bad = k.smc.validate()) return surface_field(bad, "gains.smc_rho");
   if (const char* bad = k.smc_epe.validate()) return surface_field(bad, "gains.smc_epe_rho");
   // A gain set whose closed loop on this robot is unstable (state_feedback_check.hpp).
-  if (k.lqr.validate() != nullptr || k.smc_epe_plus.validate() != nullptr) return "gains.lqr";
+  if (k.lqr.validate() != nullptr || k.lqr_epe.validate() != nullptr) return "gains.lqr";
   if (const char* bad = supervisor_params(c, ControlLoop::kDefaultDt).validate()) return supervisor_field(bad);
   return nullptr;
 }

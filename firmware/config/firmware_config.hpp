@@ -32,7 +32,7 @@ namespace twip::config {
 // derives them for its robot (the LQR set by CARE, the sliding surfaces by surface_for_robot).
 struct ControllerGains {
   std::array<float, 4> lqr = lqr_gains::kGain;  // N m/rad, N m s/rad, N m/rad, N m s/rad on
-                                                // [theta_b, dtheta_b, theta_w, dtheta_w]; also smc-epe-plus's feedback
+                                                // [theta_b, dtheta_b, theta_w, dtheta_w]; also lqr-epe's feedback
   SurfaceGains surface{};                       // c1 1/s, c2 -, c3 1/s: smc's and smc-epe's sliding surface
   float smc_rho = 10.0f;                        // rad/s^2, plain SMC's switching gain, eq (20) (paper Sec IV: 10)
   float smc_epe_rho = 5.0f;                     // rad/s^2, smc-epe's switching gain (paper Sec IV: 5)

@@ -27,15 +27,15 @@ constexpr T from_float(float v) {
         [](FirmwareConfig& c, float v) { c.MEMBER = from_float<std::remove_cvref_t<decltype(c.MEMBER)>>(v); }                  \
   }
 #define TWIP_REAL(NAME, UNIT, MIN, MAX, MEANING, MEMBER) \
-  TWIP_FIELD(NAME, FieldType::kReal, UNIT, MIN, MAX, nullptr, MEANING, MEMBER)
+  TWIP_FIELD(NAME, FieldType::kReal, UNIT, MIN, MAX, {}, MEANING, MEMBER)
 #define TWIP_MOTOR(SIDE, I)                                                                                       \
   TWIP_FIELD("motor." SIDE ".node_id", FieldType::kInteger, "-", 0.0f, static_cast<float>(protocol::kMaxMotorNodeId), \
-             nullptr, "CANSimple node id of the " SIDE " wheel's driver", motor[I].node_id),                       \
-      TWIP_FIELD("motor." SIDE ".direction", FieldType::kSign, "-", -1.0f, 1.0f, nullptr,                          \
+             {}, "CANSimple node id of the " SIDE " wheel's driver", motor[I].node_id),                       \
+      TWIP_FIELD("motor." SIDE ".direction", FieldType::kSign, "-", -1.0f, 1.0f, {},                          \
                  "+1: positive motor rotation drives the " SIDE " wheel forward; -1: mirrored", motor[I].direction), \
       TWIP_REAL("motor." SIDE ".gear_ratio", "-", 0.01f, 1000.0f, "motor turns per " SIDE " wheel turn",          \
                 motor[I].gear_ratio),                                                                              \
-      TWIP_FIELD("motor." SIDE ".encoder_cpr", FieldType::kInteger, "counts", 16.0f, 16777216.0f, nullptr,        \
+      TWIP_FIELD("motor." SIDE ".encoder_cpr", FieldType::kInteger, "counts", 16.0f, 16777216.0f, {},        \
                  "encoder counts per motor turn of the " SIDE " driver", motor[I].encoder_cpr)
 
 // The robot's ranges: wide enough for every robot a sweep perturbs (+-40 % of the paper's and a
@@ -68,9 +68,10 @@ constexpr std::array<ParamField, kParamCount> kFields{
     TWIP_REAL("supervisor.tilt_limit", "rad", 0.02f, 1.57f, "pitch, either way, beyond which balancing faults", tilt_limit_rad),
     TWIP_REAL("supervisor.disarm_hold", "s", 0.0f, 3600.0f, "time held at rest after a disarm before torque off",
               disarm_hold_s),
-    TWIP_FIELD("controller.kind", FieldType::kChoice, "-", 0.0f, 3.0f, "lqr,smc,smc-epe,smc-epe-plus",
-               "the controller the robot balances with", controller),
-    TWIP_REAL("gains.lqr_k1", "N m/rad", -1e4f, 1e4f, "state feedback on pitch (lqr, smc-epe-plus)", gains.lqr[0]),
+    // The kinds and their names are the controller-kind table's (controller_kinds.hpp).
+    TWIP_FIELD("controller.kind", FieldType::kChoice, "-", 0.0f, static_cast<float>(kControllerKinds.size() - 1),
+               kControllerKindNames, "the controller the robot balances with", controller),
+    TWIP_REAL("gains.lqr_k1", "N m/rad", -1e4f, 1e4f, "state feedback on pitch (lqr, lqr-epe)", gains.lqr[0]),
     TWIP_REAL("gains.lqr_k2", "N m s/rad", -1e4f, 1e4f, "state feedback on pitch rate", gains.lqr[1]),
     TWIP_REAL("gains.lqr_k3", "N m/rad", -1e4f, 1e4f, "state feedback on wheel angle", gains.lqr[2]),
     TWIP_REAL("gains.lqr_k4", "N m s/rad", -1e4f, 1e4f, "state feedback on wheel rate", gains.lqr[3]),
@@ -177,8 +178,9 @@ SetResult set_field(FirmwareConfig& c, const ParamField& f, float value) {
 
 namespace {
 
-// The next name of a comma list, taken off its front (no substr: nothing here can throw).
+// The next name of a ", " list, taken off its front (no substr: nothing here can throw).
 std::string_view next_choice(std::string_view& rest) {
+  while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
   std::string_view name = rest;
   const std::size_t comma = rest.find(',');
   if (comma == std::string_view::npos) {
@@ -193,7 +195,7 @@ std::string_view next_choice(std::string_view& rest) {
 }  // namespace
 
 bool choice_name(const ParamField& f, float value, std::string_view& out) {
-  if (f.type != FieldType::kChoice || f.choices == nullptr || check_field(f, value) != SetResult::kOk) return false;
+  if (f.type != FieldType::kChoice || f.choices.empty() || check_field(f, value) != SetResult::kOk) return false;
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
     const std::string_view name = next_choice(rest);
@@ -206,7 +208,7 @@ bool choice_name(const ParamField& f, float value, std::string_view& out) {
 }
 
 bool choice_value(const ParamField& f, std::string_view name, float& value) {
-  if (f.type != FieldType::kChoice || f.choices == nullptr) return false;
+  if (f.type != FieldType::kChoice || f.choices.empty()) return false;
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
     if (next_choice(rest) == name) {

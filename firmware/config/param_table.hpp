@@ -35,7 +35,7 @@ struct ParamField {
   float min;            // inclusive range
   float max;
   const char* meaning;  // one line, for twip-param and the README
-  const char* choices;  // kChoice: the names of the values 0, 1, ... ; nullptr otherwise
+  std::string_view choices;  // kChoice: the names of the values 0, 1, ... (", " list); empty otherwise
   float (*get)(const FirmwareConfig&);
   void (*put)(FirmwareConfig&, float);  // no checks: use set_field()
 };

@@ -11,6 +11,7 @@
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/config/param_table.hpp"
 #include "firmware/control/sliding_surface.hpp"
+#include "sim_host/scenario/controller_choice.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
 #include "sim_host/tools/lqr_design/lqr_design.hpp"
@@ -45,6 +46,9 @@ float field_value(TomlFields& t, std::string_view key, const config::ParamField&
   if (f.type == FieldType::kChoice) {
     const std::string name = t.string(key);
     float v = 0.0f;
+    // controller.kind also takes a deprecated name (its note on stderr, once).
+    if (std::string_view(f.name) == "controller.kind")
+      if (const auto kind = firmware_controller_from_name(name)) return static_cast<float>(*kind);
     if (!config::choice_value(f, name, v))
       t.fail(key, "unknown value '" + name + "' (expected one of " + std::string(f.choices) + ")");
     return v;

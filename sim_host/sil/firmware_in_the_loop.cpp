@@ -12,17 +12,6 @@
 
 namespace twip::sim {
 
-bool firmware_kind(ControllerChoice choice, ControllerKind& kind) {
-  switch (choice) {
-    case ControllerChoice::kNone: return false;
-    case ControllerChoice::kLqr: kind = ControllerKind::kLqr; return true;
-    case ControllerChoice::kSmc: kind = ControllerKind::kSmc; return true;
-    case ControllerChoice::kSmcEpe: kind = ControllerKind::kSmcEpe; return true;
-    case ControllerChoice::kSmcEpePlus: kind = ControllerKind::kSmcEpePlus; return true;
-  }
-  return false;
-}
-
 config::FirmwareConfig firmware_config(const Scenario& s) {
   config::FirmwareConfig c = s.robot_file.config;
   c.robot = s.firmware_robot.as<float>();

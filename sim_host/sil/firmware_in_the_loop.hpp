@@ -106,7 +106,4 @@ class FirmwareInTheLoop {
 // firmware cannot run it.
 config::FirmwareConfig firmware_config(const Scenario& scenario);
 
-// The firmware's ControllerKind for a scenario's controller choice (false for kNone).
-bool firmware_kind(ControllerChoice choice, ControllerKind& kind);
-
 }  // namespace twip::sim

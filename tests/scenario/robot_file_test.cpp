@@ -95,7 +95,7 @@ TEST_CASE("GIVEN a robot file with a mistake WHEN parsed THEN one line names fil
            Case{edited(good, "node_id = 2", "node_id = 1"), "motor.right.node_id: both drivers on node 1"},
            Case{edited(good, "direction = -1", "direction = 0"), "key 'motor.right.direction'"},
            Case{edited(good, "encoder_cpr = 8192", "encoder_cpr = 8192.5"), "key 'motor.left.encoder_cpr'"},
-           Case{edited(good, "kind = ", "kind = \"pid\""), "unknown value 'pid' (expected one of lqr,smc,smc-epe"},
+           Case{edited(good, "kind = ", "kind = \"pid\""), "unknown value 'pid' (expected one of lqr, smc, smc-epe, lqr-epe)"},
            Case{edited(good, "phi = ", "phi = 0.5\nlqr_k1 = 150"), "give all of lqr_k1..lqr_k4, or none"},
            Case{edited(good, "phi = ", "phi = 0.5\nc1 = 15\nc2 = 1\nc3 = 0.5"), "gains.c2 = 1: must exceed"},
            Case{edited(good, "tilt_limit = ", "tilt_limit = 0.2"), "supervisor.balance_entry must be below"},
@@ -146,4 +146,11 @@ TEST_CASE("GIVEN a scenario naming a robot file WHEN loaded THEN plant and firmw
   }
   INFO(what);
   CHECK(what.find("nowhere.toml: cannot open robot file") != std::string::npos);
+}
+
+TEST_CASE("GIVEN a robot file with the deprecated controller name WHEN loaded THEN it runs lqr-epe") {
+  const std::string text = edited(wip_bot_text(), "kind = ", "kind = \"smc-epe-plus\"");
+  CHECK(parse_robot_file(text, "my.toml").config.controller == twip::ControllerKind::kLqrEpe);
+  const std::string now = edited(wip_bot_text(), "kind = ", "kind = \"lqr-epe\"");
+  CHECK(parse_robot_file(now, "my.toml").config.controller == twip::ControllerKind::kLqrEpe);
 }

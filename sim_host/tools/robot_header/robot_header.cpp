@@ -65,10 +65,7 @@ std::string parameter_table_markdown() {
     if (f.type == config::FieldType::kSign) {
       range = "-1 or +1";
     } else if (f.type == config::FieldType::kChoice) {
-      for (const char* ch = f.choices; *ch != '\0'; ++ch) {
-        range.push_back(*ch);
-        if (*ch == ',') range.push_back(' ');
-      }
+      range = std::string(f.choices);
     } else {
       std::string lo = shortest_literal(f.min), hi = shortest_literal(f.max);
       lo.pop_back();
