@@ -185,7 +185,13 @@ RobotFile parse_robot_file(std::string_view text, const std::string& file) {
   }
   root.reject_unknown("robot, motor, telemetry, imu, supervisor, controller, gains");
   c = with_derived_gains(c, out.lqr_given, out.surface_given, file);
-  if (const std::string why = config_rejection(c); !why.empty()) throw ScenarioError(file + ": " + why);
+  if (const char* bad = config::validate(c)) {
+    // The line of the field the firmware refuses, else of its table (derived gains have none).
+    const std::string field = std::string_view(bad) == "gains.lqr" ? "gains.lqr_k1" : bad;
+    const toml::node* at = doc.at_path(field).node();
+    if (at == nullptr) at = doc.at_path(field.substr(0, field.rfind('.'))).node();
+    fail_at(file, at, field, config_rejection(c));
+  }
   return out;
 }
 

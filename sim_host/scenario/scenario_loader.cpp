@@ -125,7 +125,13 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
     if (const auto robot_path = robot.optional_string("file")) {
       std::filesystem::path p(*robot_path);
       if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
-      use_robot_file(s, load_robot_file(p.lexically_normal().string()));
+      RobotFile robot_file;
+      try {
+        robot_file = load_robot_file(p.lexically_normal().string());
+      } catch (const ScenarioError& e) {
+        robot.fail("file", e.what());  // the scenario's line, the robot file's own error
+      }
+      use_robot_file(s, robot_file);
     }
     read_robot(robot, s.plant.robot, "file");
   }

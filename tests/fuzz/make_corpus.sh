@@ -22,4 +22,6 @@ wait "$plant"
 build/fuzz/tests/fuzz/fuzz_make_seeds "$corpus" "$tmp/plant.log"
 mkdir -p "$corpus/scenario_loader"
 for f in sim_host/scenarios/*.toml; do cp "$f" "$corpus/scenario_loader/shipped-$(basename "$f" .toml)"; done
+mkdir -p "$corpus/robot_file"
+for f in robots/*.toml; do cp "$f" "$corpus/robot_file/shipped-$(basename "$f" .toml)"; done
 echo "make_corpus.sh: $(find "$corpus" -type f | wc -l) inputs in $corpus"
