@@ -115,10 +115,20 @@ const char* validate(const FirmwareConfig& c) {
   const Controllers::Params k = controller_params(c);
   if (const char* bad = k.smc.validate()) return surface_field(bad, "gains.smc_rho");
   if (const char* bad = k.smc_epe.validate()) return surface_field(bad, "gains.smc_epe_rho");
+  // The switching term alone, rho / |c g-hat| at upright, must fit the planar torque budget
+  // (both motors): beyond it the law saturates with the robot upright and still.
+  const float switching_per_rho = switching_torque_per_rho(c);
+  if (!(c.gains.smc_rho * switching_per_rho <= 2.0f * c.torque_limit_nm)) return "gains.smc_rho";
+  if (!(c.gains.smc_epe_rho * switching_per_rho <= 2.0f * c.torque_limit_nm)) return "gains.smc_epe_rho";
   // A gain set whose closed loop on this robot is unstable (state_feedback_check.hpp).
   if (k.lqr.validate() != nullptr || k.lqr_epe.validate() != nullptr) return "gains.lqr";
   if (const char* bad = supervisor_params(c, ControlLoop::kDefaultDt).validate()) return supervisor_field(bad);
   return nullptr;
+}
+
+float switching_torque_per_rho(const FirmwareConfig& c) {
+  const float cg = check_surface(c.robot, c.gains.surface).cg_upright;
+  return 1.0f / std::fabs(cg);
 }
 
 }  // namespace twip::config

@@ -67,10 +67,15 @@ ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c);
 // nullptr when `c` can run, else the first bad field's table name ("robot.m_b", "gains.c2"; "gains.lqr"
 // for an LQR set that does not stabilise the robot).
 // Every field within its table range, then the whole: the sliding surfaces and the LQR set
-// against the robot (zero dynamics, c g-hat singularity, closed-loop stability), the
+// against the robot (zero dynamics, c g-hat singularity, closed-loop stability), each sliding
+// mode's switching torque rho / |c g-hat| within the planar budget 2 x torque_limit, the
 // supervisor's limits together, both wheels counting alike on distinct node ids. A config it
 // accepts derives Params that FirmwareApp accepts (tests/config).
 const char* validate(const FirmwareConfig& c);
+
+// N m of planar torque per rad/s^2 of switching gain at upright: 1 / |c g-hat| of the config's
+// surface on its robot. validate() keeps rho times this within 2 x torque_limit.
+float switching_torque_per_rho(const FirmwareConfig& c);
 
 // Every component's Params from `c`, durations turned into ticks of `dt_s` here and nowhere else.
 app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s);

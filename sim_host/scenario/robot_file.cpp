@@ -128,6 +128,12 @@ std::string config_rejection(const config::FirmwareConfig& c) {
     const char* f = smc.validate();
     return surface_rejection(f != nullptr ? f : bad + 6, c.robot, smc);
   }
+  if (field == "gains.smc_rho" || field == "gains.smc_epe_rho") {
+    const float rho = field == "gains.smc_rho" ? c.gains.smc_rho : c.gains.smc_epe_rho;
+    return field + " = " + number(rho) + ": its switching torque rho / |c g-hat| = " +
+           number(rho * config::switching_torque_per_rho(c)) + " N m exceeds the planar budget 2 x motor.torque_limit = " +
+           number(2.0f * c.torque_limit_nm) + " N m";
+  }
   if (field == "gains.lqr") return "gains.lqr_k1..lqr_k4 do not stabilise this robot at upright";
   if (field == "motor.left.gear_ratio")
     return "motor.left: gear_ratio x encoder_cpr = " + number(protocol::wheel_counts_per_rev(c.motor[0])) +

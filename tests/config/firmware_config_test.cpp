@@ -98,6 +98,16 @@ TEST_CASE("GIVEN a config each field in range WHEN the whole does not hold toget
     c.gains.lqr = {-10.0f, 0.0f, 0.0f, 0.0f};
     CHECK(std::string(twip::config::validate(c)) == "gains.lqr");
   }
+  SUBCASE("a switching gain whose torque alone exceeds both motors") {
+    FirmwareConfig c;
+    const float per_rho = twip::config::switching_torque_per_rho(c);
+    CHECK(c.gains.smc_rho * per_rho < 2.0f * c.torque_limit_nm);  // the paper's rho fits
+    c.gains.smc_rho = 1.01f * 2.0f * c.torque_limit_nm / per_rho;
+    CHECK(std::string(twip::config::validate(c)) == "gains.smc_rho");
+    c.gains.smc_rho = 10.0f;
+    c.torque_limit_nm = 0.5f * c.gains.smc_epe_rho * per_rho * 0.99f;  // smc's rho 10 then fails first
+    CHECK(std::string(twip::config::validate(c)) == "gains.smc_rho");
+  }
   SUBCASE("both drivers on one node id") {
     FirmwareConfig c;
     c.motor[1].node_id = c.motor[0].node_id;
