@@ -44,8 +44,33 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   return p;
 }
 
+namespace {
+
+bool same_robot(const RobotParams& a, const RobotParams& b) {
+  return a.m_w == b.m_w && a.m_b == b.m_b && a.I_b == b.I_b && a.I_w == b.I_w && a.r == b.r && a.l_c == b.l_c &&
+         a.g == b.g && a.c_w == b.c_w && a.track_m == b.track_m && a.I_bz == b.I_bz;
+}
+
+}  // namespace
+
+const char* ControlLoop::Params::robot_mismatch() const {
+  const RobotParams& r = slope.robot;
+  if (!same_robot(epe.robot, r)) return "epe.robot";
+  if (!same_robot(disturbance.robot, r)) return "disturbance.robot";
+  if (!same_robot(controllers.lqr.robot, r)) return "controllers.lqr.robot";
+  if (!same_robot(controllers.smc.robot, r)) return "controllers.smc.robot";
+  if (!same_robot(controllers.smc_epe.smc.robot, r)) return "controllers.smc_epe.robot";
+  if (!same_robot(controllers.lqr_epe.robot, r)) return "controllers.lqr_epe.robot";
+  if (!same_robot(yaw.robot, r)) return "yaw.robot";
+  if (heading.wheel_radius_m != r.r || heading.track_m != r.track_m) return "heading";
+  if (attitude.g_mps2 != r.g || calibration.g_mps2 != r.g) return "attitude.g_mps2";
+  return nullptr;
+}
+
 const char* ControlLoop::Params::validate() const {
   if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  // Every model-based component runs on one robot (for_robot sets them all from one).
+  if (const char* bad = robot_mismatch()) return bad;
   if (calibration.validate() != nullptr) return "calibration";
   if (calibration.dt_s != dt_s) return "calibration.dt_s";
   if (attitude.validate() != nullptr) return "attitude";

@@ -66,8 +66,10 @@ class ControlLoop {
     // Every model-based component set from one robot and one tick.
     static Params for_robot(const RobotParams& robot, float dt_s = kDefaultDt);
     // nullptr, or the component whose params are bad ("slope"), or "<component>.dt_s" when
-    // its tick differs from dt_s.
+    // its tick differs from dt_s, or the component whose robot differs from slope.robot
+    // (robot_mismatch(): the components each hold the robot, all set by for_robot).
     const char* validate() const;
+    const char* robot_mismatch() const;
   };
 
   explicit ControlLoop(const Params& params);

@@ -281,6 +281,18 @@ TEST_CASE("validate accepts the defaults and for_robot, and names a component wh
   CHECK(std::string(p.validate()) == "dt_s");
 }
 
+TEST_CASE("GIVEN a loop whose components were told different robots WHEN validated THEN the odd one is named") {
+  twip::RobotParams heavy;
+  heavy.m_b = 40.0f;
+  ControlLoop::Params p = ControlLoop::Params::for_robot(heavy);
+  REQUIRE(p.validate() == nullptr);
+  p.controllers.lqr_epe.robot = twip::RobotParams{};  // a hand edit of one copy
+  CHECK(std::string(p.validate()) == "controllers.lqr_epe.robot");
+  p = ControlLoop::Params::for_robot(heavy);
+  p.heading.track_m = 0.6f;
+  CHECK(std::string(p.validate()) == "heading");
+}
+
 TEST_CASE("a disarm while driving ramps the reference to rest at the acceleration limit, holds disarm_hold_s, then turns the torque off") {
   ControlLoop::Params p;
   p.supervisor.disarm_hold_s = 0.2f;  // 200 ticks at 1 kHz
