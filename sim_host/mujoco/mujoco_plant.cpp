@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -218,6 +219,17 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
   state_.dtheta_b = w[1];
   state_.theta_w = state_.theta_b + phi;
   state_.dtheta_w = w[1] + 0.5 * (d->qvel[mj.v_left] + d->qvel[mj.v_right]);
+
+  // Heading for the sensors: the IMU's yaw rate and each wheel's encoder lead (the right
+  // wheel's angle over the mean), as the planar plant reports k psi (plant_state.hpp). With
+  // slip the encoders' difference is the wheels', not k psi: what a real robot's would read.
+  double turn = yaw - pose_.yaw_rad;
+  while (turn > std::numbers::pi) turn -= 2.0 * std::numbers::pi;
+  while (turn < -std::numbers::pi) turn += 2.0 * std::numbers::pi;
+  state_.psi += turn;  // unwrapped across +-pi
+  state_.dpsi = w[2];
+  kin_.wheel_yaw_angle_rad = 0.5 * (d->qpos[mj.q_right] - d->qpos[mj.q_left]);
+  kin_.wheel_yaw_rate_radps = 0.5 * (d->qvel[mj.v_right] - d->qvel[mj.v_left]);
 
   pose_.y_m = q[1];
   pose_.yaw_rad = yaw;

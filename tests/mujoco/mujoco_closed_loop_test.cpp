@@ -1,7 +1,11 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "sim_host/mujoco/sim_plant.hpp"
+#include "sim_host/plant/sensors/sensor_suite.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 #include "sim_host/sil/scenario_run.hpp"
 
@@ -37,4 +41,54 @@ TEST_CASE("GIVEN slope-updown and lqr-epe WHEN the firmware drives the MuJoCo pl
   CHECK_FALSE(mj.fell);
   CHECK_FALSE(pl.fell);
   CHECK(mj.rms_pos_m == doctest::Approx(pl.rms_pos_m).epsilon(0.15));
+}
+
+namespace {
+
+struct Drift {
+  bool fell = false;
+  double max_yaw_rad = 0.0;
+  double max_y_m = 0.0;
+};
+
+// The firmware (lqr-epe) on the free-body MuJoCo plant on flat ground with a cross slope,
+// told to hold 0.3 m/s straight ahead (yaw rate 0) for `seconds`.
+Drift cross_slope_run(double cross_slope_rad, double seconds) {
+  Scenario s = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
+  s.plant.model = DynamicsModel::kMujoco;
+  s.plant.terrain = TerrainSpec{};
+  s.plant.mujoco.free_body = true;
+  s.plant.mujoco.cross_slope_rad = cross_slope_rad;
+  s.controller = twip::ControllerKind::kLqrEpe;
+  s.run.duration_s = seconds;
+  const std::unique_ptr<SimPlant> plant = make_sim_plant(s.plant, s.initial.x_m, s.initial_state());
+  SensorSuite sensors(s.sensors, s.run.seed);
+  const TickController ctl = scenario_controller(s);
+  Drift d;
+  while (plant->time_s() < seconds - 1e-9) {
+    const PlantState x = plant->state();
+    const PlantKinematics kin = plant->kinematics();
+    const TickDecision t = ctl(sensors.update(x, kin), plant->time_s(), x, kin);
+    if (t.hold) continue;
+    plant->step(t.tau_nm);
+    const Pose3d q = *plant->pose3d();
+    d.max_yaw_rad = std::max(d.max_yaw_rad, std::fabs(q.yaw_rad));
+    d.max_y_m = std::max(d.max_y_m, std::fabs(q.y_m));
+    if (std::fabs(plant->state().theta_b) >= kFallTiltRad) {
+      d.fell = true;
+      break;
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+// Gravity across a leaning body turns it downhill; the yaw-rate loop must see the turn (the
+// MuJoCo plant reports the yaw rate to the IMU and each wheel to its encoder) and hold it.
+TEST_CASE("GIVEN a 10 deg cross slope on the free-body MuJoCo plant WHEN driving straight ahead THEN the yaw loop holds the heading") {
+  const Drift d = cross_slope_run(10.0 * 3.14159265358979323846 / 180.0, 6.0);
+  CHECK_FALSE(d.fell);
+  CHECK(d.max_yaw_rad < 0.05);  // 0.012 rad measured; blind to yaw it turned round (3.14)
+  CHECK(d.max_y_m < 0.05);      // 6 mm measured; 2.5-3.3 m when it turned downhill
 }
