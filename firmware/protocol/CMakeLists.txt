@@ -7,6 +7,7 @@ target_sources(twip_firmware PRIVATE
   motor_mapping.cpp
   nmt_frame.cpp
   odrive_cansimple.cpp
+  param_frames.cpp
   sync_frame.cpp
   telemetry_frames.cpp
   trace_frames.cpp)

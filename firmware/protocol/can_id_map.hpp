@@ -11,6 +11,8 @@
 //   0x110-0x112  firmware telemetry (state, torque, timing)
 //   0x113-0x117  full-resolution trace (lockstep host-in-the-loop only)
 //   0x120-0x121  operator status (arm state, heading, yaw rate, config; link rejections)
+//   0x130-0x131  parameter protocol: request (host -> firmware), response (param_frames.hpp);
+//                below the telemetry in priority: a parameter session never delays it
 // Motor node ids above 3 would reach 0x080 and are rejected by MotorParams::validate().
 // firmware/protocol/twip.dbc describes the same map; a test keeps them equal.
 
@@ -37,5 +39,7 @@ inline constexpr uint32_t kTracePositionId = 0x116;
 inline constexpr uint32_t kTraceYawId = 0x117;
 inline constexpr uint32_t kTelemetryStatusId = 0x120;
 inline constexpr uint32_t kTelemetryLinkId = 0x121;
+inline constexpr uint32_t kParamRequestId = 0x130;
+inline constexpr uint32_t kParamResponseId = 0x131;
 
 }  // namespace twip::protocol

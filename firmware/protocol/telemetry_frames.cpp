@@ -27,7 +27,11 @@ constexpr uint8_t kStatusDisarming = 1u << 0;
 constexpr uint8_t kStatusArmReady = 1u << 1;
 constexpr uint8_t kStatusLinkFresh = 1u << 2;
 constexpr uint8_t kStatusConfigInvalid = 1u << 3;
-constexpr uint8_t kStatusFlags = kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid;
+constexpr uint8_t kStatusSourceShift = 4;
+constexpr uint8_t kStatusSource = 3u << kStatusSourceShift;
+constexpr uint8_t kStatusRestartNeeded = 1u << 6;
+constexpr uint8_t kStatusFlags =
+    kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid | kStatusSource | kStatusRestartNeeded;
 
 // The heading grows without bound while turning; the frame shows it modulo one turn.
 float wrap_pi(float a) {
@@ -100,7 +104,9 @@ hal::CanFrame encode_telemetry_status(const TelemetryStatus& st) {
   put_i16_le(&f.data[4], quantise(st.yaw_rate_ref_radps, kTelemetryYawRateLsbRadps));
   f.data[6] = static_cast<uint8_t>((st.disarming ? kStatusDisarming : 0u) | (st.arm_ready ? kStatusArmReady : 0u) |
                                    (st.link_fresh ? kStatusLinkFresh : 0u) |
-                                   (st.config_error != 0 ? kStatusConfigInvalid : 0u));
+                                   (st.config_error != 0 ? kStatusConfigInvalid : 0u) |
+                                   ((st.config_source & 3u) << kStatusSourceShift) |
+                                   (st.restart_needed ? kStatusRestartNeeded : 0u));
   f.data[7] = st.config_error;
   return f;
 }
@@ -165,7 +171,8 @@ Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
   if (e != DecodeError::kNone) return decode_failure<TelemetryStatus>(e);
   const uint8_t flags = frame.data[6];
   const bool invalid = (flags & kStatusConfigInvalid) != 0;
-  if ((flags & ~kStatusFlags) != 0 || invalid != (frame.data[7] != 0)) {
+  const uint8_t source = static_cast<uint8_t>((flags & kStatusSource) >> kStatusSourceShift);
+  if ((flags & ~kStatusFlags) != 0 || invalid != (frame.data[7] != 0) || source > kMaxConfigSource) {
     return decode_failure<TelemetryStatus>(DecodeError::kBadValue);
   }
   TelemetryStatus s;
@@ -182,6 +189,8 @@ Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
   s.arm_ready = (flags & kStatusArmReady) != 0;
   s.link_fresh = (flags & kStatusLinkFresh) != 0;
   s.config_error = frame.data[7];
+  s.config_source = source;
+  s.restart_needed = (flags & kStatusRestartNeeded) != 0;
   return {s, DecodeError::kNone};
 }
 

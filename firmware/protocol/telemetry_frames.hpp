@@ -8,8 +8,10 @@
 //   0x112 timing: 0-1 period, 2-3 wake latency, 4-5 compute (us), 6-7 overruns, uint16 saturating
 //   0x120 status: 0-1 heading (1e-4 rad, wrapped to [-pi, pi)), 2-3 yaw rate, 4-5 yaw-rate
 //                 reference (1e-3 rad/s), 6 flags (bit 0 disarming, bit 1 arm ready, bit 2
-//                 operator link fresh, bit 3 configuration invalid), 7 config error (0 none,
-//                 else the bad part, FirmwareAppParams::config_error_code)
+//                 operator link fresh, bit 3 configuration invalid, bits 4-5 config source:
+//                 0 compiled-in defaults, 1 store sector A, 2 store sector B; bit 6 restart
+//                 needed: a committed parameter set the loop runs after the next boot),
+//                 7 config error (0 none, else the bad part, FirmwareAppParams::config_error_code)
 //   0x121 link  : drive-command frames rejected, saturating: 0-1 bad checksum, 2-3 out of
 //                 range, 4-5 bad format, 6 repeated counter, 7 skipped counter (uint8)
 // The arm state is the state frame's mode and fault (FAULT + kEstop: e-stopped) with the
@@ -31,6 +33,7 @@ inline constexpr float kTelemetryWheelTorqueLsbNm = 1e-3f;
 inline constexpr float kTelemetryPlanarTorqueLsbNm = 2e-3f;
 inline constexpr float kTelemetryYawRateLsbRadps = 1e-3f;
 inline constexpr int16_t kTelemetryNotAvailable = INT16_MIN;
+inline constexpr uint8_t kMaxConfigSource = 2;  // config::StoreSource::kSectorB
 
 struct TelemetryState {
   Mode mode = Mode::kBoot;
@@ -64,6 +67,8 @@ struct TelemetryStatus {
   bool arm_ready = false;           // STANDBY, upright, still, button released: a press arms
   bool link_fresh = false;          // a drive command was applied within the link timeout
   uint8_t config_error = 0;         // 0: parameters valid; else the bad part (never arms)
+  uint8_t config_source = 0;        // where the running parameters came from at boot (config::StoreSource)
+  bool restart_needed = false;      // parameters were committed that take effect at the next boot
   TelemetryLink link{};             // sent in its own frame, encode_telemetry_link
 };
 

@@ -13,6 +13,7 @@
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
@@ -115,9 +116,16 @@ std::vector<Sample> all_samples() {
   st.arm_ready = true;
   st.link_fresh = true;
   st.config_error = 2;
+  st.config_source = 2;
+  st.restart_needed = true;
   v.push_back({encode_telemetry_status(st),
                {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 1},
-                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Error", 2}}});
+                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Source", 2}, {"Restart_Needed", 1},
+                {"Config_Error", 2}}});
+  v.push_back({encode_param_request(ParamRequest{ParamOp::kSet, 200, 513, -31.5f}),
+               {{"Op", 3}, {"Seq", 200}, {"Index", 513}, {"Value", -31.5}}});
+  v.push_back({encode_param_response(ParamResponse{ParamOp::kCommit, ParamReason::kConfigInvalid, 7, 40, 0.25f}),
+               {{"Op", 4}, {"Reason", 7}, {"Seq", 7}, {"Index", 40}, {"Value", 0.25}}});
   v.push_back({encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300}),
                {{"Bad_Checksum", 65535}, {"Out_Of_Range", 3}, {"Bad_Format", 513}, {"Repeated_Counter", 7},
                 {"Skipped_Counter", 255}}});

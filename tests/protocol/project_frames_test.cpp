@@ -133,6 +133,19 @@ TEST_CASE("the operator status and link frames match hand-built bytes; the headi
   st.disarming = true;
   CHECK(hex(encode_telemetry_status(st)) == "88 13 00 00 00 00 01 00");
 
+  // the config source in bits 4-5, restart needed in bit 6
+  st = TelemetryStatus{};
+  st.config_source = 2;  // store sector B
+  st.restart_needed = true;
+  CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 60 00");
+  const auto src = decode_telemetry_status(encode_telemetry_status(st));
+  REQUIRE(src.ok());
+  CHECK(src.value.config_source == 2);
+  CHECK(src.value.restart_needed);
+  st.config_source = 1;
+  st.restart_needed = false;
+  CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 10 00");
+
   CHECK(hex(encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300})) == "FF FF 03 00 01 02 07 FF");
   CHECK(encode_telemetry_link(TelemetryLink{}).id == 0x121);
   const auto l = decode_telemetry_link(encode_telemetry_link(TelemetryLink{1, 2, 3, 4, 5}));
@@ -143,7 +156,9 @@ TEST_CASE("the operator status and link frames match hand-built bytes; the headi
 
 TEST_CASE("the status decoder rejects stray flags and a config error without its flag") {
   CanFrame f = encode_telemetry_status(TelemetryStatus{});
-  f.data[6] = 0x10;
+  f.data[6] = 0x80;
+  CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
+  f.data[6] = 0x30;  // config source 3: no such source
   CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
   f.data[6] = 0x00;
   f.data[7] = 3;
