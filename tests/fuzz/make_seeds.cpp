@@ -17,6 +17,7 @@
 #include "firmware/protocol/drive_command.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
@@ -65,6 +66,8 @@ std::vector<std::string> targets_of(const hal::CanFrame& f) {
     case protocol::kTelemetryStatusId:
     case protocol::kTelemetryLinkId: return {"telemetry_frames"};
     case protocol::kDriveCommandId: return {"drive_command"};
+    case protocol::kParamRequestId:
+    case protocol::kParamResponseId: return {"param_frames"};
     case protocol::kTraceReferenceId:
     case protocol::kTraceEstimateId:
     case protocol::kTraceCommandId:
@@ -189,6 +192,17 @@ std::vector<hal::CanFrame> valid_frames() {
   status.link_fresh = true;
   v.push_back(protocol::encode_telemetry_status(status));
   v.push_back(protocol::encode_telemetry_link(protocol::TelemetryLink{1, 2, 3, 4, 5}));
+  using protocol::ParamOp;
+  using protocol::ParamReason;
+  v.push_back(protocol::encode_param_request({ParamOp::kInfo, 1, 0, 0.0f}));
+  v.push_back(protocol::encode_param_request({ParamOp::kGet, 2, 3, 0.0f}));
+  v.push_back(protocol::encode_param_request({ParamOp::kSet, 3, 1, 31.5f}));
+  v.push_back(protocol::encode_param_request({ParamOp::kCommit, 4, 0, 0.0f}));
+  v.push_back(protocol::encode_param_request({ParamOp::kSave, 5, 0, 0.0f}));
+  v.push_back(protocol::encode_param_request({ParamOp::kReset, 6, 0, 0.0f}));
+  v.push_back(protocol::encode_param_response({ParamOp::kInfo, ParamReason::kOk, 1, 43, 4660.0f}));
+  v.push_back(protocol::encode_param_response({ParamOp::kSet, ParamReason::kOutOfRange, 3, 1, 30.0f}));
+  v.push_back(protocol::encode_param_response({ParamOp::kCommit, ParamReason::kConfigInvalid, 4, 0xFFFF, 0.0f}));
   for (uint8_t k = 0; k < 4; ++k)
     v.push_back(protocol::encode_drive_command(
         protocol::DriveCommand{0.25f * k, -0.5f, k == 1 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone, k}));
