@@ -1,2 +1,3 @@
 twip_add_test(config_param_store_test LABEL unit SOURCES param_store_test.cpp LIBS twip_firmware)
 twip_add_test(config_firmware_config_test LABEL unit SOURCES firmware_config_test.cpp LIBS twip_firmware)
+twip_add_test(config_param_server_test LABEL unit SOURCES param_server_test.cpp LIBS twip_firmware)
