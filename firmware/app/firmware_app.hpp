@@ -9,6 +9,10 @@
 // lockstep it calls wait_sync() and steps once per SYNC. A frame that fails to decode, or
 // carries an id nobody here listens to, is counted and dropped.
 //
+// With a parameter server attached (serve_params), requests at the parameter protocol's id
+// are answered on the bus (firmware/config/param_server.hpp): changes only while the last
+// tick was STANDBY with the torque off; a committed set runs from the next boot.
+//
 // The parameters are validated at construction. A configuration that fails never runs the
 // control loop: every tick reports FAULT (kConfigInvalid) with config_error() naming the bad
 // part, keeps the drivers idle, and can never arm.
@@ -27,6 +31,7 @@
 #include "firmware/app/encoder_monitor.hpp"
 #include "firmware/app/imu_plausibility.hpp"
 #include "firmware/app/operator_link.hpp"
+#include "firmware/config/param_server.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
 #include "firmware/protocol/can_id_map.hpp"
@@ -70,6 +75,7 @@ struct FirmwareAppCounters {
   uint32_t drain_limited = 0;     // ticks whose drain() stopped at max_frames_per_tick
   uint32_t repeated_syncs = 0;    // a SYNC of the same tick as the last one (duplicated): ignored
   uint32_t idle_resent = 0;       // FAULT sent idle again: a driver still reported closed loop
+  uint32_t param_answers_lost = 0;  // parameter answers the bus refused to send
 };
 
 enum class SyncWait : uint8_t {
@@ -103,6 +109,10 @@ class FirmwareAppT {
   void start() {
     if (config_error_ == nullptr) motors_.arm();
   }
+  // Answer the parameter protocol from `server` (statically allocated by the platform, booted
+  // before this app was built from its booted() set). Without one, its frames count as unknown.
+  void serve_params(config::ParamServer& server) { param_server_ = &server; }
+
   // The time master sent NMT Stop (to all nodes or ours): the run is over.
   bool stop_requested() const { return stop_requested_; }
   // Both drivers beat recently, without error, in closed loop (as of the last step()).
@@ -182,6 +192,7 @@ class FirmwareAppT {
       motors_.arm();
       fault_idled_ = false;
     }
+    in_standby_ = out.telemetry.mode == Mode::kStandby && !out.actuator.enable;
     telemetry_.publish(counters_.ticks, out, timing);
     telemetry_.publish_status(counters_.ticks, status(out));
     ++counters_.ticks;
@@ -221,6 +232,10 @@ class FirmwareAppT {
     s.arm_ready = t.arm_ready;
     s.link_fresh = link_.fresh();
     s.config_error = config_error_code_;
+    if (param_server_ != nullptr) {
+      s.config_source = static_cast<uint8_t>(param_server_->source());
+      s.restart_needed = param_server_->restart_needed();
+    }
     const OperatorLinkCounters& c = link_.counters();
     s.link.bad_checksum = c.bad_checksum;
     s.link.out_of_range = c.out_of_range;
@@ -264,6 +279,12 @@ class FirmwareAppT {
       tick = sync.value.tick;
       return true;
     }
+    if (!frame.extended && frame.id == protocol::kParamRequestId && param_server_ != nullptr) {
+      hal::CanFrame answer;
+      if (param_server_->handle(frame, in_standby_, answer) && bus_.send(answer) != hal::CanResult::kOk)
+        ++counters_.param_answers_lost;
+      return false;
+    }
     if (!frame.extended && frame.id == protocol::kDriveCommandId) {
       link_.accept(frame);  // OperatorLink counts its own rejections
       return false;
@@ -303,6 +324,8 @@ class FirmwareAppT {
   uint32_t overrun_pending_ = 0;  // skipped ticks still to report as overruns
   uint32_t frames_since_step_ = 0;
   uint32_t silent_ticks_ = 0;
+  config::ParamServer* param_server_ = nullptr;
+  bool in_standby_ = false;  // the last tick was STANDBY with the torque off: parameters may change
 };
 
 // The app on a bus that carries the IMU too (twip-fw, the PIL image).

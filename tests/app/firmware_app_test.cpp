@@ -2,6 +2,8 @@
 // plant's bus node on an in-process loopback bus.
 #include <doctest/doctest.h>
 
+#include <vector>
+
 #include "firmware/app/can_imu.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/sensor_scaling.hpp"
@@ -10,10 +12,15 @@
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/param_frames.hpp"
+#include "firmware/config/firmware_config.hpp"
+#include "firmware/config/param_table.hpp"
+#include "tests/config/fake_flash.hpp"
 #include "platform/linux/loopback_can_bus.hpp"
 #include "sim_host/bus/plant_bus_node.hpp"
 
 using namespace twip;
+using twip::test::FakeFlash;
 namespace od = twip::protocol::odrive;
 
 namespace {
@@ -155,6 +162,7 @@ struct Stand {
   protocol::TelemetryStatus status{};  // the latest status frame the listener saw
   protocol::TelemetryLink link{};      // the latest link frame
   bool status_seen = false;
+  std::vector<protocol::ParamResponse> answers;  // parameter answers, in order
 
   explicit Stand(const app::FirmwareAppParams& params) : fw(*fw_port, params) {
     fw.start();
@@ -176,6 +184,11 @@ struct Stand {
         const auto d = protocol::decode_telemetry_link(f);
         REQUIRE(d.ok());
         link = d.value;
+      }
+      if (f.id == protocol::kParamResponseId) {
+        const auto d = protocol::decode_param_response(f);
+        REQUIRE(d.ok());
+        answers.push_back(d.value);
       }
       if (f.id != protocol::kTelemetryStatusId) continue;
       const auto d = protocol::decode_telemetry_status(f);
@@ -341,4 +354,54 @@ TEST_CASE("GIVEN the robot driven by drive frames WHEN the frames stop THEN the 
   // AND frames coming back with the arm still held change nothing but the speed
   f = frame(protocol::OperatorRequest::kArm, 0.0f);
   CHECK(st.tick(&f).telemetry.mode == Mode::kBalance);
+}
+
+TEST_CASE("GIVEN the app serving parameters WHEN a host sets one in STANDBY and in BALANCE THEN STANDBY commits it for the next boot and BALANCE refuses it; the status says where the set came from") {
+  FakeFlash flash(2, 256);
+  config::FirmwareConfig defaults;
+  config::ParamServer server(flash, defaults);
+  REQUIRE(server.boot() == config::StoreSource::kDefaults);
+  Stand st(config::firmware_app_params(server.booted(), ControlLoop::kDefaultDt));
+  st.fw.serve_params(server);
+  until_ready(st);
+  const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+  const auto request = [&](protocol::ParamOp op, uint8_t seq, uint16_t index, float value) {
+    st.listener->send(protocol::encode_param_request({op, seq, index, value}));
+  };
+  // WHEN set + commit arrive in STANDBY
+  request(protocol::ParamOp::kSet, 1, tilt, 0.7f);
+  request(protocol::ParamOp::kCommit, 2, 0, 0.0f);
+  st.tick();
+  REQUIRE(st.answers.size() == 2);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].seq == 2);
+  CHECK(server.running().tilt_limit_rad == 0.7f);
+  for (int i = 0; i < 10; ++i) st.tick();  // a status frame
+  CHECK(st.status.restart_needed);
+  CHECK(st.status.config_source == 0);
+  // WHEN the robot balances and a set arrives
+  const hal::CanFrame arm = operator_frame(0, protocol::OperatorRequest::kArm);
+  REQUIRE(st.tick(&arm).telemetry.mode == Mode::kBalance);
+  st.answers.clear();
+  request(protocol::ParamOp::kSet, 3, tilt, 0.5f);
+  request(protocol::ParamOp::kGet, 4, tilt, 0.0f);
+  const hal::CanFrame held = operator_frame(1, protocol::OperatorRequest::kArm);
+  st.tick(&held);
+  REQUIRE(st.answers.size() == 2);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kNotInStandby);
+  CHECK(st.answers[0].value == 0.7f);  // the running value, unchanged
+  CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].value == 0.7f);
+  CHECK(server.running().tilt_limit_rad == 0.7f);
+  CHECK(st.fw.counters().unknown_frames == 0u);
+  CHECK(st.fw.counters().param_answers_lost == 0u);
+}
+
+TEST_CASE("GIVEN the app without a parameter server WHEN a parameter request arrives THEN it is counted as unknown and not answered") {
+  Stand st(app::FirmwareAppParams{});
+  st.listener->send(protocol::encode_param_request({protocol::ParamOp::kInfo, 1, 0, 0.0f}));
+  st.tick();
+  CHECK(st.answers.empty());
+  CHECK(st.fw.counters().unknown_frames == 1u);
 }
