@@ -6,6 +6,7 @@ add_library(twip_platform_linux STATIC
   can_bus_url.cpp
   candump_log.cpp
   cannelloni_codec.cpp
+  file_flash_sectors.cpp
   loopback_can_bus.cpp
   socketcan_can_bus.cpp
   socketcan_error_frame.cpp

@@ -30,13 +30,15 @@ const char* fw_usage() {
   return "usage: twip-fw [--bus URL] [--rate HZ] [--controller lqr|smc|smc-epe|smc-epe-plus]\n"
          "               [--lockstep] [--log FILE] [--candump FILE] [--duration S]\n"
          "               [--scenario FILE.toml] [--speed MPS] [--priority N] [--no-trace]\n"
-         "               [--odrive 0.5|0.6]\n"
+         "               [--odrive 0.5|0.6] [--param-file FILE]\n"
          "  --bus        socketcan:IFNAME | udp:HOST:PORT[,peer=HOST:PORT] (default udp:127.0.0.1:0,peer=127.0.0.1:11898)\n"
          "               | slcan:/dev/ttyACM0[,bitrate=1000000] (a USB-CAN adapter speaking SLCAN)\n"
          "  --odrive     the wheel drivers' ODrive firmware generation (default 0.6; 0.5 = ODrive v3.x)\n"
          "  --lockstep   tick on the time master's SYNC (twip-plant); default: real time on CLOCK_MONOTONIC\n"
          "  --scenario   take robot, encoder, torque limit, controller and reference from a scenario file\n"
          "  --log        per-tick telemetry CSV; --candump every frame in candump -L format\n"
+         "  --param-file the parameter store (two copies, as the board's flash); a copy in it replaces\n"
+         "               every table setting the scenario gives; twip-param reads and writes it over the bus\n"
          "exit: 0 done or stopped (SIGINT/SIGTERM, NMT Stop), 2 bad input, 3 lost the bus peer\n";
 }
 
@@ -82,6 +84,8 @@ FwArgs parse_fw_args(const std::vector<std::string>& args) {
       a.priority = static_cast<int>(flag_whole<FwUsageError>(f, value(), 1, 99));
     } else if (f == "--odrive") {
       a.odrive = flag_odrive<FwUsageError>(f, value());
+    } else if (f == "--param-file") {
+      a.param_file = file_value();
     } else if (f == "--no-trace") {
       a.trace = false;
     } else {

@@ -33,6 +33,7 @@ struct FwArgs {
   int priority = 80;                          // --priority: SCHED_FIFO priority (real time)
   bool trace = true;                          // --no-trace: no full-resolution trace frames
   protocol::odrive::Generation odrive = protocol::odrive::Generation::k06;  // --odrive 0.5|0.6: drivers' firmware
+  std::string param_file;                     // --param-file: the parameter store's flash, in a file
   bool help = false;
 };
 

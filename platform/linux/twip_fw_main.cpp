@@ -11,9 +11,12 @@
 #include <vector>
 
 #include "firmware/app/firmware_app.hpp"
+#include "firmware/config/firmware_config.hpp"
+#include "firmware/config/param_server.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
+#include "platform/linux/file_flash_sectors.hpp"
 #include "platform/linux/fw_args.hpp"
 #include "platform/linux/fw_log.hpp"
 #include "platform/linux/rt_clock.hpp"
@@ -127,8 +130,77 @@ std::string driver_refusal(const app::FirmwareApp& app) {
   return {};
 }
 
+// The table's settings of the app twip-fw runs without a stored copy (the scenario's, or the
+// compiled-in ones): the parameter server's defaults, what `reset` restores. Read back from
+// the app's Params, so that it is exactly what runs.
+config::FirmwareConfig table_settings(const app::FirmwareAppParams& app) {
+  config::FirmwareConfig c;
+  const float dt = app.loop.dt_s;
+  c.robot = app.loop.slope.robot;
+  c.motor = app.motors.motor;
+  c.torque_limit_nm = app.loop.allocator.max_torque_nm;
+  c.torque_slew_nmps = app.loop.allocator.slew_nmps;
+  c.heartbeat_timeout_s = static_cast<float>(app.motors.heartbeat_timeout_ticks) * dt;
+  c.telemetry_period_s = static_cast<float>(app.telemetry.every_ticks) * dt;
+  c.imu_height_m = app.loop.attitude.imu_height_m;
+  const Supervisor::Params& s = app.loop.supervisor;
+  c.balance_entry_rad = s.balance_entry_rad;
+  c.arm_max_pitch_rate_radps = s.arm_max_pitch_rate_radps;
+  c.arm_max_speed_mps = s.arm_max_speed_mps;
+  c.tilt_limit_rad = s.tilt_limit_rad;
+  c.disarm_hold_s = s.disarm_hold_s;
+  c.controller = app.drive.controller;
+  const Controllers::Params& k = app.loop.controllers;
+  c.gains.lqr = k.lqr.gain;
+  c.gains.surface = {k.smc.c1, k.smc.c2, k.smc.c3};
+  c.gains.smc_rho = k.smc.rho;
+  c.gains.smc_epe_rho = k.smc_epe.smc.rho;
+  c.gains.phi = k.smc.phi;
+  return c;
+}
+
+// A stored parameter set in place of the table's settings: every component's Params from it
+// (firmware_app_params); what is not in the table (reference, drivers' generation, trace)
+// stays as the scenario and flags gave it.
+app::FirmwareAppParams with_stored(const app::FirmwareAppParams& app, const config::FirmwareConfig& stored) {
+  app::FirmwareAppParams p = config::firmware_app_params(stored, app.loop.dt_s);
+  const ControllerKind kind = p.drive.controller;
+  p.drive = app.drive;
+  p.drive.controller = kind;
+  p.motors.generation = app.motors.generation;
+  p.telemetry.trace = app.telemetry.trace;
+  return p;
+}
+
+const char* source_name(config::StoreSource s) {
+  switch (s) {
+    case config::StoreSource::kSectorA: return "sector A";
+    case config::StoreSource::kSectorB: return "sector B";
+    case config::StoreSource::kDefaults: break;
+  }
+  return "defaults";
+}
+
 int run(const FwArgs& a) {
-  const Config cfg = configure(a);
+  Config cfg = configure(a);
+  std::optional<FileFlashSectors> flash;
+  std::optional<config::ParamServer> params;
+  if (!a.param_file.empty()) {
+    const config::FirmwareConfig base = table_settings(cfg.app);
+    if (const char* bad = config::validate(base))
+      throw FwUsageError(std::string("the scenario's settings fail the parameter table's check at ") + bad);
+    flash.emplace(a.param_file);
+    params.emplace(*flash, base);
+    const config::StoreSource source = params->boot();
+    if (params->stored_rejected())
+      std::cerr << "twip-fw: warning: " << a.param_file << ": the stored parameters fail their check; running the defaults\n";
+    if (source != config::StoreSource::kDefaults) {
+      cfg.app = with_stored(cfg.app, params->booted());
+      if (const char* bad = cfg.app.validate())
+        throw FwUsageError(a.param_file + ": the stored parameters give a rejected firmware configuration: " + bad);
+    }
+    std::cerr << "twip-fw: parameters: " << source_name(source) << " of " << a.param_file << "\n";
+  }
   install_signals();
 
   uint64_t sim_time_us = 0;  // lockstep candump clock: the SYNC tick's simulated time
@@ -149,6 +221,7 @@ int run(const FwArgs& a) {
     log.emplace(a.log_file, a.lockstep ? AsyncFileSink::WhenBehind::kWait : AsyncFileSink::WhenBehind::kDrop);
 
   auto app = std::make_unique<app::FirmwareApp>(*bus, cfg.app);
+  if (params) app->serve_params(*params);
   Outcome outcome;
   ControlOutput out;
   hal::LoopTiming timing;
@@ -263,6 +336,12 @@ int run(const FwArgs& a) {
     if (log->write_failed()) std::cerr << "twip-fw: warning: " << a.log_file << ": writing failed (disk full?)\n";
   }
   report(*app, *bus, outcome, out.telemetry.mode, out.telemetry.fault);
+  if (params) {
+    const auto& pc = params->counters();
+    std::printf("twip-fw: parameters: answered %u, refused %u, malformed %u%s\n", pc.answered, pc.refused, pc.malformed,
+                params->restart_needed() ? "; committed changes run from the next start" : "");
+    if (!flash->last_error().empty()) std::cerr << "twip-fw: warning: " << flash->last_error() << "\n";
+  }
   std::fflush(stdout);
   return outcome.code;
 }
