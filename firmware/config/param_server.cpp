@@ -111,11 +111,13 @@ ParamResponse ParamServer::answer(const ParamRequest& q, bool standby) {
     why = ParamReason::kUnknownIndex;
   }
   if (why != ParamReason::kOk) {
+    if (q.op == ParamOp::kSet) staged_ = false;
     ++counters_.refused;
     return refuse(r, why);
   }
   switch (q.op) {
     case ParamOp::kInfo:
+      staged_ = false;  // a new session: what an earlier host staged and never committed is gone
       r.index = static_cast<uint16_t>(param_fields().size());
       r.value = static_cast<float>(table_schema());
       return r;
@@ -125,7 +127,10 @@ ParamResponse ParamServer::answer(const ParamRequest& q, bool standby) {
     case ParamOp::kSet: {
       if (!staged_) staged_set_ = running_;
       why = reason_of(set_field(staged_set_, *f, q.value));
-      if (why != ParamReason::kOk) break;
+      if (why != ParamReason::kOk) {
+        staged_ = false;  // a batch with a bad field is never committed in part
+        break;
+      }
       staged_ = true;
       r.value = f->get(staged_set_);
       return r;

@@ -6,8 +6,9 @@
 //   running - the set get, save and the next boot see; changed by commit and reset only
 //   staged  - fields set since the last commit, on top of running
 // A set checks one field (its range and kind) and stages it; commit checks the staged set as
-// a whole (config::validate()) and only then makes it the running set; a refused commit drops
-// the staged fields and leaves running untouched. Set, commit, save and reset are answered
+// a whole (config::validate()) and only then makes it the running set. A refused set or
+// commit drops every staged field and leaves running untouched (a batch is never committed
+// in part); info, which a host sends first, drops fields an earlier host left staged. Set, commit, save and reset are answered
 // only in STANDBY (torque off: a save's erase stalls the CPU). A committed set takes effect
 // at the next boot (restart_needed() until then): the firmware never swaps its parameters
 // under a running loop.

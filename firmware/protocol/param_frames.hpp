@@ -7,9 +7,11 @@
 //                                      4-7 value (float32)
 // The response echoes the request's op and seq; the host matches answers by seq. Ops:
 //   info   index 0, value 0      -> index = the table's field count, value = table_schema()
-//                                   (a whole number 1..65535): a host with another table refuses it
+//                                   (a whole number 1..65535): a host with another table refuses it;
+//                                   starts a session: fields staged and never committed are dropped
 //   get    index N, value 0      -> value = field N's running value
-//   set    index N, value V      -> V checked against field N alone and staged (not running yet)
+//   set    index N, value V      -> V checked against field N alone and staged (not running yet);
+//                                   refused: every staged field is dropped
 //   commit index 0, value 0      -> the staged fields checked as a whole (config::validate()) and
 //                                   made the running set; refused: the staged fields are dropped
 //   save   index 0, value 0      -> the running set written to the parameter store

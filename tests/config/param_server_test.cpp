@@ -124,6 +124,17 @@ TEST_CASE("GIVEN a value a field's own check refuses WHEN set THEN its reason is
   CHECK(ask(s, ParamOp::kSet, "motor.left.direction", 0.0f).reason == ParamReason::kNotASign);
   CHECK(ask(s, ParamOp::kSet, "controller.kind", 7.0f).reason == ParamReason::kOutOfRange);
   CHECK_FALSE(s.staged());
+  // AND a refused set drops what was staged before it: a batch never commits in part
+  REQUIRE(ask(s, ParamOp::kSet, "motor.torque_limit", 10.0f).reason == ParamReason::kOk);
+  CHECK(s.staged());
+  CHECK(ask(s, ParamOp::kSet, "robot.m_b", -1.0f).reason == ParamReason::kOutOfRange);
+  CHECK_FALSE(s.staged());
+  CHECK(ask(s, ParamOp::kCommit).reason == ParamReason::kOk);
+  CHECK(s.running().torque_limit_nm == 19.0f);
+  // AND info (a new session) drops fields a host staged and never committed
+  REQUIRE(ask(s, ParamOp::kSet, "motor.torque_limit", 10.0f).reason == ParamReason::kOk);
+  CHECK(ask(s, ParamOp::kInfo).reason == ParamReason::kOk);
+  CHECK_FALSE(s.staged());
   const ParamResponse unknown = s.answer(ParamRequest{ParamOp::kGet, 9, 999, 0.0f}, true);
   CHECK(unknown.reason == ParamReason::kUnknownIndex);
   CHECK(s.answer(ParamRequest{ParamOp::kSet, 9, 999, 1.0f}, true).reason == ParamReason::kUnknownIndex);
