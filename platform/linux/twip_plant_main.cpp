@@ -82,11 +82,12 @@ int run(const PlantArgs& a) {
   if (a.pace) pace_ticker.emplace(static_cast<uint32_t>(s.plant.tick_s * 1e9 + 0.5), pace_clock);
   uint64_t operator_frames = 0;
   if (operator_bus) {
-    // The firmware's telemetry back to the operator (the trace's position for the speed).
+    // The firmware's telemetry back to the operator (the trace's position for the speed), and
+    // its parameter answers (twip-param on the operator's link).
     opt.tap = [&](const hal::CanFrame& f) {
       const bool telemetry = !f.extended && ((f.id >= protocol::kTelemetryStateId && f.id <= protocol::kTelemetryTimingId) ||
                                              f.id == protocol::kTracePositionId || f.id == protocol::kTelemetryStatusId ||
-                                             f.id == protocol::kTelemetryLinkId);
+                                             f.id == protocol::kTelemetryLinkId || f.id == protocol::kParamResponseId);
       if (telemetry) operator_bus->send(f);
     };
   }
