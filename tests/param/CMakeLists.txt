@@ -1,0 +1,4 @@
+# twip-param's parts in process (text, TOML, command line, client against the ParamServer).
+if(TARGET twip-param)
+  twip_add_test(param_tool_test LABEL unit SOURCES param_tool_test.cpp LIBS twip_param_tool)
+endif()
