@@ -45,3 +45,11 @@ if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-sim)
   target_include_directories(hil_fault_lockstep_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hil_fault_lockstep_test twip-fw twip-plant twip-sim)
 endif()
+if(TARGET twip-fw AND TARGET twip-plant AND TARGET twip-param)
+  twip_add_test(hil_param_test LABEL hil SOURCES param_hil_test.cpp LIBS twip_platform_linux TIMEOUT 180)
+  target_compile_definitions(hil_param_test PRIVATE
+    TWIP_FW_BIN="$<TARGET_FILE:twip-fw>" TWIP_PLANT_BIN="$<TARGET_FILE:twip-plant>"
+    TWIP_PARAM_BIN="$<TARGET_FILE:twip-param>")
+  target_include_directories(hil_param_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(hil_param_test twip-fw twip-plant twip-param)
+endif()
