@@ -52,8 +52,8 @@ ControllerGains derived_gains_keeping_lqr(const FirmwareConfig& c) {
 }
 
 app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) {
-  app::FirmwareAppParams p;
-  p.loop = ControlLoop::Params::for_robot(c.robot, dt_s);
+  // The loop's Params built in place (no temporary copy: this runs on the board's stack).
+  app::FirmwareAppParams p{.loop = ControlLoop::Params::for_robot(c.robot, dt_s)};
   p.loop.attitude.imu_height_m = c.imu_height_m;
   Controllers::Params& k = p.loop.controllers;
   k.set_balance_gain(c.gains.lqr);

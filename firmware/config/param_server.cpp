@@ -88,6 +88,14 @@ StoreSource ParamServer::boot() {
   return source_;
 }
 
+// Not inlined: its payload buffer stays off the stack of commit's validate() (the board's
+// worst-case stack path runs through answer()).
+[[gnu::noinline]] bool ParamServer::save_running() {
+  uint32_t words[kMaxFields];
+  const uint32_t n = to_words(running_, words, kMaxFields);
+  return n != 0 && store_.save(words, n) == SaveResult::kOk;
+}
+
 ParamResponse ParamServer::refuse(ParamResponse r, ParamReason why) const {
   r.reason = why;
   const ParamField* f = field_at(r.index);
@@ -147,15 +155,12 @@ ParamResponse ParamServer::answer(const ParamRequest& q, bool standby) {
       running_ = staged_set_;
       return r;
     }
-    case ParamOp::kSave: {
-      uint32_t words[kMaxFields];
-      const uint32_t n = to_words(running_, words, kMaxFields);
-      if (n == 0 || store_.save(words, n) != SaveResult::kOk) {
+    case ParamOp::kSave:
+      if (!save_running()) {
         why = ParamReason::kStoreFailed;
         break;
       }
       return r;
-    }
     case ParamOp::kReset:
       running_ = defaults_;
       staged_ = false;

@@ -72,6 +72,7 @@ class ParamServer {
 
  private:
   protocol::ParamResponse refuse(protocol::ParamResponse r, protocol::ParamReason why) const;
+  bool save_running();  // the running set to the store; false when it could not write a copy
 
   ParamStore store_;
   FirmwareConfig defaults_;
