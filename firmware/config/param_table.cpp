@@ -87,6 +87,16 @@ constexpr std::array kFields{
 
 constexpr bool same(const char* a, std::string_view b) { return std::string_view(a) == b; }
 
+// The choice before the first comma of `rest`, and what follows that comma (string_view's
+// substr would reference std::out_of_range, which firmware code may not).
+constexpr std::string_view first_choice(std::string_view rest, std::size_t comma) {
+  return std::string_view(rest.data(), comma == std::string_view::npos ? rest.size() : comma);
+}
+constexpr std::string_view after_choice(std::string_view rest, std::size_t comma) {
+  return comma == std::string_view::npos ? std::string_view{}
+                                         : std::string_view(rest.data() + comma + 1, rest.size() - comma - 1);
+}
+
 constexpr uint16_t crc16_ccitt(uint16_t crc, std::string_view bytes) {
   for (const char ch : bytes) {
     crc = static_cast<uint16_t>(crc ^ (static_cast<uint16_t>(static_cast<uint8_t>(ch)) << 8));
@@ -172,12 +182,12 @@ bool choice_name(const ParamField& f, float value, std::string_view& out) {
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
     const std::size_t comma = rest.find(',');
-    const std::string_view name = rest.substr(0, comma);
+    const std::string_view name = first_choice(rest, comma);
     if (i == static_cast<int>(value)) {
       out = name;
       return true;
     }
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    rest = after_choice(rest, comma);
   }
   return false;
 }
@@ -187,11 +197,11 @@ bool choice_value(const ParamField& f, std::string_view name, float& value) {
   std::string_view rest(f.choices);
   for (int i = 0; !rest.empty(); ++i) {
     const std::size_t comma = rest.find(',');
-    if (rest.substr(0, comma) == name) {
+    if (first_choice(rest, comma) == name) {
       value = static_cast<float>(i);
       return true;
     }
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    rest = after_choice(rest, comma);
   }
   return false;
 }
