@@ -24,6 +24,7 @@
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
@@ -153,7 +154,17 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
         return Signals{{"Heading", d(t.heading_rad)},       {"Yaw_Rate", d(t.yaw_rate_radps)},
                        {"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Disarming", b(t.disarming)},
                        {"Arm_Ready", b(t.arm_ready)},       {"Link_Fresh", b(t.link_fresh)},
-                       {"Config_Invalid", b(t.config_error != 0)}, {"Config_Error", t.config_error}};
+                       {"Config_Invalid", b(t.config_error != 0)}, {"Config_Source", t.config_source},
+                       {"Restart_Needed", b(t.restart_needed)}, {"Config_Error", t.config_error}};
+      });
+    case p::kParamRequestId:
+      return take(p::decode_param_request(f), [](const p::ParamRequest& r) {
+        return Signals{{"Op", static_cast<double>(r.op)}, {"Seq", r.seq}, {"Index", r.index}, {"Value", d(r.value)}};
+      });
+    case p::kParamResponseId:
+      return take(p::decode_param_response(f), [](const p::ParamResponse& r) {
+        return Signals{{"Op", static_cast<double>(r.op)}, {"Reason", static_cast<double>(r.reason)},
+                       {"Seq", r.seq}, {"Index", r.index}, {"Value", d(r.value)}};
       });
     case p::kTelemetryLinkId:
       return take(p::decode_telemetry_link(f), [](const p::TelemetryLink& t) {
