@@ -18,6 +18,19 @@ const char* FirmwareAppParams::validate() const {
   return nullptr;
 }
 
+FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::FirmwareConfig& c) {
+  FirmwareAppParams p = config::firmware_app_params(c, base.loop.dt_s);
+  const ControllerKind kind = p.drive.controller;
+  p.drive = base.drive;
+  p.drive.controller = kind;
+  p.motors.generation = base.motors.generation;
+  p.telemetry.trace = base.telemetry.trace;
+  p.max_frames_per_tick = base.max_frames_per_tick;
+  p.imu_check = base.imu_check;
+  p.max_encoder_step_error_rad = base.max_encoder_step_error_rad;
+  return p;
+}
+
 uint8_t FirmwareAppParams::config_error_code() const {
   const char* bad = validate();
   if (bad == nullptr) return 0;

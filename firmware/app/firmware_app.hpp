@@ -11,7 +11,11 @@
 //
 // With a parameter server attached (serve_params), requests at the parameter protocol's id
 // are answered on the bus (firmware/config/param_server.hpp): changes only while the last
-// tick was STANDBY with the torque off; a committed set runs from the next boot.
+// tick was STANDBY with the torque off. A committed set is applied at the start of the next
+// tick: every component the parameter table configures (loop, drivers, encoder check,
+// telemetry) is built again from it (with_settings), the loop starts over in BOOT (the IMU
+// calibration runs again; those BOOT ticks count as STANDBY for the parameters) and the
+// drivers are armed again, holding zero torque.
 //
 // The parameters are validated at construction. A configuration that fails never runs the
 // control loop: every tick reports FAULT (kConfigInvalid) with config_error() naming the bad
@@ -23,6 +27,7 @@
 //   app.stop();                                   // zero torque, drivers idle
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 
 #include "firmware/app/can_imu.hpp"
@@ -67,6 +72,11 @@ struct FirmwareAppParams {
   }
 };
 
+// `base` with every setting of the parameter table taken from `c` (firmware_app_params): what
+// the table does not hold (the reference and its targets, the drivers' ODrive generation, the
+// trace, the frame budget, the IMU and encoder checks) stays as `base` has it.
+FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::FirmwareConfig& c);
+
 struct FirmwareAppCounters {
   uint32_t ticks = 0;             // step() calls since start
   uint32_t malformed_frames = 0;  // a known id whose payload the decoder rejected
@@ -76,6 +86,8 @@ struct FirmwareAppCounters {
   uint32_t repeated_syncs = 0;    // a SYNC of the same tick as the last one (duplicated): ignored
   uint32_t idle_resent = 0;       // FAULT sent idle again: a driver still reported closed loop
   uint32_t param_answers_lost = 0;  // parameter answers the bus refused to send
+  uint32_t params_applied = 0;      // committed parameter sets the app was rebuilt from
+  uint32_t params_not_applied = 0;  // committed sets whose derived Params failed validate() (not run)
 };
 
 enum class SyncWait : uint8_t {
@@ -110,7 +122,8 @@ class FirmwareAppT {
     if (config_error_ == nullptr) motors_.arm();
   }
   // Answer the parameter protocol from `server` (statically allocated by the platform, booted
-  // before this app was built from its booted() set). Without one, its frames count as unknown.
+  // before this app was built from its booted() set, with_settings). Without one, its frames
+  // count as unknown.
   void serve_params(config::ParamServer& server) { param_server_ = &server; }
 
   // The time master sent NMT Stop (to all nodes or ours): the run is over.
@@ -155,6 +168,10 @@ class FirmwareAppT {
   // One control tick on what has been taken since the previous one. `timing` is the
   // previous tick's (telemetry); `overrun` is fed to the supervisor.
   ControlOutput step(const hal::LoopTiming& timing, bool overrun) {
+    if (param_server_ != nullptr && in_standby_ && param_server_->unapplied() &&
+        param_server_->revision() != refused_revision_) {
+      apply_params();
+    }
     silent_ticks_ = frames_since_step_ == 0 ? silent_ticks_ + 1u : 0u;
     frames_since_step_ = 0;
     SensorFrame frame;
@@ -192,12 +209,19 @@ class FirmwareAppT {
       motors_.arm();
       fault_idled_ = false;
     }
-    in_standby_ = out.telemetry.mode == Mode::kStandby && !out.actuator.enable;
+    // The BOOT ticks of a loop rebuilt from STANDBY by apply_params() count as STANDBY: the
+    // host's next request (a save) need not wait for them.
+    if (out.telemetry.mode != Mode::kBoot) restarting_ = false;
+    in_standby_ = !out.actuator.enable &&
+                  (out.telemetry.mode == Mode::kStandby || (restarting_ && out.telemetry.mode == Mode::kBoot));
     telemetry_.publish(counters_.ticks, out, timing);
     telemetry_.publish_status(counters_.ticks, status(out));
     ++counters_.ticks;
     return out;
   }
+
+  // The parameters the app runs (those it was built with, or the last set it applied).
+  const FirmwareAppParams& params() const { return params_; }
 
   // The configured part of the following ticks' Command (FirmwareAppParams::drive), for a
   // simulator's scripted yaw-rate target and oracle slope; the board keeps the one it started with.
@@ -234,7 +258,7 @@ class FirmwareAppT {
     s.config_error = config_error_code_;
     if (param_server_ != nullptr) {
       s.config_source = static_cast<uint8_t>(param_server_->source());
-      s.restart_needed = param_server_->restart_needed();
+      s.params_unapplied = param_server_->unapplied();
     }
     const OperatorLinkCounters& c = link_.counters();
     s.link.bad_checksum = c.bad_checksum;
@@ -243,6 +267,33 @@ class FirmwareAppT {
     s.link.repeated_counter = c.repeated_counter;
     s.link.skipped_counter = c.skipped_counter;
     return s;
+  }
+
+  // The parameter server's running set, in place of the table's settings (STANDBY, torque
+  // off). Not inlined: its Params stay off step()'s frame on the control path.
+  [[gnu::noinline]] void apply_params() {
+    const uint32_t revision = param_server_->revision();
+    const FirmwareAppParams p = with_settings(params_, param_server_->running());
+    if (p.validate() != nullptr) {
+      refused_revision_ = revision;  // not retried every tick; the status keeps saying unapplied
+      ++counters_.params_not_applied;
+      return;
+    }
+    params_ = p;
+    config_error_ = nullptr;
+    config_error_code_ = 0;
+    std::destroy_at(&loop_);
+    std::construct_at(&loop_, params_.loop);
+    std::destroy_at(&motors_);
+    std::construct_at(&motors_, bus_, params_.motors);
+    std::destroy_at(&encoder_check_);
+    std::construct_at(&encoder_check_, params_.encoder_check());
+    std::destroy_at(&telemetry_);
+    std::construct_at(&telemetry_, bus_, params_.telemetry);
+    motors_.arm();
+    restarting_ = true;
+    param_server_->applied(revision);
+    ++counters_.params_applied;
   }
 
   // true for a SYNC (its tick in `tick`).
@@ -326,6 +377,8 @@ class FirmwareAppT {
   uint32_t silent_ticks_ = 0;
   config::ParamServer* param_server_ = nullptr;
   bool in_standby_ = false;  // the last tick was STANDBY with the torque off: parameters may change
+  bool restarting_ = false;  // the loop is in the BOOT ticks after apply_params()
+  uint32_t refused_revision_ = UINT32_MAX;  // a parameter revision whose Params failed validate()
 };
 
 // The app on a bus that carries the IMU too (twip-fw, the PIL image).

@@ -85,6 +85,7 @@ StoreSource ParamServer::boot() {
   }
   running_ = booted_;
   staged_ = false;
+  applied_revision_ = revision_;  // the app is built from booted()
   return source_;
 }
 
@@ -153,6 +154,7 @@ ParamResponse ParamServer::answer(const ParamRequest& q, bool standby) {
         break;
       }
       running_ = staged_set_;
+      ++revision_;
       return r;
     }
     case ParamOp::kSave:
@@ -164,6 +166,7 @@ ParamResponse ParamServer::answer(const ParamRequest& q, bool standby) {
     case ParamOp::kReset:
       running_ = defaults_;
       staged_ = false;
+      ++revision_;
       return r;
   }
   if (why == ParamReason::kOk) why = ParamReason::kBadOp;

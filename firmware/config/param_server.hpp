@@ -2,16 +2,16 @@
 // ParamServer: the firmware's end of the parameter protocol (firmware/protocol/param_frames.hpp)
 // over the parameter table and the two-copy flash store. It holds three sets:
 //   booted  - what boot() chose (the newest valid stored copy, else the compiled-in defaults):
-//             the set the firmware's components were built from, until the next boot
-//   running - the set get, save and the next boot see; changed by commit and reset only
+//             the set the firmware's components are first built from
+//   running - the set get and save see; changed by commit and reset only, each a new revision
+//             that the firmware app applies (applied()) after its next STANDBY tick
 //   staged  - fields set since the last commit, on top of running
 // A set checks one field (its range and kind) and stages it; commit checks the staged set as
 // a whole (config::validate()) and only then makes it the running set. A refused set or
 // commit drops every staged field and leaves running untouched (a batch is never committed
-// in part); info, which a host sends first, drops fields an earlier host left staged. Set, commit, save and reset are answered
-// only in STANDBY (torque off: a save's erase stalls the CPU). A committed set takes effect
-// at the next boot (restart_needed() until then): the firmware never swaps its parameters
-// under a running loop.
+// in part); info, which a host sends first, drops fields an earlier host left staged. Set,
+// commit, save and reset are answered only in STANDBY (torque off: a save's erase stalls the
+// CPU). A running set the app has not applied yet is unapplied() (the status frame's flag).
 //
 //   static twip::config::ParamServer params{flash, twip::config::FirmwareConfig{}};
 //   params.boot();                                         // before building the app from booted()
@@ -58,7 +58,11 @@ class ParamServer {
   const FirmwareConfig& running() const { return running_; }
   StoreSource source() const { return source_; }           // where booted() came from
   bool stored_rejected() const { return stored_rejected_; }  // boot found a copy that fails validate()
-  bool restart_needed() const { return !same(running_, booted_); }
+  // The running set's revision: +1 by every commit and reset answered ok.
+  uint32_t revision() const { return revision_; }
+  // The firmware app runs the running set of `revision` now.
+  void applied(uint32_t revision) { applied_revision_ = revision; }
+  bool unapplied() const { return applied_revision_ != revision_; }
   bool staged() const { return staged_; }
   const ParamServerCounters& counters() const { return counters_; }
 
@@ -81,6 +85,8 @@ class ParamServer {
   FirmwareConfig staged_set_;
   bool staged_ = false;
   StoreSource source_ = StoreSource::kDefaults;
+  uint32_t revision_ = 0;
+  uint32_t applied_revision_ = 0;
   bool stored_rejected_ = false;
   ParamServerCounters counters_{};
 };

@@ -29,9 +29,9 @@ constexpr uint8_t kStatusLinkFresh = 1u << 2;
 constexpr uint8_t kStatusConfigInvalid = 1u << 3;
 constexpr uint8_t kStatusSourceShift = 4;
 constexpr uint8_t kStatusSource = 3u << kStatusSourceShift;
-constexpr uint8_t kStatusRestartNeeded = 1u << 6;
+constexpr uint8_t kStatusParamsUnapplied = 1u << 6;
 constexpr uint8_t kStatusFlags =
-    kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid | kStatusSource | kStatusRestartNeeded;
+    kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid | kStatusSource | kStatusParamsUnapplied;
 
 // The heading grows without bound while turning; the frame shows it modulo one turn.
 float wrap_pi(float a) {
@@ -106,7 +106,7 @@ hal::CanFrame encode_telemetry_status(const TelemetryStatus& st) {
                                    (st.link_fresh ? kStatusLinkFresh : 0u) |
                                    (st.config_error != 0 ? kStatusConfigInvalid : 0u) |
                                    ((st.config_source & 3u) << kStatusSourceShift) |
-                                   (st.restart_needed ? kStatusRestartNeeded : 0u));
+                                   (st.params_unapplied ? kStatusParamsUnapplied : 0u));
   f.data[7] = st.config_error;
   return f;
 }
@@ -190,7 +190,7 @@ Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
   s.link_fresh = (flags & kStatusLinkFresh) != 0;
   s.config_error = frame.data[7];
   s.config_source = source;
-  s.restart_needed = (flags & kStatusRestartNeeded) != 0;
+  s.params_unapplied = (flags & kStatusParamsUnapplied) != 0;
   return {s, DecodeError::kNone};
 }
 

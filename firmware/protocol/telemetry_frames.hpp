@@ -9,8 +9,8 @@
 //   0x120 status: 0-1 heading (1e-4 rad, wrapped to [-pi, pi)), 2-3 yaw rate, 4-5 yaw-rate
 //                 reference (1e-3 rad/s), 6 flags (bit 0 disarming, bit 1 arm ready, bit 2
 //                 operator link fresh, bit 3 configuration invalid, bits 4-5 config source:
-//                 0 compiled-in defaults, 1 store sector A, 2 store sector B; bit 6 restart
-//                 needed: a committed parameter set the loop runs after the next boot),
+//                 0 compiled-in defaults, 1 store sector A, 2 store sector B; bit 6 params
+//                 unapplied: a committed parameter set the loop does not run yet),
 //                 7 config error (0 none, else the bad part, FirmwareAppParams::config_error_code)
 //   0x121 link  : drive-command frames rejected, saturating: 0-1 bad checksum, 2-3 out of
 //                 range, 4-5 bad format, 6 repeated counter, 7 skipped counter (uint8)
@@ -68,7 +68,7 @@ struct TelemetryStatus {
   bool link_fresh = false;          // a drive command was applied within the link timeout
   uint8_t config_error = 0;         // 0: parameters valid; else the bad part (never arms)
   uint8_t config_source = 0;        // where the running parameters came from at boot (config::StoreSource)
-  bool restart_needed = false;      // parameters were committed that take effect at the next boot
+  bool params_unapplied = false;    // a committed parameter set the loop does not run yet
   TelemetryLink link{};             // sent in its own frame, encode_telemetry_link
 };
 

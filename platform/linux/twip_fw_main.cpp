@@ -159,19 +159,6 @@ config::FirmwareConfig table_settings(const app::FirmwareAppParams& app) {
   return c;
 }
 
-// A stored parameter set in place of the table's settings: every component's Params from it
-// (firmware_app_params); what is not in the table (reference, drivers' generation, trace)
-// stays as the scenario and flags gave it.
-app::FirmwareAppParams with_stored(const app::FirmwareAppParams& app, const config::FirmwareConfig& stored) {
-  app::FirmwareAppParams p = config::firmware_app_params(stored, app.loop.dt_s);
-  const ControllerKind kind = p.drive.controller;
-  p.drive = app.drive;
-  p.drive.controller = kind;
-  p.motors.generation = app.motors.generation;
-  p.telemetry.trace = app.telemetry.trace;
-  return p;
-}
-
 const char* source_name(config::StoreSource s) {
   switch (s) {
     case config::StoreSource::kSectorA: return "sector A";
@@ -195,7 +182,7 @@ int run(const FwArgs& a) {
     if (params->stored_rejected())
       std::cerr << "twip-fw: warning: " << a.param_file << ": the stored parameters fail their check; running the defaults\n";
     if (source != config::StoreSource::kDefaults) {
-      cfg.app = with_stored(cfg.app, params->booted());
+      cfg.app = app::with_settings(cfg.app, params->booted());
       if (const char* bad = cfg.app.validate())
         throw FwUsageError(a.param_file + ": the stored parameters give a rejected firmware configuration: " + bad);
     }
@@ -338,8 +325,8 @@ int run(const FwArgs& a) {
   report(*app, *bus, outcome, out.telemetry.mode, out.telemetry.fault);
   if (params) {
     const auto& pc = params->counters();
-    std::printf("twip-fw: parameters: answered %u, refused %u, malformed %u%s\n", pc.answered, pc.refused, pc.malformed,
-                params->restart_needed() ? "; committed changes run from the next start" : "");
+    std::printf("twip-fw: parameters: answered %u, refused %u, malformed %u; sets applied %u, not applied %u\n",
+                pc.answered, pc.refused, pc.malformed, app->counters().params_applied, app->counters().params_not_applied);
     if (!flash->last_error().empty()) std::cerr << "twip-fw: warning: " << flash->last_error() << "\n";
   }
   std::fflush(stdout);

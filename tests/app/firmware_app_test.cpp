@@ -356,12 +356,12 @@ TEST_CASE("GIVEN the robot driven by drive frames WHEN the frames stop THEN the 
   CHECK(st.tick(&f).telemetry.mode == Mode::kBalance);
 }
 
-TEST_CASE("GIVEN the app serving parameters WHEN a host sets one in STANDBY and in BALANCE THEN STANDBY commits it for the next boot and BALANCE refuses it; the status says where the set came from") {
+TEST_CASE("GIVEN the app serving parameters WHEN a host commits a set in STANDBY THEN that tick runs it (the loop starts over in BOOT, the drivers armed again); WHEN balancing THEN a set is refused and changes nothing") {
   FakeFlash flash(2, 256);
   config::FirmwareConfig defaults;
   config::ParamServer server(flash, defaults);
   REQUIRE(server.boot() == config::StoreSource::kDefaults);
-  Stand st(config::firmware_app_params(server.booted(), ControlLoop::kDefaultDt));
+  Stand st(app::with_settings(app::FirmwareAppParams{}, server.booted()));
   st.fw.serve_params(server);
   until_ready(st);
   const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
@@ -371,15 +371,32 @@ TEST_CASE("GIVEN the app serving parameters WHEN a host sets one in STANDBY and 
   // WHEN set + commit arrive in STANDBY
   request(protocol::ParamOp::kSet, 1, tilt, 0.7f);
   request(protocol::ParamOp::kCommit, 2, 0, 0.0f);
-  st.tick();
+  REQUIRE(st.fw.params().loop.supervisor.tilt_limit_rad == 0.8f);
+  const ControlOutput applied = st.tick();
   REQUIRE(st.answers.size() == 2);
   CHECK(st.answers[0].reason == protocol::ParamReason::kOk);
   CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
   CHECK(st.answers[1].seq == 2);
   CHECK(server.running().tilt_limit_rad == 0.7f);
+  // THEN that tick runs the new set, from BOOT, with zero torque
+  CHECK(applied.telemetry.mode == Mode::kBoot);
+  CHECK_FALSE(applied.actuator.enable);
+  CHECK(st.fw.params().loop.supervisor.tilt_limit_rad == 0.7f);
+  CHECK(st.fw.counters().params_applied == 1u);
+  CHECK_FALSE(server.unapplied());
+  st.node.drain();
+  CHECK(st.node.armed());  // the drivers back in closed loop
+  // AND the BOOT ticks of the rebuilt loop still take a save (they count as STANDBY)
+  st.answers.clear();
+  request(protocol::ParamOp::kSave, 5, 0, 0.0f);
+  CHECK(st.tick().telemetry.mode == Mode::kBoot);
+  REQUIRE(st.answers.size() == 1);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kOk);
   for (int i = 0; i < 10; ++i) st.tick();  // a status frame
-  CHECK(st.status.restart_needed);
+  CHECK_FALSE(st.status.params_unapplied);
   CHECK(st.status.config_source == 0);
+  // AND the IMU calibration runs again before the robot may arm
+  until_ready(st);
   // WHEN the robot balances and a set arrives
   const hal::CanFrame arm = operator_frame(0, protocol::OperatorRequest::kArm);
   REQUIRE(st.tick(&arm).telemetry.mode == Mode::kBalance);
@@ -394,6 +411,8 @@ TEST_CASE("GIVEN the app serving parameters WHEN a host sets one in STANDBY and 
   CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
   CHECK(st.answers[1].value == 0.7f);
   CHECK(server.running().tilt_limit_rad == 0.7f);
+  CHECK(st.fw.params().loop.supervisor.tilt_limit_rad == 0.7f);
+  CHECK(st.fw.counters().params_applied == 1u);
   CHECK(st.fw.counters().unknown_frames == 0u);
   CHECK(st.fw.counters().param_answers_lost == 0u);
 }

@@ -63,7 +63,7 @@ TEST_CASE("GIVEN an empty store WHEN the server boots THEN it runs the defaults 
   CHECK(s.source() == StoreSource::kDefaults);
   CHECK_FALSE(s.stored_rejected());
   CHECK(get(s, "robot.m_b") == 30.0f);
-  CHECK_FALSE(s.restart_needed());
+  CHECK_FALSE(s.unapplied());
   // AND info names the table: its field count and schema
   const ParamResponse info = ask(s, ParamOp::kInfo);
   CHECK(info.reason == ParamReason::kOk);
@@ -79,16 +79,18 @@ TEST_CASE("GIVEN STANDBY WHEN a value is set, committed and saved THEN the next 
     s.boot();
     CHECK(set(s, "supervisor.tilt_limit", 0.7f) == ParamReason::kOk);
     CHECK(get(s, "supervisor.tilt_limit") == 0.7f);
-    // THEN it runs only after a restart: the booted set is unchanged
+    // THEN it is a new revision, unapplied until the app says it runs it
     CHECK(s.booted().tilt_limit_rad == 0.8f);
-    CHECK(s.restart_needed());
+    CHECK(s.unapplied());
+    s.applied(s.revision());
+    CHECK_FALSE(s.unapplied());
     CHECK(ask(s, ParamOp::kSave).reason == ParamReason::kOk);
   }
   ParamServer again(flash, FirmwareConfig{});
   CHECK(again.boot() == StoreSource::kSectorA);
   CHECK(again.booted().tilt_limit_rad == 0.7f);
   CHECK(get(again, "supervisor.tilt_limit") == 0.7f);
-  CHECK_FALSE(again.restart_needed());
+  CHECK_FALSE(again.unapplied());
   // AND a second save goes to the other sector, the newer copy
   CHECK(set(again, "supervisor.tilt_limit", 0.6f) == ParamReason::kOk);
   CHECK(ask(again, ParamOp::kSave).reason == ParamReason::kOk);
@@ -145,6 +147,7 @@ TEST_CASE("GIVEN staged fields WHEN the whole does not hold together THEN commit
   FakeFlash flash(2, kSectorWords);
   ParamServer s(flash, FirmwareConfig{});
   s.boot();
+  const uint32_t revision = s.revision();
   // a surface singular near upright for this robot (firmware_config_test): each field in range
   REQUIRE(ask(s, ParamOp::kSet, "gains.c2", 1.0f).reason == ParamReason::kOk);
   CHECK(s.staged());
@@ -154,6 +157,8 @@ TEST_CASE("GIVEN staged fields WHEN the whole does not hold together THEN commit
   CHECK(r.index == index_of("gains.c2"));
   CHECK(r.value == FirmwareConfig{}.gains.surface.c2);  // the running value
   CHECK(ParamServer::same(s.running(), FirmwareConfig{}));
+  CHECK(s.revision() == revision);  // nothing for the app to apply
+  CHECK_FALSE(s.unapplied());
   // AND the refused fields are dropped: the next commit has nothing of them
   CHECK_FALSE(s.staged());
   CHECK(set(s, "motor.torque_limit", 12.0f) == ParamReason::kOk);
@@ -192,8 +197,10 @@ TEST_CASE("GIVEN a changed running set WHEN reset THEN the defaults run again; t
   s.boot();
   REQUIRE(set(s, "imu.height", 0.2f) == ParamReason::kOk);
   REQUIRE(ask(s, ParamOp::kSave).reason == ParamReason::kOk);
+  const uint32_t revision = s.revision();
   CHECK(ask(s, ParamOp::kReset).reason == ParamReason::kOk);
   CHECK(get(s, "imu.height") == 0.1f);
+  CHECK(s.revision() == revision + 1);
   ParamServer after(flash, defaults);
   after.boot();
   CHECK(after.booted().imu_height_m == 0.2f);

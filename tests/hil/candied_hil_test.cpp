@@ -155,7 +155,7 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
                        {"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Disarming", b(t.disarming)},
                        {"Arm_Ready", b(t.arm_ready)},       {"Link_Fresh", b(t.link_fresh)},
                        {"Config_Invalid", b(t.config_error != 0)}, {"Config_Source", t.config_source},
-                       {"Restart_Needed", b(t.restart_needed)}, {"Config_Error", t.config_error}};
+                       {"Params_Unapplied", b(t.params_unapplied)}, {"Config_Error", t.config_error}};
       });
     case p::kParamRequestId:
       return take(p::decode_param_request(f), [](const p::ParamRequest& r) {

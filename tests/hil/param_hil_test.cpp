@@ -115,7 +115,7 @@ TEST_CASE("GIVEN twip-fw with a parameter file in lockstep HIL WHEN twip-param s
   REQUIRE_MESSAGE(one.fw->err_has("parameters: defaults of " + params, 10s), one.fw->err());
   REQUIRE(wait_mode(one, twip::Mode::kStandby, status));
   CHECK(status.config_source == 0);  // compiled-in (here: the scenario's) defaults
-  CHECK_FALSE(status.restart_needed);
+  CHECK_FALSE(status.params_unapplied);
   Result r = twip_param(one, {"get", "supervisor.tilt_limit"});
   CHECK(r.code == 0);
   CHECK(r.out == "0.8\n");
@@ -141,9 +141,11 @@ TEST_CASE("GIVEN twip-fw with a parameter file in lockstep HIL WHEN twip-param s
   CHECK(r.out.find("\nm_b = 26.293  #") != std::string::npos);  // the refused value changed nothing
   CHECK(r.out.find("\nc2 = 6.0  #") != std::string::npos);
   REQUIRE(wait_mode(one, twip::Mode::kStandby, status));
-  CHECK(status.restart_needed);  // committed, runs from the next start
+  CHECK_FALSE(status.params_unapplied);  // the committed set runs at once (STANDBY)
   stop(one);
+  // THEN the one set committed was applied: 2 refusals, 1 set rebuilt from
   CHECK(one.fw->out().find("twip-fw: parameters: answered") != std::string::npos);
+  CHECK(one.fw->out().find("refused 2, malformed 0; sets applied 1, not applied 0") != std::string::npos);
 
   // WHEN twip-fw restarts on the same file, and this time the robot is armed
   Rig two = start(scenario, params, true);
@@ -154,7 +156,7 @@ TEST_CASE("GIVEN twip-fw with a parameter file in lockstep HIL WHEN twip-param s
   CHECK(r.out == "0.7\n");
   REQUIRE(wait_mode(two, twip::Mode::kBalance, status));
   CHECK(status.config_source == 1);
-  CHECK_FALSE(status.restart_needed);
+  CHECK_FALSE(status.params_unapplied);
   // AND while balancing a set is refused and changes nothing
   r = twip_param(two, {"set", "supervisor.tilt_limit", "0.6"});
   CHECK(r.code == 4);
@@ -164,5 +166,6 @@ TEST_CASE("GIVEN twip-fw with a parameter file in lockstep HIL WHEN twip-param s
   r = twip_param(two, {"get", "supervisor.tilt_limit"});
   CHECK(r.out == "0.7\n");
   stop(two);
+  CHECK(two.fw->out().find("sets applied 0, not applied 0") != std::string::npos);
   std::filesystem::remove_all(dir);
 }

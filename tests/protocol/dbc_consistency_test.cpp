@@ -117,10 +117,10 @@ std::vector<Sample> all_samples() {
   st.link_fresh = true;
   st.config_error = 2;
   st.config_source = 2;
-  st.restart_needed = true;
+  st.params_unapplied = true;
   v.push_back({encode_telemetry_status(st),
                {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 1},
-                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Source", 2}, {"Restart_Needed", 1},
+                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Source", 2}, {"Params_Unapplied", 1},
                 {"Config_Error", 2}}});
   v.push_back({encode_param_request(ParamRequest{ParamOp::kSet, 200, 513, -31.5f}),
                {{"Op", 3}, {"Seq", 200}, {"Index", 513}, {"Value", -31.5}}});

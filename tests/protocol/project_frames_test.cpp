@@ -136,14 +136,14 @@ TEST_CASE("the operator status and link frames match hand-built bytes; the headi
   // the config source in bits 4-5, restart needed in bit 6
   st = TelemetryStatus{};
   st.config_source = 2;  // store sector B
-  st.restart_needed = true;
+  st.params_unapplied = true;
   CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 60 00");
   const auto src = decode_telemetry_status(encode_telemetry_status(st));
   REQUIRE(src.ok());
   CHECK(src.value.config_source == 2);
-  CHECK(src.value.restart_needed);
+  CHECK(src.value.params_unapplied);
   st.config_source = 1;
-  st.restart_needed = false;
+  st.params_unapplied = false;
   CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 10 00");
 
   CHECK(hex(encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300})) == "FF FF 03 00 01 02 07 FF");
