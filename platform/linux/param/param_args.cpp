@@ -15,7 +15,7 @@ const char* param_usage() {
          "  load FILE         set every parameter FILE gives, then commit them as one (save keeps them)\n"
          "  --bus             socketcan:IFNAME | udp:HOST:PORT[,peer=HOST:PORT] | slcan:DEVICE\n"
          "                    (default udp:127.0.0.1:0,peer=127.0.0.1:11899, twip-plant's --operator port)\n"
-         "changes apply at the firmware's next start; set, save, reset and load only in STANDBY\n"
+         "a committed change runs at once (the loop starts over); set, save, reset and load only in STANDBY\n"
          "exit: 0 done, 2 bad input, 3 no answer, 4 refused by the firmware (its reason on stderr)\n";
 }
 

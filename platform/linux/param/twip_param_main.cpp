@@ -133,7 +133,7 @@ int run(const ParamArgs& a) {
       const ParamResponse staged = must(c.request(ParamOp::kSet, index_of(*f), value), what);
       must(c.request(ParamOp::kCommit), what);
       const std::string unit = std::string(f->unit) == "-" ? "" : std::string(" ") + f->unit;
-      std::printf("twip-param: %s = %s%s (committed: runs from the next start; save keeps it)\n", f->name,
+      std::printf("twip-param: %s = %s%s (running; save keeps it)\n", f->name,
                   format_value(*f, staged.value).c_str(), unit.c_str());
       break;
     }
@@ -143,7 +143,7 @@ int run(const ParamArgs& a) {
       break;
     case ParamCommand::kReset:
       must(c.request(ParamOp::kReset), "reset");
-      std::printf("twip-param: the running parameters are the defaults (runs from the next start; save keeps them)\n");
+      std::printf("twip-param: the running parameters are the defaults (save keeps them)\n");
       break;
     case ParamCommand::kDump: {
       const std::vector<float> v = all_values(c);
@@ -157,7 +157,7 @@ int run(const ParamArgs& a) {
              a.file + ": set " + p.name + " " + format_value(p, fv.value));
       }
       must(c.request(ParamOp::kCommit), a.file + ": commit");
-      std::printf("twip-param: %zu parameters from %s committed (runs from the next start; save keeps them)\n",
+      std::printf("twip-param: %zu parameters from %s running (save keeps them)\n",
                   file_values.size(), a.file.c_str());
       break;
     }
