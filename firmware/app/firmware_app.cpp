@@ -31,6 +31,32 @@ FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::Fir
   return p;
 }
 
+config::FirmwareConfig settings_of(const FirmwareAppParams& app) {
+  config::FirmwareConfig c;
+  const float dt = app.loop.dt_s;
+  c.robot = app.loop.slope.robot;
+  c.motor = app.motors.motor;
+  c.torque_limit_nm = app.loop.allocator.max_torque_nm;
+  c.torque_slew_nmps = app.loop.allocator.slew_nmps;
+  c.heartbeat_timeout_s = static_cast<float>(app.motors.heartbeat_timeout_ticks) * dt;
+  c.telemetry_period_s = static_cast<float>(app.telemetry.every_ticks) * dt;
+  c.imu_height_m = app.loop.attitude.imu_height_m;
+  const Supervisor::Params& s = app.loop.supervisor;
+  c.balance_entry_rad = s.balance_entry_rad;
+  c.arm_max_pitch_rate_radps = s.arm_max_pitch_rate_radps;
+  c.arm_max_speed_mps = s.arm_max_speed_mps;
+  c.tilt_limit_rad = s.tilt_limit_rad;
+  c.disarm_hold_s = s.disarm_hold_s;
+  c.controller = app.drive.controller;
+  const Controllers::Params& k = app.loop.controllers;
+  c.gains.lqr = k.lqr.gain;
+  c.gains.surface = {k.smc.c1, k.smc.c2, k.smc.c3};
+  c.gains.smc_rho = k.smc.rho;
+  c.gains.smc_epe_rho = k.smc_epe.smc.rho;
+  c.gains.phi = k.smc.phi;
+  return c;
+}
+
 uint8_t FirmwareAppParams::config_error_code() const {
   const char* bad = validate();
   if (bad == nullptr) return 0;

@@ -76,6 +76,9 @@ struct FirmwareAppParams {
 // the table does not hold (the reference and its targets, the drivers' ODrive generation, the
 // trace, the frame budget, the IMU and encoder checks) stays as `base` has it.
 FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::FirmwareConfig& c);
+// The parameter table's settings of `app` read back (durations as its ticks times dt): what a
+// runner configured otherwise (twip-fw from a scenario) serves as its parameter defaults.
+config::FirmwareConfig settings_of(const FirmwareAppParams& app);
 
 struct FirmwareAppCounters {
   uint32_t ticks = 0;             // step() calls since start

@@ -130,35 +130,6 @@ std::string driver_refusal(const app::FirmwareApp& app) {
   return {};
 }
 
-// The table's settings of the app twip-fw runs without a stored copy (the scenario's, or the
-// compiled-in ones): the parameter server's defaults, what `reset` restores. Read back from
-// the app's Params, so that it is exactly what runs.
-config::FirmwareConfig table_settings(const app::FirmwareAppParams& app) {
-  config::FirmwareConfig c;
-  const float dt = app.loop.dt_s;
-  c.robot = app.loop.slope.robot;
-  c.motor = app.motors.motor;
-  c.torque_limit_nm = app.loop.allocator.max_torque_nm;
-  c.torque_slew_nmps = app.loop.allocator.slew_nmps;
-  c.heartbeat_timeout_s = static_cast<float>(app.motors.heartbeat_timeout_ticks) * dt;
-  c.telemetry_period_s = static_cast<float>(app.telemetry.every_ticks) * dt;
-  c.imu_height_m = app.loop.attitude.imu_height_m;
-  const Supervisor::Params& s = app.loop.supervisor;
-  c.balance_entry_rad = s.balance_entry_rad;
-  c.arm_max_pitch_rate_radps = s.arm_max_pitch_rate_radps;
-  c.arm_max_speed_mps = s.arm_max_speed_mps;
-  c.tilt_limit_rad = s.tilt_limit_rad;
-  c.disarm_hold_s = s.disarm_hold_s;
-  c.controller = app.drive.controller;
-  const Controllers::Params& k = app.loop.controllers;
-  c.gains.lqr = k.lqr.gain;
-  c.gains.surface = {k.smc.c1, k.smc.c2, k.smc.c3};
-  c.gains.smc_rho = k.smc.rho;
-  c.gains.smc_epe_rho = k.smc_epe.smc.rho;
-  c.gains.phi = k.smc.phi;
-  return c;
-}
-
 const char* source_name(config::StoreSource s) {
   switch (s) {
     case config::StoreSource::kSectorA: return "sector A";
@@ -173,7 +144,8 @@ int run(const FwArgs& a) {
   std::optional<FileFlashSectors> flash;
   std::optional<config::ParamServer> params;
   if (!a.param_file.empty()) {
-    const config::FirmwareConfig base = table_settings(cfg.app);
+    // The table's settings of what runs without a stored copy: the server's defaults (reset).
+    const config::FirmwareConfig base = app::settings_of(cfg.app);
     if (const char* bad = config::validate(base))
       throw FwUsageError(std::string("the scenario's settings fail the parameter table's check at ") + bad);
     flash.emplace(a.param_file);

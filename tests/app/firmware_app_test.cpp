@@ -2,6 +2,8 @@
 // plant's bus node on an in-process loopback bus.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "firmware/app/can_imu.hpp"
@@ -423,4 +425,42 @@ TEST_CASE("GIVEN the app without a parameter server WHEN a parameter request arr
   st.tick();
   CHECK(st.answers.empty());
   CHECK(st.fw.counters().unknown_frames == 1u);
+}
+
+TEST_CASE("GIVEN a parameter set WHEN turned into the app's Params and read back THEN every setting is the set's (durations to the tick); what the table does not hold stays the base's") {
+  config::FirmwareConfig c;
+  c.robot.m_b *= 1.2f;
+  c.gains = config::derived_gains_keeping_lqr(c);
+  c.controller = ControllerKind::kLqr;
+  c.motor[0].encoder_cpr = 4096;
+  c.motor[1].encoder_cpr = 4096;
+  c.torque_limit_nm = 12.5f;
+  c.tilt_limit_rad = 0.6f;
+  c.heartbeat_timeout_s = 0.25f;
+  c.imu_height_m = 0.12f;
+  REQUIRE(config::validate(c) == nullptr);
+  app::FirmwareAppParams base;
+  base.drive.reference = ReferenceMode::kPosition;
+  base.drive.target_pos_m = 2.5f;
+  base.motors.generation = protocol::odrive::Generation::k05;
+  base.telemetry.trace = true;
+  const app::FirmwareAppParams p = app::with_settings(base, c);
+  CHECK(p.validate() == nullptr);
+  const config::FirmwareConfig back = app::settings_of(p);
+  for (const config::ParamField& f : config::param_fields()) {
+    CAPTURE(f.name);
+    if (std::string(f.unit) == "s" && std::string(f.name) != "supervisor.disarm_hold") {
+      CHECK(std::abs(f.get(back) - f.get(c)) <= 0.5f * p.loop.dt_s);  // counted in ticks
+    } else {
+      CHECK(f.get(back) == f.get(c));
+    }
+  }
+  // AND read back once more it is a fixed point
+  CHECK(config::ParamServer::same(app::settings_of(app::with_settings(base, back)), back));
+  CHECK(p.drive.controller == ControllerKind::kLqr);
+  CHECK(p.drive.reference == ReferenceMode::kPosition);
+  CHECK(p.drive.target_pos_m == 2.5f);
+  CHECK(p.motors.generation == protocol::odrive::Generation::k05);
+  CHECK(p.telemetry.trace);
+  CHECK(p.loop.odometry.counts_per_rev == 4096);
 }

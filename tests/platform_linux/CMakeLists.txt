@@ -32,3 +32,4 @@ twip_add_test(platform_linux_file_flags_test LABEL unit
                       ${PROJECT_SOURCE_DIR}/platform/linux/plant_args.cpp
               LIBS ${twip_linux_libs} twip_sim)
 target_include_directories(platform_linux_file_flags_test PRIVATE ${PROJECT_SOURCE_DIR})
+twip_add_test(platform_linux_file_flash_test LABEL unit SOURCES file_flash_sectors_test.cpp LIBS ${twip_linux_libs})
