@@ -11,8 +11,10 @@
 #include <cstdint>
 
 #include "firmware/app/firmware_app.hpp"
+#include "firmware/config/param_server.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
+#include "platform/qemu-netduinoplus2/ram_flash_sectors.hpp"
 
 namespace twip::qemu {
 
@@ -39,5 +41,15 @@ inline app::FirmwareAppParams pil_app_params() {
   p.telemetry.trace = true;  // the time master logs the firmware's side from the trace
   return p;
 }
+
+// The image's parameter store and server: RAM-backed (ram_flash_sectors.hpp), two sectors of
+// 64 words (the table's rows and the store's header fit), defaults the table settings of the
+// app's Params (pil_app_params()). The host replay (sim_host/pil) serves the same, so it
+// answers alike.
+struct PilParams {
+  explicit PilParams(const app::FirmwareAppParams& app) : server{flash, app::settings_of(app)} {}
+  RamFlashSectors<2, 64> flash;
+  config::ParamServer server;
+};
 
 }  // namespace twip::qemu

@@ -34,6 +34,7 @@ struct Pil {
   qemu::SysTickClock clock{stm32f4::systick_regs()};
   stm32f4::SlcanCanBus<qemu::UsartSerialPort> bus{port, clock};
   app::FirmwareApp app{bus, qemu::pil_app_params()};
+  qemu::PilParams params{app.params()};
   qemu::TickCostHistogram cost;
 };
 
@@ -81,6 +82,8 @@ int main() {
   ControlOutput out;
   uint32_t silent_us = 0;
   bool first = true;
+  pil.params.server.boot();  // an empty RAM store: the defaults, which the app was built from
+  pil.app.serve_params(pil.params.server);
   pil.app.start();
   for (;;) {
     uint32_t tick = 0;

@@ -65,6 +65,9 @@ TorqueComparison replay_on_host(const std::vector<RecordedFrame>& record) {
   if (const char* bad = params.validate()) throw std::runtime_error(std::string("PIL configuration rejected: ") + bad);
   ReplayBus bus(record);
   app::FirmwareApp firmware(bus, params);
+  qemu::PilParams store{params};  // the image's parameter server, so parameter requests are answered alike
+  store.server.boot();
+  firmware.serve_params(store.server);
   const hal::LoopTiming timing;
   // pil_main.cpp's loop, less the waiting: the record holds every frame the target took.
   firmware.start();

@@ -33,6 +33,9 @@
 #include <string>
 #include <vector>
 
+#include "firmware/config/param_table.hpp"
+#include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "sim_host/bus/bus_run.hpp"
 #include "sim_host/pil/firmware_replay.hpp"
 #include "sim_host/pil/frame_recorder.hpp"
@@ -132,6 +135,7 @@ int run(const Args& a) {
   QemuProcess qemu(q);
   BusRunResult result;
   std::vector<RecordedFrame> record;
+  std::vector<protocol::ParamResponse> param_answers;
   int qemu_status = -1;
   try {
     SlcanSocketBus link(q.socket_path, 10000);
@@ -141,6 +145,19 @@ int run(const Args& a) {
     opt.start_timeout_us = 30000000;
     opt.drive_every_ticks = std::max(1, static_cast<int>(std::lround(0.02 / s.plant.tick_s)));  // 50 Hz
     opt.estop_at_s = a.estop_at_s;
+    // The parameter protocol on the target (its RAM-backed store): info and one get, at tick
+    // 10; the answers are taken from the frames the image sends.
+    const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+    opt.on_tick = [&](uint32_t tick, bool) {
+      if (tick != 10) return;
+      recorder.send(protocol::encode_param_request({protocol::ParamOp::kInfo, 1, 0, 0.0f}));
+      recorder.send(protocol::encode_param_request({protocol::ParamOp::kGet, 2, tilt, 0.0f}));
+    };
+    opt.tap = [&](const hal::CanFrame& f) {
+      if (f.extended || f.id != protocol::kParamResponseId) return;
+      const auto d = protocol::decode_param_response(f);
+      if (d.ok()) param_answers.push_back(d.value);
+    };
     RunLog log(log_path);
     result = run_on_bus(s, recorder, opt, &log);
     log.close();
@@ -183,7 +200,18 @@ int run(const Args& a) {
     std::printf("twip-pil: e-stop at %.3f s: the next tick's torques zero %s, %zu nonzero after, both axes idle %s: %s\n",
                 a.estop_at_s, op.estop_next_tick_zero ? "yes" : "NO", op.nonzero_after_estop,
                 op.idled_after_estop ? "yes" : "NO", estop_ok ? "ok" : "FAILED");
-  const bool pass = powerup_ok && (estop ? estop_ok : balanced) && result.firmware_idled && qemu_status == 0 && torques_ok;
+  const bool params_ok = param_answers.size() == 2 && param_answers[0].reason == protocol::ParamReason::kOk &&
+                         param_answers[0].index == config::param_fields().size() &&
+                         param_answers[0].value == static_cast<float>(config::table_schema()) &&
+                         param_answers[1].reason == protocol::ParamReason::kOk &&
+                         param_answers[1].value == config::FirmwareConfig{}.tilt_limit_rad;
+  std::printf("twip-pil: parameters (RAM store): %zu answers; info %u fields, schema 0x%04X; get supervisor.tilt_limit "
+              "= %g: %s\n",
+              param_answers.size(), param_answers.empty() ? 0u : static_cast<unsigned>(param_answers[0].index),
+              param_answers.empty() ? 0u : static_cast<unsigned>(param_answers[0].value),
+              param_answers.size() < 2 ? -1.0 : static_cast<double>(param_answers[1].value), params_ok ? "ok" : "FAILED");
+  const bool pass = powerup_ok && (estop ? estop_ok : balanced) && result.firmware_idled && qemu_status == 0 &&
+                    torques_ok && params_ok;
   std::printf("twip-pil: %s\n", pass ? "PASS" : "FAIL");
   if (a.log.empty()) std::filesystem::remove_all(dir);
   else std::filesystem::remove(q.socket_path);
