@@ -84,7 +84,11 @@ twip_target_test(target_protocol_tests
   SOURCES ${tests_dir}/protocol/odrive_cansimple_test.cpp
           ${tests_dir}/protocol/motor_mapping_test.cpp
           ${tests_dir}/protocol/project_frames_test.cpp
+          ${tests_dir}/protocol/param_frames_test.cpp
           ${tests_dir}/pil/slcan_codec_test.cpp
           ${tests_dir}/pil/slcan_line_reader_test.cpp
           ${tests_dir}/pil/slcan_can_bus_test.cpp
   LIBS twip_slcan)
+# The parameter server (commit's whole-config check, the store's payload) on the target's floats.
+twip_target_test(target_config_tests
+  SOURCES ${tests_dir}/config/param_server_test.cpp)
