@@ -7,6 +7,7 @@
 #include "firmware/protocol/can_id_map.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 
@@ -396,6 +397,9 @@ bool PlantBusNode::take_trace(const hal::CanFrame& frame) {
     }
     case protocol::kTelemetryLinkId:
       ok = protocol::decode_telemetry_link(frame).ok();
+      break;
+    case protocol::kParamResponseId:  // the firmware answering a parameter host (twip-param)
+      ok = protocol::decode_param_response(frame).ok();
       break;
     default:
       return false;

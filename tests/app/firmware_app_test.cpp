@@ -417,6 +417,7 @@ TEST_CASE("GIVEN the app serving parameters WHEN a host commits a set in STANDBY
   CHECK(st.fw.counters().params_applied == 1u);
   CHECK(st.fw.counters().unknown_frames == 0u);
   CHECK(st.fw.counters().param_answers_lost == 0u);
+X
 }
 
 TEST_CASE("GIVEN the app without a parameter server WHEN a parameter request arrives THEN it is counted as unknown and not answered") {
