@@ -417,7 +417,8 @@ TEST_CASE("GIVEN the app serving parameters WHEN a host commits a set in STANDBY
   CHECK(st.fw.counters().params_applied == 1u);
   CHECK(st.fw.counters().unknown_frames == 0u);
   CHECK(st.fw.counters().param_answers_lost == 0u);
-X
+  // the plant node takes the firmware's 5 answers; the operator's 5 requests are not its frames
+  CHECK(st.node.counters().unknown_frames == 5u);
 }
 
 TEST_CASE("GIVEN the app without a parameter server WHEN a parameter request arrives THEN it is counted as unknown and not answered") {
