@@ -13,6 +13,7 @@
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/config/firmware_config.hpp"
 #include "firmware/config/param_server.hpp"
+#include "firmware/config/param_table.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
@@ -154,7 +155,16 @@ int run(const FwArgs& a) {
     if (params->stored_rejected())
       std::cerr << "twip-fw: warning: " << a.param_file << ": the stored parameters fail their check; running the defaults\n";
     if (source != config::StoreSource::kDefaults) {
+      const ControllerKind asked = cfg.app.drive.controller;
       cfg.app = app::with_settings(cfg.app, params->booted());
+      if (a.controller && cfg.app.drive.controller != asked) {
+        const config::ParamField& kind = *config::find_field("controller.kind");
+        std::string_view stored, given;
+        config::choice_name(kind, kind.get(params->booted()), stored);
+        config::choice_name(kind, static_cast<float>(static_cast<uint8_t>(asked)), given);
+        std::cerr << "twip-fw: warning: " << a.param_file << " holds controller.kind " << stored
+                  << ", which replaces --controller " << given << "\n";
+      }
       if (const char* bad = cfg.app.validate())
         throw FwUsageError(a.param_file + ": the stored parameters give a rejected firmware configuration: " + bad);
     }
