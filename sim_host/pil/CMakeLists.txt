@@ -12,5 +12,5 @@ target_link_libraries(twip_pil_host PUBLIC twip_sim)
 twip_warnings(twip_pil_host)
 
 add_executable(twip-pil main.cpp)
-target_link_libraries(twip-pil PRIVATE twip_pil_host)
+target_link_libraries(twip-pil PRIVATE twip_pil_host twip_platform_linux)  # --params: any bus URL
 twip_warnings(twip-pil)

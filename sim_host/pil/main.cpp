@@ -8,11 +8,16 @@
 //
 //   twip-pil --image twip-pil-qemu.elf --scenario paper-piecewise.toml --duration 3
 //            [--qemu qemu-system-arm] [--no-icount] [--log run.csv] [--tolerance 1e-4]
-//            [--estop-at S]
+//            [--estop-at S] [--params URL]
 //
 // The operator is the plant's side too, in drive-command frames over SLCAN: arm once the
 // image reports STANDBY, then the scenario's speed at 50 Hz (the image follows the remote
 // reference), and with --estop-at an e-stop S seconds after release, held to the end.
+//
+// --params URL (a bus URL, platform/linux/can_bus_url.hpp) relays a parameter host's link
+// (twip-param) to the image: its parameter requests go out at the start of the next tick, the
+// image's parameter answers come back. A committed set restarts the image's loop (BOOT), as
+// on every runner; the run's checks then judge what the robot did.
 //
 // Exit 0: no torque before the arm press; the robot did not fall, the firmware balanced to
 // the end (with --estop-at: the e-stop tick's torques were zero and both axes idled) and
@@ -29,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +42,7 @@
 #include "firmware/config/param_table.hpp"
 #include "firmware/protocol/can_id_map.hpp"
 #include "firmware/protocol/param_frames.hpp"
+#include "platform/linux/can_bus_url.hpp"
 #include "sim_host/bus/bus_run.hpp"
 #include "sim_host/pil/firmware_replay.hpp"
 #include "sim_host/pil/frame_recorder.hpp"
@@ -57,6 +64,7 @@ struct Args {
   double tolerance_nm = 1e-4;
   double estop_at_s = -1.0;  // < 0: no e-stop
   bool icount = true;
+  std::string params_bus;  // --params URL: relay twip-param to the image
 };
 
 struct UsageError : std::runtime_error {
@@ -85,6 +93,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--tolerance") a.tolerance_nm = number(value());
     else if (k == "--estop-at") a.estop_at_s = number(value());
     else if (k == "--no-icount") a.icount = false;
+    else if (k == "--params") a.params_bus = value();
     else throw UsageError("unknown option " + k);
   }
   if (a.image.empty() || a.scenario.empty()) throw UsageError("--image and --scenario are required");
@@ -147,16 +156,31 @@ int run(const Args& a) {
     opt.estop_at_s = a.estop_at_s;
     // The parameter protocol on the target (its RAM-backed store): info and one get, at tick
     // 10; the answers are taken from the frames the image sends.
+    // Its seqs (0xF1, 0xF2) tell its answers from a relayed host's.
     const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+    std::unique_ptr<platform::CanBackend> params_bus;
+    if (!a.params_bus.empty()) {
+      params_bus = platform::open_can_bus(a.params_bus);
+      auto* udp = dynamic_cast<platform::UdpCanBus*>(params_bus.get());
+      std::printf("twip-pil: parameters relayed from %s%s\n", params_bus->describe().c_str(),
+                  udp ? (" port " + std::to_string(udp->local_port())).c_str() : "");
+      std::fflush(stdout);
+    }
     opt.on_tick = [&](uint32_t tick, bool) {
-      if (tick != 10) return;
-      recorder.send(protocol::encode_param_request({protocol::ParamOp::kInfo, 1, 0, 0.0f}));
-      recorder.send(protocol::encode_param_request({protocol::ParamOp::kGet, 2, tilt, 0.0f}));
+      if (tick == 10) {
+        recorder.send(protocol::encode_param_request({protocol::ParamOp::kInfo, 0xF1, 0, 0.0f}));
+        recorder.send(protocol::encode_param_request({protocol::ParamOp::kGet, 0xF2, tilt, 0.0f}));
+      }
+      hal::CanFrame f;
+      while (params_bus && params_bus->receive(f, 0) == hal::CanResult::kOk) {
+        if (!f.extended && f.id == protocol::kParamRequestId) recorder.send(f);  // only parameter requests
+      }
     };
     opt.tap = [&](const hal::CanFrame& f) {
       if (f.extended || f.id != protocol::kParamResponseId) return;
+      if (params_bus) params_bus->send(f);
       const auto d = protocol::decode_param_response(f);
-      if (d.ok()) param_answers.push_back(d.value);
+      if (d.ok() && (d.value.seq == 0xF1 || d.value.seq == 0xF2)) param_answers.push_back(d.value);
     };
     RunLog log(log_path);
     result = run_on_bus(s, recorder, opt, &log);
