@@ -9,6 +9,14 @@
 // lockstep it calls wait_sync() and steps once per SYNC. A frame that fails to decode, or
 // carries an id nobody here listens to, is counted and dropped.
 //
+// With a parameter server attached (serve_params), requests at the parameter protocol's id
+// are answered on the bus (firmware/config/param_server.hpp): changes only while the last
+// tick was STANDBY with the torque off. A committed set is applied at the start of the next
+// tick: every component the parameter table configures (loop, drivers, encoder check,
+// telemetry) is built again from it (with_settings), the loop starts over in BOOT (the IMU
+// calibration runs again; those BOOT ticks count as STANDBY for the parameters) and the
+// drivers are armed again, holding zero torque.
+//
 // The parameters are validated at construction. A configuration that fails never runs the
 // control loop: every tick reports FAULT (kConfigInvalid) with config_error() naming the bad
 // part, keeps the drivers idle, and can never arm.
@@ -19,6 +27,7 @@
 //   app.stop();                                   // zero torque, drivers idle
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 
 #include "firmware/app/can_imu.hpp"
@@ -27,6 +36,7 @@
 #include "firmware/app/encoder_monitor.hpp"
 #include "firmware/app/imu_plausibility.hpp"
 #include "firmware/app/operator_link.hpp"
+#include "firmware/config/param_server.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/loop/control_loop.hpp"
 #include "firmware/protocol/can_id_map.hpp"
@@ -65,6 +75,14 @@ struct FirmwareAppParams {
   }
 };
 
+// `base` with every setting of the parameter table taken from `c` (firmware_app_params): what
+// the table does not hold (the reference and its targets, the drivers' ODrive generation, the
+// trace, the frame budget, the IMU and encoder checks) stays as `base` has it.
+FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::FirmwareConfig& c);
+// The parameter table's settings of `app` read back (durations as its ticks times dt): what a
+// runner configured otherwise (twip-fw from a scenario) serves as its parameter defaults.
+config::FirmwareConfig settings_of(const FirmwareAppParams& app);
+
 struct FirmwareAppCounters {
   uint32_t ticks = 0;             // step() calls since start
   uint32_t malformed_frames = 0;  // a known id whose payload the decoder rejected
@@ -73,6 +91,9 @@ struct FirmwareAppCounters {
   uint32_t drain_limited = 0;     // ticks whose drain() stopped at max_frames_per_tick
   uint32_t repeated_syncs = 0;    // a SYNC of the same tick as the last one (duplicated): ignored
   uint32_t idle_resent = 0;       // FAULT sent idle again: a driver still reported closed loop
+  uint32_t param_answers_lost = 0;  // parameter answers the bus refused to send
+  uint32_t params_applied = 0;      // committed parameter sets the app was rebuilt from
+  uint32_t params_not_applied = 0;  // committed sets whose derived Params failed validate() (not run)
 };
 
 enum class SyncWait : uint8_t {
@@ -106,6 +127,11 @@ class FirmwareAppT {
   void start() {
     if (config_error_ == nullptr) motors_.arm();
   }
+  // Answer the parameter protocol from `server` (statically allocated by the platform, booted
+  // before this app was built from its booted() set, with_settings). Without one, its frames
+  // count as unknown.
+  void serve_params(config::ParamServer& server) { param_server_ = &server; }
+
   // The time master sent NMT Stop (to all nodes or ours): the run is over.
   bool stop_requested() const { return stop_requested_; }
   // Both drivers beat recently, without error, in closed loop (as of the last step()).
@@ -148,6 +174,10 @@ class FirmwareAppT {
   // One control tick on what has been taken since the previous one. `timing` is the
   // previous tick's (telemetry); `overrun` is fed to the supervisor.
   ControlOutput step(const hal::LoopTiming& timing, bool overrun) {
+    if (param_server_ != nullptr && in_standby_ && param_server_->unapplied() &&
+        param_server_->revision() != refused_revision_) {
+      apply_params();
+    }
     silent_ticks_ = frames_since_step_ == 0 ? silent_ticks_ + 1u : 0u;
     frames_since_step_ = 0;
     SensorFrame frame;
@@ -185,11 +215,19 @@ class FirmwareAppT {
       motors_.arm();
       fault_idled_ = false;
     }
+    // The BOOT ticks of a loop rebuilt from STANDBY by apply_params() count as STANDBY: the
+    // host's next request (a save) need not wait for them.
+    if (out.telemetry.mode != Mode::kBoot) restarting_ = false;
+    in_standby_ = !out.actuator.enable &&
+                  (out.telemetry.mode == Mode::kStandby || (restarting_ && out.telemetry.mode == Mode::kBoot));
     telemetry_.publish(counters_.ticks, out, timing);
     telemetry_.publish_status(counters_.ticks, status(out));
     ++counters_.ticks;
     return out;
   }
+
+  // The parameters the app runs (those it was built with, or the last set it applied).
+  const FirmwareAppParams& params() const { return params_; }
 
   // The configured part of the following ticks' Command (FirmwareAppParams::drive), for a
   // simulator's scripted yaw-rate target and oracle slope; the board keeps the one it started with.
@@ -224,6 +262,10 @@ class FirmwareAppT {
     s.arm_ready = t.arm_ready;
     s.link_fresh = link_.fresh();
     s.config_error = config_error_code_;
+    if (param_server_ != nullptr) {
+      s.config_source = static_cast<uint8_t>(param_server_->source());
+      s.params_unapplied = param_server_->unapplied();
+    }
     const OperatorLinkCounters& c = link_.counters();
     s.link.bad_checksum = c.bad_checksum;
     s.link.out_of_range = c.out_of_range;
@@ -231,6 +273,33 @@ class FirmwareAppT {
     s.link.repeated_counter = c.repeated_counter;
     s.link.skipped_counter = c.skipped_counter;
     return s;
+  }
+
+  // The parameter server's running set, in place of the table's settings (STANDBY, torque
+  // off). Not inlined: its Params stay off step()'s frame on the control path.
+  [[gnu::noinline]] void apply_params() {
+    const uint32_t revision = param_server_->revision();
+    const FirmwareAppParams p = with_settings(params_, param_server_->running());
+    if (p.validate() != nullptr) {
+      refused_revision_ = revision;  // not retried every tick; the status keeps saying unapplied
+      ++counters_.params_not_applied;
+      return;
+    }
+    params_ = p;
+    config_error_ = nullptr;
+    config_error_code_ = 0;
+    std::destroy_at(&loop_);
+    std::construct_at(&loop_, params_.loop);
+    std::destroy_at(&motors_);
+    std::construct_at(&motors_, bus_, params_.motors);
+    std::destroy_at(&encoder_check_);
+    std::construct_at(&encoder_check_, params_.encoder_check());
+    std::destroy_at(&telemetry_);
+    std::construct_at(&telemetry_, bus_, params_.telemetry);
+    motors_.arm();
+    restarting_ = true;
+    param_server_->applied(revision);
+    ++counters_.params_applied;
   }
 
   // true for a SYNC (its tick in `tick`).
@@ -266,6 +335,12 @@ class FirmwareAppT {
       last_sync_ = sync.value.tick;
       tick = sync.value.tick;
       return true;
+    }
+    if (!frame.extended && frame.id == protocol::kParamRequestId && param_server_ != nullptr) {
+      hal::CanFrame answer;
+      if (param_server_->handle(frame, in_standby_, answer) && bus_.send(answer) != hal::CanResult::kOk)
+        ++counters_.param_answers_lost;
+      return false;
     }
     if (!frame.extended && frame.id == protocol::kDriveCommandId) {
       link_.accept(frame);  // OperatorLink counts its own rejections
@@ -306,6 +381,10 @@ class FirmwareAppT {
   uint32_t overrun_pending_ = 0;  // skipped ticks still to report as overruns
   uint32_t frames_since_step_ = 0;
   uint32_t silent_ticks_ = 0;
+  config::ParamServer* param_server_ = nullptr;
+  bool in_standby_ = false;  // the last tick was STANDBY with the torque off: parameters may change
+  bool restarting_ = false;  // the loop is in the BOOT ticks after apply_params()
+  uint32_t refused_revision_ = UINT32_MAX;  // a parameter revision whose Params failed validate()
 };
 
 // The app on a bus that carries the IMU too (twip-fw, the PIL image).

@@ -1,7 +1,7 @@
 # Configuration: FirmwareConfig and its parameter table (every settable field once), the
 # configuration an image is built with (a header generated from a robot file), and the
 # two-copy flash parameter store that keeps it across power cycles.
-target_sources(twip_firmware PRIVATE firmware_config.cpp param_table.cpp compiled_config.cpp param_store.cpp)
+target_sources(twip_firmware PRIVATE firmware_config.cpp param_table.cpp compiled_config.cpp param_store.cpp param_server.cpp)
 set(TWIP_ROBOT_HEADER "${PROJECT_SOURCE_DIR}/firmware/config/generated/wip_bot.hpp" CACHE FILEPATH
     "Generated robot header (twip-robot-header) an image is built with")
 if(NOT EXISTS "${TWIP_ROBOT_HEADER}")

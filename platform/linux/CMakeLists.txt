@@ -6,6 +6,7 @@ add_library(twip_platform_linux STATIC
   can_bus_url.cpp
   candump_log.cpp
   cannelloni_codec.cpp
+  file_flash_sectors.cpp
   loopback_can_bus.cpp
   socketcan_can_bus.cpp
   socketcan_error_frame.cpp
@@ -33,3 +34,4 @@ add_executable(twip-plant twip_plant_main.cpp plant_args.cpp)
 target_link_libraries(twip-plant PRIVATE twip_platform_linux twip_platform_linux_rt twip_sim)
 twip_warnings(twip-plant)
 add_subdirectory(teleop)
+add_subdirectory(param)

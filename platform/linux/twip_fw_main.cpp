@@ -12,9 +12,12 @@
 
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/config/firmware_config.hpp"
+#include "firmware/config/param_server.hpp"
+#include "firmware/config/param_table.hpp"
 #include "platform/linux/can_bus_url.hpp"
 #include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
+#include "platform/linux/file_flash_sectors.hpp"
 #include "platform/linux/fw_args.hpp"
 #include "platform/linux/fw_log.hpp"
 #include "platform/linux/rt_clock.hpp"
@@ -44,6 +47,7 @@ void install_signals() {
 }
 
 struct Config {
+  config::FirmwareConfig settings{};  // what `app` was derived from: the parameter defaults
   app::FirmwareAppParams app{};  // app.drive: controller and reference; the operator arms over the bus
   double tick_s = 0.001;
 };
@@ -72,6 +76,7 @@ Config configure(const FwArgs& a) {
     fc = p.config;
     drive = p.command;
   }
+  c.settings = fc;
   c.app = config::firmware_app_params(fc, dt);  // every duration in ticks of this rate
   c.app.drive = drive;
   if (a.speed_mps) c.app.drive.target_speed_mps = static_cast<float>(*a.speed_mps);
@@ -126,8 +131,46 @@ std::string driver_refusal(const app::FirmwareApp& app) {
   return {};
 }
 
+const char* source_name(config::StoreSource s) {
+  switch (s) {
+    case config::StoreSource::kSectorA: return "sector A";
+    case config::StoreSource::kSectorB: return "sector B";
+    case config::StoreSource::kDefaults: break;
+  }
+  return "defaults";
+}
+
 int run(const FwArgs& a) {
-  const Config cfg = configure(a);
+  Config cfg = configure(a);
+  std::optional<FileFlashSectors> flash;
+  std::optional<config::ParamServer> params;
+  if (!a.param_file.empty()) {
+    // The table's settings of what runs without a stored copy: the server's defaults (reset).
+    config::FirmwareConfig base = cfg.settings;
+    base.controller = cfg.app.drive.controller;  // --controller or the scenario's
+    if (const char* bad = config::validate(base))
+      throw FwUsageError(std::string("the scenario's settings fail the parameter table's check at ") + bad);
+    flash.emplace(a.param_file);
+    params.emplace(*flash, base);
+    const config::StoreSource source = params->boot();
+    if (params->stored_rejected())
+      std::cerr << "twip-fw: warning: " << a.param_file << ": the stored parameters fail their check; running the defaults\n";
+    if (source != config::StoreSource::kDefaults) {
+      const ControllerKind asked = cfg.app.drive.controller;
+      cfg.app = app::with_settings(cfg.app, params->booted());
+      if (a.controller && cfg.app.drive.controller != asked) {
+        const config::ParamField& kind = *config::find_field("controller.kind");
+        std::string_view stored, given;
+        config::choice_name(kind, kind.get(params->booted()), stored);
+        config::choice_name(kind, static_cast<float>(static_cast<uint8_t>(asked)), given);
+        std::cerr << "twip-fw: warning: " << a.param_file << " holds controller.kind " << stored
+                  << ", which replaces --controller " << given << "\n";
+      }
+      if (const char* bad = cfg.app.validate())
+        throw FwUsageError(a.param_file + ": the stored parameters give a rejected firmware configuration: " + bad);
+    }
+    std::cerr << "twip-fw: parameters: " << source_name(source) << " of " << a.param_file << "\n";
+  }
   install_signals();
 
   uint64_t sim_time_us = 0;  // lockstep candump clock: the SYNC tick's simulated time
@@ -148,6 +191,7 @@ int run(const FwArgs& a) {
     log.emplace(a.log_file, a.lockstep ? AsyncFileSink::WhenBehind::kWait : AsyncFileSink::WhenBehind::kDrop);
 
   auto app = std::make_unique<app::FirmwareApp>(*bus, cfg.app);
+  if (params) app->serve_params(*params);
   Outcome outcome;
   ControlOutput out;
   hal::LoopTiming timing;
@@ -262,6 +306,12 @@ int run(const FwArgs& a) {
     if (log->write_failed()) std::cerr << "twip-fw: warning: " << a.log_file << ": writing failed (disk full?)\n";
   }
   report(*app, *bus, outcome, out.telemetry.mode, out.telemetry.fault);
+  if (params) {
+    const auto& pc = params->counters();
+    std::printf("twip-fw: parameters: answered %u, refused %u, malformed %u; sets applied %u, not applied %u\n",
+                pc.answered, pc.refused, pc.malformed, app->counters().params_applied, app->counters().params_not_applied);
+    if (!flash->last_error().empty()) std::cerr << "twip-fw: warning: " << flash->last_error() << "\n";
+  }
   std::fflush(stdout);
   return outcome.code;
 }

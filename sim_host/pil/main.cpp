@@ -8,11 +8,16 @@
 //
 //   twip-pil --image twip-pil-qemu.elf --scenario paper-piecewise.toml --duration 3
 //            [--qemu qemu-system-arm] [--no-icount] [--log run.csv] [--tolerance 1e-4]
-//            [--estop-at S]
+//            [--estop-at S] [--params URL]
 //
 // The operator is the plant's side too, in drive-command frames over SLCAN: arm once the
 // image reports STANDBY, then the scenario's speed at 50 Hz (the image follows the remote
 // reference), and with --estop-at an e-stop S seconds after release, held to the end.
+//
+// --params URL (a bus URL, platform/linux/can_bus_url.hpp) relays a parameter host's link
+// (twip-param) to the image: its parameter requests go out at the start of the next tick, the
+// image's parameter answers come back. A committed set restarts the image's loop (BOOT), as
+// on every runner; the run's checks then judge what the robot did.
 //
 // Exit 0: no torque before the arm press; the robot did not fall, the firmware balanced to
 // the end (with --estop-at: the e-stop tick's torques were zero and both axes idled) and
@@ -29,10 +34,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "firmware/config/param_table.hpp"
+#include "firmware/protocol/can_id_map.hpp"
+#include "firmware/protocol/param_frames.hpp"
+#include "platform/linux/can_bus_url.hpp"
 #include "sim_host/bus/bus_run.hpp"
 #include "sim_host/pil/firmware_replay.hpp"
 #include "sim_host/pil/frame_recorder.hpp"
@@ -54,6 +64,7 @@ struct Args {
   double tolerance_nm = 1e-4;
   double estop_at_s = -1.0;  // < 0: no e-stop
   bool icount = true;
+  std::string params_bus;  // --params URL: relay twip-param to the image
 };
 
 struct UsageError : std::runtime_error {
@@ -82,6 +93,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--tolerance") a.tolerance_nm = number(value());
     else if (k == "--estop-at") a.estop_at_s = number(value());
     else if (k == "--no-icount") a.icount = false;
+    else if (k == "--params") a.params_bus = value();
     else throw UsageError("unknown option " + k);
   }
   if (a.image.empty() || a.scenario.empty()) throw UsageError("--image and --scenario are required");
@@ -132,6 +144,7 @@ int run(const Args& a) {
   QemuProcess qemu(q);
   BusRunResult result;
   std::vector<RecordedFrame> record;
+  std::vector<protocol::ParamResponse> param_answers;
   int qemu_status = -1;
   try {
     SlcanSocketBus link(q.socket_path, 10000);
@@ -141,6 +154,34 @@ int run(const Args& a) {
     opt.start_timeout_us = 30000000;
     opt.drive_every_ticks = std::max(1, static_cast<int>(std::lround(0.02 / s.plant.tick_s)));  // 50 Hz
     opt.estop_at_s = a.estop_at_s;
+    // The parameter protocol on the target (its RAM-backed store): info and one get, at tick
+    // 10; the answers are taken from the frames the image sends.
+    // Its seqs (0xF1, 0xF2) tell its answers from a relayed host's.
+    const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+    std::unique_ptr<platform::CanBackend> params_bus;
+    if (!a.params_bus.empty()) {
+      params_bus = platform::open_can_bus(a.params_bus);
+      auto* udp = dynamic_cast<platform::UdpCanBus*>(params_bus.get());
+      std::printf("twip-pil: parameters relayed from %s%s\n", params_bus->describe().c_str(),
+                  udp ? (" port " + std::to_string(udp->local_port())).c_str() : "");
+      std::fflush(stdout);
+    }
+    opt.on_tick = [&](uint32_t tick, bool) {
+      if (tick == 10) {
+        recorder.send(protocol::encode_param_request({protocol::ParamOp::kInfo, 0xF1, 0, 0.0f}));
+        recorder.send(protocol::encode_param_request({protocol::ParamOp::kGet, 0xF2, tilt, 0.0f}));
+      }
+      hal::CanFrame f;
+      while (params_bus && params_bus->receive(f, 0) == hal::CanResult::kOk) {
+        if (!f.extended && f.id == protocol::kParamRequestId) recorder.send(f);  // only parameter requests
+      }
+    };
+    opt.tap = [&](const hal::CanFrame& f) {
+      if (f.extended || f.id != protocol::kParamResponseId) return;
+      if (params_bus) params_bus->send(f);
+      const auto d = protocol::decode_param_response(f);
+      if (d.ok() && (d.value.seq == 0xF1 || d.value.seq == 0xF2)) param_answers.push_back(d.value);
+    };
     RunLog log(log_path);
     result = run_on_bus(s, recorder, opt, &log);
     log.close();
@@ -183,7 +224,18 @@ int run(const Args& a) {
     std::printf("twip-pil: e-stop at %.3f s: the next tick's torques zero %s, %zu nonzero after, both axes idle %s: %s\n",
                 a.estop_at_s, op.estop_next_tick_zero ? "yes" : "NO", op.nonzero_after_estop,
                 op.idled_after_estop ? "yes" : "NO", estop_ok ? "ok" : "FAILED");
-  const bool pass = powerup_ok && (estop ? estop_ok : balanced) && result.firmware_idled && qemu_status == 0 && torques_ok;
+  const bool params_ok = param_answers.size() == 2 && param_answers[0].reason == protocol::ParamReason::kOk &&
+                         param_answers[0].index == config::param_fields().size() &&
+                         param_answers[0].value == static_cast<float>(config::table_schema()) &&
+                         param_answers[1].reason == protocol::ParamReason::kOk &&
+                         param_answers[1].value == config::FirmwareConfig{}.tilt_limit_rad;
+  std::printf("twip-pil: parameters (RAM store): %zu answers; info %u fields, schema 0x%04X; get supervisor.tilt_limit "
+              "= %g: %s\n",
+              param_answers.size(), param_answers.empty() ? 0u : static_cast<unsigned>(param_answers[0].index),
+              param_answers.empty() ? 0u : static_cast<unsigned>(param_answers[0].value),
+              param_answers.size() < 2 ? -1.0 : static_cast<double>(param_answers[1].value), params_ok ? "ok" : "FAILED");
+  const bool pass = powerup_ok && (estop ? estop_ok : balanced) && result.firmware_idled && qemu_status == 0 &&
+                    torques_ok && params_ok;
   std::printf("twip-pil: %s\n", pass ? "PASS" : "FAIL");
   if (a.log.empty()) std::filesystem::remove_all(dir);
   else std::filesystem::remove(q.socket_path);

@@ -2,6 +2,10 @@
 // plant's bus node on an in-process loopback bus.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "firmware/app/can_imu.hpp"
 #include "firmware/app/firmware_app.hpp"
 #include "firmware/loop/sensor_scaling.hpp"
@@ -10,10 +14,15 @@
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/param_frames.hpp"
+#include "firmware/config/firmware_config.hpp"
+#include "firmware/config/param_table.hpp"
+#include "tests/config/fake_flash.hpp"
 #include "platform/linux/loopback_can_bus.hpp"
 #include "sim_host/bus/plant_bus_node.hpp"
 
 using namespace twip;
+using twip::test::FakeFlash;
 namespace od = twip::protocol::odrive;
 
 namespace {
@@ -155,6 +164,7 @@ struct Stand {
   protocol::TelemetryStatus status{};  // the latest status frame the listener saw
   protocol::TelemetryLink link{};      // the latest link frame
   bool status_seen = false;
+  std::vector<protocol::ParamResponse> answers;  // parameter answers, in order
 
   explicit Stand(const app::FirmwareAppParams& params) : fw(*fw_port, params) {
     fw.start();
@@ -176,6 +186,11 @@ struct Stand {
         const auto d = protocol::decode_telemetry_link(f);
         REQUIRE(d.ok());
         link = d.value;
+      }
+      if (f.id == protocol::kParamResponseId) {
+        const auto d = protocol::decode_param_response(f);
+        REQUIRE(d.ok());
+        answers.push_back(d.value);
       }
       if (f.id != protocol::kTelemetryStatusId) continue;
       const auto d = protocol::decode_telemetry_status(f);
@@ -341,4 +356,113 @@ TEST_CASE("GIVEN the robot driven by drive frames WHEN the frames stop THEN the 
   // AND frames coming back with the arm still held change nothing but the speed
   f = frame(protocol::OperatorRequest::kArm, 0.0f);
   CHECK(st.tick(&f).telemetry.mode == Mode::kBalance);
+}
+
+TEST_CASE("GIVEN the app serving parameters WHEN a host commits a set in STANDBY THEN that tick runs it (the loop starts over in BOOT, the drivers armed again); WHEN balancing THEN a set is refused and changes nothing") {
+  FakeFlash flash(2, 256);
+  config::FirmwareConfig defaults;
+  config::ParamServer server(flash, defaults);
+  REQUIRE(server.boot() == config::StoreSource::kDefaults);
+  Stand st(app::with_settings(app::FirmwareAppParams{}, server.booted()));
+  st.fw.serve_params(server);
+  until_ready(st);
+  const auto tilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+  const auto request = [&](protocol::ParamOp op, uint8_t seq, uint16_t index, float value) {
+    st.listener->send(protocol::encode_param_request({op, seq, index, value}));
+  };
+  // WHEN set + commit arrive in STANDBY
+  request(protocol::ParamOp::kSet, 1, tilt, 0.7f);
+  request(protocol::ParamOp::kCommit, 2, 0, 0.0f);
+  REQUIRE(st.fw.params().loop.supervisor.tilt_limit_rad == 0.8f);
+  const ControlOutput applied = st.tick();
+  REQUIRE(st.answers.size() == 2);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].seq == 2);
+  CHECK(server.running().tilt_limit_rad == 0.7f);
+  // THEN that tick runs the new set, from BOOT, with zero torque
+  CHECK(applied.telemetry.mode == Mode::kBoot);
+  CHECK_FALSE(applied.actuator.enable);
+  CHECK(st.fw.params().loop.supervisor.tilt_limit_rad == 0.7f);
+  CHECK(st.fw.counters().params_applied == 1u);
+  CHECK_FALSE(server.unapplied());
+  st.node.drain();
+  CHECK(st.node.armed());  // the drivers back in closed loop
+  // AND the BOOT ticks of the rebuilt loop still take a save (they count as STANDBY)
+  st.answers.clear();
+  request(protocol::ParamOp::kSave, 5, 0, 0.0f);
+  CHECK(st.tick().telemetry.mode == Mode::kBoot);
+  REQUIRE(st.answers.size() == 1);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kOk);
+  for (int i = 0; i < 10; ++i) st.tick();  // a status frame
+  CHECK_FALSE(st.status.params_unapplied);
+  CHECK(st.status.config_source == 0);
+  // AND the IMU calibration runs again before the robot may arm
+  until_ready(st);
+  // WHEN the robot balances and a set arrives
+  const hal::CanFrame arm = operator_frame(0, protocol::OperatorRequest::kArm);
+  REQUIRE(st.tick(&arm).telemetry.mode == Mode::kBalance);
+  st.answers.clear();
+  request(protocol::ParamOp::kSet, 3, tilt, 0.5f);
+  request(protocol::ParamOp::kGet, 4, tilt, 0.0f);
+  const hal::CanFrame held = operator_frame(1, protocol::OperatorRequest::kArm);
+  st.tick(&held);
+  REQUIRE(st.answers.size() == 2);
+  CHECK(st.answers[0].reason == protocol::ParamReason::kNotInStandby);
+  CHECK(st.answers[0].value == 0.7f);  // the running value, unchanged
+  CHECK(st.answers[1].reason == protocol::ParamReason::kOk);
+  CHECK(st.answers[1].value == 0.7f);
+  CHECK(server.running().tilt_limit_rad == 0.7f);
+  CHECK(st.fw.params().loop.supervisor.tilt_limit_rad == 0.7f);
+  CHECK(st.fw.counters().params_applied == 1u);
+  CHECK(st.fw.counters().unknown_frames == 0u);
+  CHECK(st.fw.counters().param_answers_lost == 0u);
+  // the plant node takes the firmware's 5 answers; the operator's 5 requests are not its frames
+  CHECK(st.node.counters().unknown_frames == 5u);
+}
+
+TEST_CASE("GIVEN the app without a parameter server WHEN a parameter request arrives THEN it is counted as unknown and not answered") {
+  Stand st(app::FirmwareAppParams{});
+  st.listener->send(protocol::encode_param_request({protocol::ParamOp::kInfo, 1, 0, 0.0f}));
+  st.tick();
+  CHECK(st.answers.empty());
+  CHECK(st.fw.counters().unknown_frames == 1u);
+}
+
+TEST_CASE("GIVEN a parameter set WHEN turned into the app's Params and read back THEN every setting is the set's (durations to the tick); what the table does not hold stays the base's") {
+  config::FirmwareConfig c;
+  c.robot.m_b *= 1.2f;
+  c.gains = config::derived_gains_keeping_lqr(c);
+  c.controller = ControllerKind::kLqr;
+  c.motor[0].encoder_cpr = 4096;
+  c.motor[1].encoder_cpr = 4096;
+  c.torque_limit_nm = 12.5f;
+  c.tilt_limit_rad = 0.6f;
+  c.heartbeat_timeout_s = 0.25f;
+  c.imu_height_m = 0.12f;
+  REQUIRE(config::validate(c) == nullptr);
+  app::FirmwareAppParams base;
+  base.drive.reference = ReferenceMode::kPosition;
+  base.drive.target_pos_m = 2.5f;
+  base.motors.generation = protocol::odrive::Generation::k05;
+  base.telemetry.trace = true;
+  const app::FirmwareAppParams p = app::with_settings(base, c);
+  CHECK(p.validate() == nullptr);
+  const config::FirmwareConfig back = app::settings_of(p);
+  for (const config::ParamField& f : config::param_fields()) {
+    CAPTURE(f.name);
+    if (std::string(f.unit) == "s" && std::string(f.name) != "supervisor.disarm_hold") {
+      CHECK(std::abs(f.get(back) - f.get(c)) <= 0.5f * p.loop.dt_s);  // counted in ticks
+    } else {
+      CHECK(f.get(back) == f.get(c));
+    }
+  }
+  // AND read back once more it is a fixed point
+  CHECK(config::ParamServer::same(app::settings_of(app::with_settings(base, back)), back));
+  CHECK(p.drive.controller == ControllerKind::kLqr);
+  CHECK(p.drive.reference == ReferenceMode::kPosition);
+  CHECK(p.drive.target_pos_m == 2.5f);
+  CHECK(p.motors.generation == protocol::odrive::Generation::k05);
+  CHECK(p.telemetry.trace);
+  CHECK(p.loop.odometry.counts_per_rev == 4096);
 }
