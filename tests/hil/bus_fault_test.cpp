@@ -153,6 +153,17 @@ TEST_CASE("GIVEN the IMU's pitch rate jumping by 10 rad/s WHEN for 3 ms THEN the
   check_faulted(held, FaultCode::kImuStale, held.release_tick + kAtTicks + 5, held.release_tick + kAtTicks + 6);
 }
 
+TEST_CASE("GIVEN the pitch gyro offset by 0.7 rad/s for 0.276 s (campaign seed 3, run 5) WHEN it steps in THEN its samples are not used and FAULT kImuStale follows, not a run-away") {
+  // Below the former 1.0 rad/s step limit this offset tilted the estimate by 0.19 rad and the
+  // robot ran away without a FAULT; no ground of the study steps the pitch rate by more than
+  // 0.155 rad/s in a tick (ImuPlausibility::Params::max_gyro_step_radps = 0.5).
+  const FaultRun offset = run_with(fault("imu_jump", kAt, 0.276, "gyro = 0.7\naccel = 0.0\n"));
+  check_faulted(offset, FaultCode::kImuStale, offset.release_tick + kAtTicks + 5, offset.release_tick + kAtTicks + 6);
+  // AND a 0.3 rad/s offset (within the limit) is left to the attitude estimator: it keeps balancing
+  const FaultRun small = run_with(fault("imu_jump", kAt, 0.276, "gyro = 0.3\naccel = 0.0\n"));
+  check_kept_balancing(small);
+}
+
 TEST_CASE("GIVEN a wheel's encoder jumping by 500 counts WHEN the count arrives THEN FAULT kMotorDriver on that tick; GIVEN a 20-count jump (within the check) THEN it keeps balancing") {
   const FaultRun jump = run_with(fault("encoder_jump", kAt, 0.2, "wheel = \"left\"\ncounts = 500\n"));
   check_faulted(jump, FaultCode::kMotorDriver, jump.release_tick + kAtTicks, jump.release_tick + kAtTicks + 1);
