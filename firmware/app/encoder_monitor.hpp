@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/estimation/wheel_odometry.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 
 namespace twip::app {
@@ -19,7 +20,7 @@ class EncoderMonitor {
   struct Params {
     float max_step_error_rad = 0.05f;  // rad of wheel angle a count may differ from velocity x time
     float dt_s = 0.001f;               // s, the tick (FirmwareAppParams: the loop's dt_s)
-    int32_t counts_per_rev = 8192;     // wheel counts per revolution (the loop's odometry)
+    int32_t counts_per_rev = WheelOdometry::Params{}.counts_per_rev;  // wheel counts per revolution (the loop's odometry)
 
     const char* validate() const;  // nullptr, or the bad field
   };

@@ -5,11 +5,19 @@
 #include <string_view>
 
 #include "firmware/app/firmware_app.hpp"
+#include "firmware/estimation/wheel_odometry.hpp"
 #include "firmware/config/param_table.hpp"
 #include "firmware/control/smc_epe.hpp"
 #include "firmware/control/lqr_epe.hpp"
 
 namespace twip::config {
+
+// The defaults that two layers each hold (the estimator cannot include the protocol) agree.
+static_assert(WheelOdometry::Params{}.counts_per_rev ==
+                  protocol::left_motor_defaults().encoder_cpr * 1 /* gear_ratio 1 */,
+              "the odometry's default resolution is the default motor's encoder");
+static_assert(protocol::left_motor_defaults().gear_ratio == 1.0f && protocol::right_motor_defaults().gear_ratio == 1.0f,
+              "the default motors are direct drive");
 
 namespace {
 

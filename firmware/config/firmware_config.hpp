@@ -17,10 +17,15 @@
 #include <cstdint>
 
 #include "firmware/control/lqr_gains.hpp"
+#include "firmware/control/smc.hpp"
+#include "firmware/control/smc_epe.hpp"
+#include "firmware/control/torque_allocator.hpp"
+#include "firmware/estimation/attitude_estimator.hpp"
 #include "firmware/control/sliding_surface.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/model/robot_params.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
+#include "firmware/supervisor/supervisor.hpp"
 
 namespace twip::app {
 struct FirmwareAppParams;
@@ -34,25 +39,26 @@ struct ControllerGains {
   std::array<float, 4> lqr = lqr_gains::kGain;  // N m/rad, N m s/rad, N m/rad, N m s/rad on
                                                 // [theta_b, dtheta_b, theta_w, dtheta_w]; also lqr-epe's feedback
   SurfaceGains surface{};                       // c1 1/s, c2 -, c3 1/s: smc's and smc-epe's sliding surface
-  float smc_rho = 10.0f;                        // rad/s^2, plain SMC's switching gain, eq (20) (paper Sec IV: 10)
-  float smc_epe_rho = 5.0f;                     // rad/s^2, smc-epe's switching gain (paper Sec IV: 5)
-  float phi = 0.5f;                             // rad/s, boundary layer of both sliding modes
+  float smc_rho = Smc::Params{}.rho;            // rad/s^2, plain SMC's switching gain, eq (20) (paper Sec IV: 10)
+  float smc_epe_rho = SmcEpe::kRho;             // rad/s^2, smc-epe's switching gain (paper Sec IV: 5)
+  float phi = Smc::Params{}.phi;                // rad/s, boundary layer of both sliding modes
 };
 
 struct FirmwareConfig {
   RobotParams robot{};  // masses, inertias, geometry: the model every estimator and controller uses
   std::array<protocol::MotorParams, kWheelCount> motor{protocol::left_motor_defaults(),
                                                        protocol::right_motor_defaults()};
-  float torque_limit_nm = 19.0f;     // N m per wheel (paper Sec V: the RV reducer's limit)
-  float torque_slew_nmps = 1000.0f;  // N m/s per wheel: 0 -> 19 N m in 19 ms
+  // Each default is its component's own (one number in the tree), in the table's units.
+  float torque_limit_nm = TorqueAllocator::Params{}.max_torque_nm;  // N m per wheel (paper Sec V: 19, the RV reducer's limit)
+  float torque_slew_nmps = TorqueAllocator::Params{}.slew_nmps;     // N m/s per wheel: 0 -> 19 N m in 19 ms
   float heartbeat_timeout_s = 0.3f;  // s without a driver heartbeat before it counts as missing (3 ODrive beats)
   float telemetry_period_s = 0.01f;  // s between status/state telemetry frames (100 Hz)
-  float imu_height_m = 0.05f;        // m, the IMU up the body axis from the axle
-  float balance_entry_rad = 0.25f;   // rad, |theta_b| allowed at arming
-  float arm_max_pitch_rate_radps = 0.5f;  // rad/s, |dtheta_b| allowed at arming
-  float arm_max_speed_mps = 0.2f;    // m/s, |path speed| allowed at arming
-  float tilt_limit_rad = 0.8f;       // rad, |theta_b| beyond which BALANCE faults
-  float disarm_hold_s = 0.5f;        // s at rest after a disarm before torque off
+  float imu_height_m = AttitudeEstimator::Params{}.imu_height_m;  // m, the IMU up the body axis from the axle
+  float balance_entry_rad = Supervisor::Params{}.balance_entry_rad;  // rad, |theta_b| allowed at arming
+  float arm_max_pitch_rate_radps = Supervisor::Params{}.arm_max_pitch_rate_radps;  // rad/s, |dtheta_b| allowed at arming
+  float arm_max_speed_mps = Supervisor::Params{}.arm_max_speed_mps;  // m/s, |path speed| allowed at arming
+  float tilt_limit_rad = Supervisor::Params{}.tilt_limit_rad;        // rad, |theta_b| beyond which BALANCE faults
+  float disarm_hold_s = Supervisor::Params{}.disarm_hold_s;          // s at rest after a disarm before torque off
   ControllerKind controller = ControllerKind::kSmcEpe;  // the controller the robot runs
   ControllerGains gains = default_gains();
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sim_host/scenario/robot_file.hpp"
+#include "sim_host/scenario/scenario_error.hpp"
 
 namespace twip::sim {
 
@@ -67,7 +68,11 @@ bool take_study_option(const std::vector<std::string>& args, std::size_t& i, Stu
   } else if (take_option(args, i, "--seed", value)) {
     s.overrides.seed = parse_seed(value);
   } else if (take_option(args, i, "--robot", value)) {
-    s.overrides.robot = load_robot_file(value);  // a bad file is the usual one-line error, exit 2
+    try {
+      s.overrides.robot = load_robot_file(value);
+    } catch (const ScenarioError& e) {
+      throw UsageError(std::string("--robot: ") + e.what());  // the file's own line, exit 2
+    }
   } else if (take_option(args, i, "--torque-limit", value)) {
     s.overrides.planar_torque_limit_nm = parse_positive("--torque-limit", value, 1000.0);
   } else if (take_option(args, i, "--duration", value)) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "firmware/estimation/attitude_estimator.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/gaussian_noise.hpp"
@@ -23,7 +24,8 @@ class ImuModel {
     double accel_noise_density = 1.7162e-3; // m/s^2/sqrt(Hz): BMI088 175 ug/sqrt(Hz)
     std::array<double, 3> gyro_bias_radps{};    // constant gyro offset, body axes
     std::array<double, 3> accel_bias_mps2{};    // constant accelerometer offset, body axes
-    double mount_along_m = 0.05;    // m, sensor position up the body axis from the axle
+    double mount_along_m = AttitudeEstimator::Params{}.imu_height_m;  // m, sensor position up the body axis from the axle
+                                    // (the firmware's default, robots/wip-bot.toml [imu] height)
     double mount_forward_m = 0.0;   // m, sensor position ahead of the body axis (body x)
     // rad, the chip's axes pitched forward about body y against the body's: it reads the
     // body-frame specific force rotated by this angle (the pitch rate, along y, is unchanged)

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 
+#include "firmware/protocol/motor_mapping.hpp"
 #include "firmware/loop/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/gaussian_noise.hpp"
@@ -20,7 +21,8 @@ namespace twip::sim {
 class WheelEncoderModel {
  public:
   struct Params {
-    int32_t counts_per_rev = 8192;        // counts per wheel revolution: protocol MotorParams encoder_cpr, gear 1
+    int32_t counts_per_rev = protocol::left_motor_defaults().encoder_cpr;  // counts per wheel revolution: the protocol
+                                          // MotorParams default (gear 1)
     int32_t initial_count = 0;            // count at phi = 0; near INT32_MAX exercises the wrap
     double velocity_noise_radps = 0.02;   // rad/s, std of the white noise before the low-pass
     double velocity_filter_tau_s = 0.002; // s, low-pass time constant of the driver's estimate
