@@ -1,9 +1,9 @@
 #pragma once
 // The inertial sensor as the app reads it once per tick. The sample is in the ControlLoop's
-// own vocabulary (firmware/loop/sensor_frame.hpp, data only) at the resolution of
-// firmware/loop/sensor_scaling.hpp, so every source quantises the same way.
+// own vocabulary (hal/types/sensor_frame.hpp, data only); implementations quantise it to the
+// resolution of firmware/loop/sensor_scaling.hpp, so every source quantises the same way.
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::hal {
 

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "firmware/loop/control_output.hpp"
 #include "hal/loop_timing.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::hal {
 

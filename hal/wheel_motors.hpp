@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "firmware/loop/control_output.hpp"
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/control_output.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::hal {
 

@@ -12,7 +12,7 @@
 
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::app {
 

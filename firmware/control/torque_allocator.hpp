@@ -14,7 +14,7 @@
 
 #include <array>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip {
 

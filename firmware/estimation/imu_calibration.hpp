@@ -19,7 +19,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip {
 

@@ -25,7 +25,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip {
 

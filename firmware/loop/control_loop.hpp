@@ -29,11 +29,11 @@
 #include "firmware/estimation/slope_ekf.hpp"
 #include "firmware/estimation/wheel_odometry.hpp"
 #include "firmware/loop/command.hpp"
-#include "firmware/loop/control_output.hpp"
-#include "firmware/loop/sensor_frame.hpp"
 #include "firmware/model/robot_params.hpp"
 #include "firmware/supervisor/runaway_monitor.hpp"
 #include "firmware/supervisor/supervisor.hpp"
+#include "hal/types/control_output.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip {
 

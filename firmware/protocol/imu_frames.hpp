@@ -7,9 +7,9 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/decode_result.hpp"
 #include "hal/can_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::protocol {
 

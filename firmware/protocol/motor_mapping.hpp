@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/can_id_map.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::protocol {
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "firmware/loop/control_output.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::protocol {
 

@@ -19,10 +19,10 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/loop/control_output.hpp"
 #include "firmware/protocol/decode_result.hpp"
 #include "hal/can_frame.hpp"
 #include "hal/loop_timing.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::protocol {
 

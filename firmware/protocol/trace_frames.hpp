@@ -15,9 +15,9 @@
 
 #include <cstdint>
 
-#include "firmware/loop/control_output.hpp"
 #include "firmware/protocol/decode_result.hpp"
 #include "hal/can_frame.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::protocol {
 

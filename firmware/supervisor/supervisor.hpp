@@ -19,8 +19,8 @@
 #include <cstdint>
 
 #include "firmware/loop/command.hpp"
-#include "firmware/loop/control_output.hpp"
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/control_output.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip {
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "firmware/loop/control_output.hpp"
 #include "hal/loop_timing.hpp"
+#include "hal/types/control_output.hpp"
 #include "platform/linux/async_file_sink.hpp"
 
 namespace twip::platform {

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::stm32f4::bmi088 {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/loop/control_output.hpp"
+#include "hal/types/control_output.hpp"
 #include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/scenario/scenario.hpp"
 

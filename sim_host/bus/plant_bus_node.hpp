@@ -22,13 +22,13 @@
 #include <utility>
 #include <vector>
 
-#include "firmware/loop/control_output.hpp"
-#include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
 #include "hal/can_bus.hpp"
+#include "hal/types/control_output.hpp"
+#include "hal/types/sensor_frame.hpp"
 #include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/sil/motor_drivers.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "firmware/loop/control_output.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::sim {
 

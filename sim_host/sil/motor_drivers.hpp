@@ -12,9 +12,9 @@
 
 #include <array>
 
-#include "firmware/loop/sensor_frame.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::sim {
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 #include "sim_host/plant/twip_plant.hpp"
 #include "sim_host/report/run_log.hpp"
 #include "sim_host/scenario/scenario.hpp"

@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
-#include "firmware/loop/control_output.hpp"
 #include "firmware/protocol/drive_command.hpp"
 #include "hal/can_frame.hpp"
+#include "hal/types/control_output.hpp"
 
 namespace twip::platform {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The body IMU (BMI088-like 3-axis gyro + accelerometer) as the plant's sensor model. Body
-// frame of firmware/loop/sensor_frame.hpp: x forward, y left, z up the body axis, so the
+// frame of hal/types/sensor_frame.hpp: x forward, y left, z up the body axis, so the
 // pitch rate is gyro[1], the yaw rate shows on gyro[2] (and gyro[0] when pitched) and the
 // accelerometer reads specific force in the (x, z) plane. The turn's lateral and centripetal
 // accelerations are not modelled (v dpsi = 0.15 m/s^2 at 0.3 m/s and 0.5 rad/s, on the
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/gaussian_noise.hpp"
 

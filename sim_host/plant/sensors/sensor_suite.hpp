@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/imu_model.hpp"
 #include "sim_host/plant/sensors/wheel_encoder_model.hpp"

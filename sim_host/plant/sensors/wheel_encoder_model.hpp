@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/gaussian_noise.hpp"
 
