@@ -13,6 +13,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+# twip-plant (plant_cli/) links platform/linux's CAN backends, defined after this folder.
+add_subdirectory(plant_cli)
 # Host tools, one folder each (e.g. tools/lqr_design).
 file(GLOB twip_tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)
 foreach(d ${twip_tool_dirs})

@@ -27,9 +27,4 @@ twip_warnings(twip_platform_linux_rt)
 add_executable(twip-fw twip_fw_main.cpp fw_args.cpp fw_log.cpp)
 target_link_libraries(twip-fw PRIVATE twip_platform_linux twip_platform_linux_rt twip_sim)
 twip_warnings(twip-fw)
-
-# twip-plant: the plant simulator as the robot's bus (emulated ODrives + IMU, lockstep master).
-add_executable(twip-plant twip_plant_main.cpp plant_args.cpp)
-target_link_libraries(twip-plant PRIVATE twip_platform_linux twip_platform_linux_rt twip_sim)
-twip_warnings(twip-plant)
 add_subdirectory(teleop)

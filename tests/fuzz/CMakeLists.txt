@@ -34,6 +34,7 @@ endfunction()
 
 set(stm32f4 ${PROJECT_SOURCE_DIR}/platform/stm32f4)
 set(linux ${PROJECT_SOURCE_DIR}/platform/linux)
+set(plant_cli ${PROJECT_SOURCE_DIR}/sim_host/plant_cli)
 
 twip_add_fuzzer(odrive_cansimple LIBS twip_firmware)
 twip_add_fuzzer(cansimple_motors LIBS twip_firmware)
@@ -50,7 +51,7 @@ twip_add_fuzzer(scenario_loader LIBS twip_sim)
 twip_add_fuzzer(command_timeline LIBS twip_sim)
 twip_add_fuzzer(cli_args LIBS twip_sim_cli)
 twip_add_fuzzer(fw_args SOURCES ${linux}/fw_args.cpp LIBS twip_platform_linux twip_sim)
-twip_add_fuzzer(plant_args SOURCES ${linux}/plant_args.cpp LIBS twip_platform_linux twip_sim)
+twip_add_fuzzer(plant_args SOURCES ${plant_cli}/plant_args.cpp LIBS twip_platform_linux twip_sim)
 
 # The seed generator: valid frames of every decoder (make_seeds.cpp; tests/fuzz/README.md).
 add_executable(fuzz_make_seeds make_seeds.cpp)

@@ -29,6 +29,6 @@ set_tests_properties(platform_linux_can_utils_test PROPERTIES LABELS "unit" TIME
 twip_add_test(platform_linux_slcan_serial_test LABEL unit SOURCES slcan_serial_bus_test.cpp LIBS ${twip_linux_libs})
 twip_add_test(platform_linux_file_flags_test LABEL unit
               SOURCES file_flags_test.cpp ${PROJECT_SOURCE_DIR}/platform/linux/fw_args.cpp
-                      ${PROJECT_SOURCE_DIR}/platform/linux/plant_args.cpp
+                      ${PROJECT_SOURCE_DIR}/sim_host/plant_cli/plant_args.cpp
               LIBS ${twip_linux_libs} twip_sim)
 target_include_directories(platform_linux_file_flags_test PRIVATE ${PROJECT_SOURCE_DIR})

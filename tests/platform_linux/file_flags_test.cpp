@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "platform/linux/fw_args.hpp"
-#include "platform/linux/plant_args.hpp"
+#include "sim_host/plant_cli/plant_args.hpp"
 
 using namespace twip::platform;
+using twip::sim::parse_plant_args;
+using twip::sim::PlantUsageError;
 
 namespace {
 

@@ -1,5 +1,5 @@
 #pragma once
-// twip-plant's command line. Parsing never exits: bad input throws PlantUsageError with one
+// twip-plant's command line (the program: main.cpp here). Parsing never exits: bad input throws PlantUsageError with one
 // line (main prints it and exits 2).
 
 #include <cstdint>
@@ -12,12 +12,12 @@
 #include "sim_host/bus/bus_faults.hpp"
 #include "sim_host/scenario/one_line.hpp"
 
-namespace twip::platform {
+namespace twip::sim {
 
 // One line whatever the arguments hold (an argument may contain a newline).
 class PlantUsageError : public std::runtime_error {
  public:
-  explicit PlantUsageError(const std::string& what) : std::runtime_error(sim::one_line(what)) {}
+  explicit PlantUsageError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 struct PlantArgs {
@@ -44,4 +44,4 @@ struct PlantArgs {
 PlantArgs parse_plant_args(const std::vector<std::string>& args);  // without argv[0]
 const char* plant_usage();
 
-}  // namespace twip::platform
+}  // namespace twip::sim

@@ -1,13 +1,13 @@
-#include "platform/linux/plant_args.hpp"
+#include "sim_host/plant_cli/plant_args.hpp"
 
 #include "platform/linux/flag_number.hpp"
 #include "platform/linux/flag_odrive.hpp"
 
-namespace twip::platform {
+namespace twip::sim {
 
 namespace {
 
-double number(const std::string& flag, const std::string& text) { return flag_number<PlantUsageError>(flag, text); }
+double number(const std::string& flag, const std::string& text) { return platform::flag_number<PlantUsageError>(flag, text); }
 
 double percent(const std::string& flag, const std::string& text) {
   const double v = number(flag, text);
@@ -16,7 +16,7 @@ double percent(const std::string& flag, const std::string& text) {
 }
 
 uint32_t whole(const std::string& flag, const std::string& text, double lo, double hi) {
-  return flag_whole<PlantUsageError>(flag, text, lo, hi);
+  return platform::flag_whole<PlantUsageError>(flag, text, lo, hi);
 }
 
 }  // namespace
@@ -67,7 +67,7 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
     } else if (f == "--seed") {
       a.seed = whole(f, value(), 0, 4294967295.0);
     } else if (f == "--duration") {
-      a.duration_s = flag_seconds<PlantUsageError>(f, value());
+      a.duration_s = platform::flag_seconds<PlantUsageError>(f, value());
     } else if (f == "--timeout-ms") {
       a.timeout_ms = whole(f, value(), 1, 60000);
     } else if (f == "--start-timeout-ms") {
@@ -88,7 +88,7 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
       a.fault_at_s = number(f, value());
       if (a.fault_at_s < 0.0) throw PlantUsageError("--fault-at: expected seconds >= 0");
     } else if (f == "--odrive") {
-      a.odrive = flag_odrive<PlantUsageError>(f, value());
+      a.odrive = platform::flag_odrive<PlantUsageError>(f, value());
     } else if (f == "--operator") {
       a.operator_bus = value();
     } else if (f == "--no-timeline") {
@@ -108,4 +108,4 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
   return a;
 }
 
-}  // namespace twip::platform
+}  // namespace twip::sim

@@ -13,18 +13,20 @@
 
 #include "firmware/protocol/can_id_map.hpp"
 #include "platform/linux/can_bus_url.hpp"
-#include "platform/linux/cli_main.hpp"
 #include "platform/linux/candump_log.hpp"
-#include "platform/linux/plant_args.hpp"
+#include "platform/linux/cli_main.hpp"
 #include "platform/linux/rt_clock.hpp"
 #include "platform/linux/udp_can_bus.hpp"
 #include "sim_host/bus/bus_run.hpp"
+#include "sim_host/plant_cli/plant_args.hpp"
 #include "sim_host/scenario/scenario_loader.hpp"
 
 namespace {
 
 using namespace twip;
 using namespace twip::platform;
+using twip::sim::PlantArgs;
+using twip::sim::PlantUsageError;
 
 
 // Not a cannelloni datagram: wrong version byte, short, arbitrary payload.
@@ -153,9 +155,9 @@ int run(const PlantArgs& a) {
 
 int main(int argc, char** argv) {
   return twip::platform::run_cli<PlantUsageError>("twip-plant", [&] {
-    const PlantArgs a = parse_plant_args(std::vector<std::string>(argv + 1, argv + argc));
+    const PlantArgs a = twip::sim::parse_plant_args(std::vector<std::string>(argv + 1, argv + argc));
     if (a.help) {
-      std::cout << plant_usage();
+      std::cout << twip::sim::plant_usage();
       return twip::platform::kExitOk;
     }
     return run(a);
