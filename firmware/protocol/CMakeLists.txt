@@ -1,5 +1,6 @@
-# CAN protocol codecs: ODrive CANSimple, the project's IMU/telemetry/SYNC frames, and the
-# motor-space <-> wheel-space mapping. twip.dbc describes the same frames.
+# CAN protocol codecs: ODrive CANSimple, the project's IMU/telemetry/SYNC frames, SLCAN lines
+# (CAN frames over a serial byte stream), and the motor-space <-> wheel-space mapping.
+# twip.dbc describes the same frames.
 target_sources(twip_firmware PRIVATE
   decode_result.cpp
   drive_command.cpp
@@ -7,6 +8,7 @@ target_sources(twip_firmware PRIVATE
   motor_mapping.cpp
   nmt_frame.cpp
   odrive_cansimple.cpp
+  slcan_codec.cpp
   sync_frame.cpp
   telemetry_frames.cpp
   trace_frames.cpp)

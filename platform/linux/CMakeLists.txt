@@ -10,7 +10,6 @@ add_library(twip_platform_linux STATIC
   socketcan_can_bus.cpp
   socketcan_error_frame.cpp
   slcan_serial_bus.cpp
-  ${PROJECT_SOURCE_DIR}/platform/stm32f4/slcan_codec.cpp
   udp_can_bus.cpp)
 target_include_directories(twip_platform_linux PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -24,14 +24,10 @@ else()
 endif()
 
 # Processor-in-the-loop image: FirmwareApp over SLCAN on USART1, the host plant as time master.
-add_library(twip_slcan STATIC ${PROJECT_SOURCE_DIR}/platform/stm32f4/slcan_codec.cpp)
-target_link_libraries(twip_slcan PUBLIC twip_hal)
-twip_warnings(twip_slcan)
-twip_firmware_flags(twip_slcan)
 twip_firmware_image(twip-pil-qemu
   LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/netduinoplus2.ld
   SOURCES pil_main.cpp
-  LIBS twip_stm32f4_startup twip_slcan twip_firmware
+  LIBS twip_stm32f4_startup twip_firmware
   # FirmwareApp calls its bus through hal::CanBus; the image's only CanBus is the SLCAN one.
   INDIRECT_CALLEES SlcanCanBus)
 

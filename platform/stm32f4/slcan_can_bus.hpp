@@ -1,6 +1,6 @@
 #pragma once
-// A hal::CanBus over a serial byte stream in SLCAN framing (slcan_codec.hpp): the PIL
-// image's bus (platform/qemu-netduinoplus2, USART1 to the host plant), and the shape of a
+// A hal::CanBus over a serial byte stream in SLCAN framing (firmware/protocol/slcan_codec.hpp):
+// the PIL image's bus (platform/qemu-netduinoplus2, USART1 to the host plant), and the shape of a
 // board talking to a USB-CAN adapter. Templated on the port, like CanSimpleMotors on its
 // bus, so that the tick's calls are direct and a fake port tests it on the host.
 //   Port::write(const char* bytes, size_t n) -> size_t   bytes accepted (blocking is fine)
@@ -15,9 +15,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/protocol/slcan_codec.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
-#include "platform/stm32f4/slcan_codec.hpp"
 #include "platform/stm32f4/slcan_line_reader.hpp"
 
 namespace twip::stm32f4 {

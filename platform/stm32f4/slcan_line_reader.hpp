@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/stm32f4/slcan_codec.hpp"
+#include "firmware/protocol/slcan_codec.hpp"
 
 namespace twip::slcan {
 

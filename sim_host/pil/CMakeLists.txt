@@ -2,7 +2,6 @@
 # USART link). The closed-loop test that runs it is registered in the qemu preset's tree
 # (platform/qemu-netduinoplus2/CMakeLists.txt, label pil), which builds it here.
 add_library(twip_pil_host STATIC
-  ${PROJECT_SOURCE_DIR}/platform/stm32f4/slcan_codec.cpp
   slcan_socket_bus.cpp
   firmware_replay.cpp
   operator_checks.cpp

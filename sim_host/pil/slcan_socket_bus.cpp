@@ -11,7 +11,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
-#include "platform/stm32f4/slcan_codec.hpp"
+#include "firmware/protocol/slcan_codec.hpp"
 
 namespace twip::sim {
 

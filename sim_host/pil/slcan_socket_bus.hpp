@@ -1,6 +1,6 @@
 #pragma once
 // The host end of the PIL link: a hal::CanBus over a UNIX stream socket in SLCAN framing
-// (platform/stm32f4/slcan_codec.hpp), connected to QEMU's `-chardev socket,server=on`
+// (firmware/protocol/slcan_codec.hpp), connected to QEMU's `-chardev socket,server=on`
 // behind the image's USART1. Lines that do not decode are counted in rx_dropped.
 
 #include <cstdint>

@@ -18,12 +18,12 @@
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/nmt_frame.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/slcan_codec.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
 #include "fuzz_input.hpp"
 #include "platform/linux/cannelloni_codec.hpp"
-#include "platform/stm32f4/slcan_codec.hpp"
 
 using namespace twip;
 namespace od = twip::protocol::odrive;

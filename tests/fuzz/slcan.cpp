@@ -2,8 +2,8 @@
 // LineReader and decoded by decode_line. Properties: a line never exceeds an SLCAN line; a
 // decoded frame re-encodes to a line that decodes to the same frame (decode -> encode ->
 // decode), ending in CR.
+#include "firmware/protocol/slcan_codec.hpp"
 #include "fuzz_input.hpp"
-#include "platform/stm32f4/slcan_codec.hpp"
 #include "platform/stm32f4/slcan_line_reader.hpp"
 
 using namespace twip;

@@ -6,9 +6,9 @@
 // frame; and once the bytes are used up receive() times out instead of waiting for more.
 #include <vector>
 
+#include "firmware/protocol/slcan_codec.hpp"
 #include "fuzz_input.hpp"
 #include "platform/stm32f4/slcan_can_bus.hpp"
-#include "platform/stm32f4/slcan_codec.hpp"
 #include "platform/stm32f4/slcan_line_reader.hpp"
 
 using namespace twip;

@@ -3,4 +3,5 @@ twip_add_test(protocol_motor_mapping_test LABEL unit SOURCES motor_mapping_test.
 twip_add_test(protocol_project_frames_test LABEL unit SOURCES project_frames_test.cpp LIBS twip_firmware)
 twip_add_test(protocol_drive_command_test LABEL unit SOURCES drive_command_test.cpp LIBS twip_firmware)
 twip_add_test(protocol_dbc_test LABEL unit SOURCES dbc_consistency_test.cpp LIBS twip_firmware)
+twip_add_test(protocol_slcan_codec_test LABEL unit SOURCES slcan_codec_test.cpp LIBS twip_firmware)
 twip_add_test(protocol_odrive_conformance_test LABEL unit SOURCES odrive_conformance_test.cpp LIBS twip_firmware)

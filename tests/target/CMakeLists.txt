@@ -84,7 +84,6 @@ twip_target_test(target_protocol_tests
   SOURCES ${tests_dir}/protocol/odrive_cansimple_test.cpp
           ${tests_dir}/protocol/motor_mapping_test.cpp
           ${tests_dir}/protocol/project_frames_test.cpp
-          ${tests_dir}/pil/slcan_codec_test.cpp
+          ${tests_dir}/protocol/slcan_codec_test.cpp
           ${tests_dir}/pil/slcan_line_reader_test.cpp
-          ${tests_dir}/pil/slcan_can_bus_test.cpp
-  LIBS twip_slcan)
+          ${tests_dir}/pil/slcan_can_bus_test.cpp)

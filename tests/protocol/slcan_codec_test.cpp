@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "platform/stm32f4/slcan_codec.hpp"
+#include "firmware/protocol/slcan_codec.hpp"
 
 using namespace twip;
 using namespace twip::slcan;

@@ -1,4 +1,4 @@
-#include "platform/stm32f4/slcan_codec.hpp"
+#include "firmware/protocol/slcan_codec.hpp"
 
 namespace twip::slcan {
 
