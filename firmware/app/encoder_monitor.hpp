@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "firmware/estimation/wheel_odometry.hpp"
-#include "firmware/loop/sensor_frame.hpp"
+#include "hal/types/sensor_frame.hpp"
 
 namespace twip::app {
 
