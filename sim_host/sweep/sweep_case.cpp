@@ -142,6 +142,7 @@ SweepCase make_sweep_case(const SweepSpec& spec, int index, const std::string& c
     c.ground = harmonic ? "harmonic" : "piecewise";
     c.toml = case_toml(spec, c, harmonic ? harmonic_ground(spec, rng) : piecewise_ground(spec, rng), run_seed,
                        case_path);
+    if (spec.faults) c.toml.append(1, '\n').append(fault_schedule_toml(campaign_faults(*spec.faults, index)));
     try {
       c.scenario = parse_scenario(c.toml, case_path);
       return c;

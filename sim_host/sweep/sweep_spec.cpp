@@ -123,6 +123,18 @@ void read_perturbations(TomlFields& f, SweepSpec& s) {
   f.reject_unknown(keys);
 }
 
+void read_faults(TomlFields& f, SweepSpec& s) {
+  CampaignSpec c;
+  c.seed = s.seed;
+  c.max_faults = static_cast<int>(f.optional_integer("max_faults", 1, 10).value_or(c.max_faults));
+  c.window_s = f.optional_number("window", Bound::kPositive).value_or(c.window_s);
+  if (!(c.window_s < s.duration_s)) f.fail("window", "must be shorter than [sweep] duration");
+  c.max_duration_s = f.optional_number("max_duration", Bound::kPositive).value_or(c.max_duration_s);
+  if (!(c.max_duration_s >= 0.001 && c.max_duration_s <= 1.0)) f.fail("max_duration", "must be within [0.001, 1] s");
+  f.reject_unknown("max_faults, window, max_duration");
+  s.faults = c;
+}
+
 }  // namespace
 
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& file) {
@@ -144,7 +156,11 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file) {
     TomlFields p(file, "perturbations", *t);
     read_perturbations(p, s);
   }
-  root.reject_unknown("sweep, ground, perturbations");
+  if (const toml::table* t = root.optional_table("faults")) {
+    TomlFields faults(file, "faults", *t);
+    read_faults(faults, s);
+  }
+  root.reject_unknown("sweep, ground, perturbations, faults");
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim_host/bus/fault_campaign.hpp"
 #include "sim_host/scenario/scenario.hpp"
 #include "sim_host/sweep/perturbation.hpp"
 
@@ -41,6 +42,13 @@ struct SweepSpec {
 
   // [perturbations]: unset = nominal (perturbation.hpp), else drawn uniformly in [lo, hi].
   std::array<std::optional<Range>, kPerturbationCount> ranges{};
+
+  // [faults]: when set, every case also gets the fault campaign's random [[fault]] entries
+  // (campaign_faults with this seed = [sweep] seed, drawn by case index): max_faults,
+  // window (s after the release the faults start in), max_duration (s). A run whose
+  // firmware FAULTs stops its torque and counts as a fall here; `twip-sim faults` is the
+  // tool that tells a FAULT from a robot that neither balanced nor stopped.
+  std::optional<CampaignSpec> faults;
 };
 
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& file);

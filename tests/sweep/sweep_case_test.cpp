@@ -113,3 +113,31 @@ TEST_CASE("grounds too steep for the loader are redrawn, and an impossible range
   }
   CHECK(redrawn > 0);
 }
+
+TEST_CASE("GIVEN a sweep with [faults] WHEN its cases are made THEN each carries the campaign's faults for its index, in its file") {
+  const std::string text = std::string(kSmallSweep) + "\n[faults]\nmax_faults = 2\nwindow = 1.5\nmax_duration = 0.2\n";
+  const SweepSpec spec = parse_sweep_spec(text, "faults.toml");
+  REQUIRE(spec.faults.has_value());
+  CHECK(spec.faults->seed == spec.seed);
+  CHECK(spec.faults->max_faults == 2);
+  const SweepSpec plain = parse_sweep_spec(kSmallSweep, "small.toml");
+  CHECK_FALSE(plain.faults.has_value());
+  for (int i = 0; i < 10; ++i) {
+    const SweepCase c = make_sweep_case(spec, i, (sweep_scratch() / "f.toml").string());
+    const FaultSchedule want = campaign_faults(*spec.faults, i);
+    REQUIRE(c.scenario.faults.size() == want.size());
+    CHECK(want.size() >= 1);
+    CHECK(want.size() <= 2);
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      CHECK(c.scenario.faults[k].kind == want[k].kind);
+      CHECK(c.scenario.faults[k].time_s == want[k].time_s);
+      CHECK(c.scenario.faults[k].time_s <= 1.5);
+      CHECK(c.scenario.faults[k].duration_s <= 0.2);
+    }
+    CHECK(c.toml.find(fault_schedule_toml(want)) != std::string::npos);
+    // AND the same case without [faults] is the same ground and perturbations, with no fault
+    const SweepCase p = make_sweep_case(plain, i, (sweep_scratch() / "p.toml").string());
+    CHECK(p.scenario.faults.empty());
+    CHECK(p.values == c.values);
+  }
+}

@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/sweep/sweep_spec.hpp"
@@ -64,6 +66,26 @@ TEST_CASE("bad sweep files are one-line errors naming file, line and key") {
   check_rejected(edited("terms = [1, 2]", "terms = [1, 2]\nphase = [0, 1]"), 12, "ground.harmonic.phase",
                  "unknown key");
   check_rejected(edited("duration = 4.0", "duration = \"long\""), 4, "sweep.duration", "");
+}
+
+TEST_CASE("a bad [faults] table is one line naming its key") {
+  const std::string base = twip::test::kSmallSweep;
+  for (const auto& [extra, key, reason] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"max_faults = 0", "faults.max_faults", ""},
+           {"window = 10.0", "faults.window", "shorter than [sweep] duration"},
+           {"max_duration = 5.0", "faults.max_duration", "within [0.001, 1] s"},
+           {"kinds = [\"imu_jump\"]", "faults.kinds", "unknown key"},
+       }) {
+    std::string msg;
+    try {
+      (void)parse_sweep_spec(base + "\n[faults]\n" + extra + "\n", "f.toml");
+    } catch (const ScenarioError& e) {
+      msg = e.what();
+    }
+    INFO(msg);
+    CHECK(msg.find("key '" + key + "'") != std::string::npos);
+    CHECK(msg.find(reason) != std::string::npos);
+  }
 }
 
 TEST_CASE("a sweep file that is not TOML or not there is one line naming the file") {
