@@ -11,8 +11,8 @@ namespace twip::sim {
 struct MujocoParams {
   // The chassis joint. Sagittal: slide x, slide z and pitch (no roll, yaw or side motion),
   // the planar plant's degrees of freedom with MuJoCo's contact (softness, slip, lift-off).
-  // Free: a 6-dof body; the firmware has no yaw loop yet, and on an upslope yaw is
-  // unstable (README.md), so free runs on sloped ground turn.
+  // Free: a 6-dof body (roll, yaw, side motion); the firmware's yaw-rate loop holds the
+  // heading against gravity's turning moment on a cross slope (README.md, 3D grounds).
   bool free_body = false;
 
   // Robot geometry the planar parameters do not have.

@@ -87,7 +87,39 @@ void read_plant(TomlFields& f, PlantConfig& c) {
     }
   }
   if (const auto n = f.optional_integer("substeps", 1, 1000)) c.substeps = static_cast<int>(*n);
-  f.reject_unknown("model, substeps");
+  if (const toml::table* t = f.optional_table("mujoco")) {
+    TomlFields m(f.file(), "plant.mujoco", *t);
+    read_mujoco(m, c.mujoco);
+  }
+  f.reject_unknown("model, substeps, mujoco");
+}
+
+void read_mujoco(TomlFields& f, MujocoParams& p) {
+  // The MuJoCo plant's 3D body and ground features (mujoco_params.hpp); read in any scenario
+  // (twip-sim --plant mujoco may choose the model later), used by the MuJoCo plant only.
+  if (const auto free = f.optional_bool("free_body")) p.free_body = *free;
+  struct Key {
+    const char* key;
+    double MujocoParams::*field;
+    const char* param;  // MujocoParams::validate()'s name for it
+  };
+  static constexpr Key kKeys[] = {
+      {"cross_slope", &MujocoParams::cross_slope_rad, "cross_slope_rad"},
+      {"bump_height", &MujocoParams::bump_height_m, "bump_height_m"},
+      {"bump_length", &MujocoParams::bump_length_m, "bump_length_m"},
+      {"bump_x", &MujocoParams::bump_x_m, "bump_x_m"},
+      {"friction", &MujocoParams::friction, "friction"},
+      {"timestep", &MujocoParams::timestep_s, "timestep_s"},
+      {"grid_dx", &MujocoParams::grid_dx_m, "grid_dx_m"},
+  };
+  for (const Key& k : kKeys)
+    if (const auto v = f.optional_number(k.key, Bound::kFinite)) p.*(k.field) = *v;
+  if (const char* bad = p.validate()) {
+    for (const Key& k : kKeys)
+      if (std::string_view(bad) == k.param) f.fail(k.key, "outside the MuJoCo plant's range (mujoco_params.hpp " + std::string(bad) + ")");
+    f.fail("timestep", std::string("the MuJoCo parameters are refused at ") + bad);
+  }
+  f.reject_unknown("free_body, cross_slope, bump_height, bump_length, bump_x, friction, timestep, grid_dx");
 }
 
 void read_motor(TomlFields& f, MotorParams& m) {

@@ -17,6 +17,8 @@ TerrainSpec read_terrain(TomlFields& terrain);
 void read_robot(TomlFields& robot, PlantRobotParams& params, std::string_view extra_keys = "");
 // [plant_robot]: the [robot] keys plus payload_mass (kg) at payload_height (m, payload.hpp).
 void read_plant_robot(TomlFields& robot, PlantRobotParams& params);
+// [plant.mujoco]: the MuJoCo plant's body (free_body) and 3D ground features.
+void read_mujoco(TomlFields& f, MujocoParams& params);
 void read_plant(TomlFields& plant, PlantConfig& config);
 void read_motor(TomlFields& motor, MotorParams& params);
 void read_sensors(TomlFields& sensors, SensorSuite::Params& params);

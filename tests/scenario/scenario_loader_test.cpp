@@ -102,3 +102,32 @@ TEST_CASE("controller kinds are recognised by name and round-trip") {
   }
   CHECK_FALSE(controller_from_name("pid").has_value());
 }
+
+TEST_CASE("GIVEN [plant.mujoco] keys WHEN loaded THEN the MuJoCo plant's body and 3D ground take them; a bad one names its key") {
+  const std::string dir = TWIP_SCENARIO_DIR;
+  const Scenario cross = load_scenario(dir + "/3d/cross-slope.toml");
+  CHECK(cross.plant.model == DynamicsModel::kMujoco);
+  CHECK(cross.plant.mujoco.free_body);
+  CHECK(cross.plant.mujoco.cross_slope_rad == doctest::Approx(0.174533));
+  const Scenario bump = load_scenario(dir + "/3d/bump.toml");
+  CHECK(bump.plant.mujoco.bump_height_m == 0.03);
+  CHECK(bump.plant.mujoco.bump_x_m == 1.0);
+  const Scenario turn = load_scenario(dir + "/3d/turn-on-slope.toml");
+  CHECK(turn.plant.terrain.flat_slope_rad == doctest::Approx(0.174533));
+  CHECK(turn.reference.yaw_rate_radps == 0.3);
+  std::string text = twip::test::kGoodScenario;
+  std::string what;
+  try {
+    (void)parse_scenario(text + "\n[plant.mujoco]\ncross_slope = 1.2\n", "bad.toml");
+  } catch (const ScenarioError& e) {
+    what = e.what();
+  }
+  CHECK(what.find("key 'plant.mujoco.cross_slope'") != std::string::npos);
+  what.clear();
+  try {
+    (void)parse_scenario(text + "\n[plant.mujoco]\nroll = 1\n", "bad.toml");
+  } catch (const ScenarioError& e) {
+    what = e.what();
+  }
+  CHECK(what.find("key 'plant.mujoco.roll'") != std::string::npos);
+}
