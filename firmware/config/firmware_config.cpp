@@ -19,6 +19,9 @@ static_assert(WheelOdometry::Params{}.counts_per_rev ==
 static_assert(protocol::left_motor_defaults().gear_ratio == 1.0f && protocol::right_motor_defaults().gear_ratio == 1.0f,
               "the default motors are direct drive");
 
+static_assert(app::CanSimpleMotorsParams{}.generation == app_motor_defaults_generation(),
+              "FirmwareConfig's default ODrive generation is the drivers' default");
+
 namespace {
 
 uint32_t ticks_of(float duration_s, float dt_s, uint32_t at_least) {
@@ -101,6 +104,7 @@ app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) 
   p.motors.motor = c.motor;
   // Both wheels must count alike (validate()); the loop's odometry takes the left one's.
   p.loop.odometry.counts_per_rev = static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(c.motor[0])));
+  p.motors.generation = c.odrive;
   p.motors.heartbeat_timeout_ticks = ticks_of(c.heartbeat_timeout_s, dt_s, 3);
   p.telemetry.every_ticks = ticks_of(c.telemetry_period_s, dt_s, 1);
   p.drive.controller = c.controller;

@@ -25,6 +25,7 @@
 #include "firmware/loop/command.hpp"
 #include "firmware/model/robot_params.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
+#include "firmware/protocol/odrive_cansimple.hpp"
 #include "firmware/supervisor/supervisor.hpp"
 
 namespace twip::app {
@@ -44,6 +45,10 @@ struct ControllerGains {
   float phi = Smc::Params{}.phi;                // rad/s, boundary layer of both sliding modes
 };
 
+// CanSimpleMotorsParams' default generation (firmware/app/cansimple_motors.hpp), without
+// including the app layer here.
+constexpr protocol::odrive::Generation app_motor_defaults_generation() { return protocol::odrive::Generation::k06; }
+
 struct FirmwareConfig {
   RobotParams robot{};  // masses, inertias, geometry: the model every estimator and controller uses
   std::array<protocol::MotorParams, kWheelCount> motor{protocol::left_motor_defaults(),
@@ -51,6 +56,7 @@ struct FirmwareConfig {
   // Each default is its component's own (one number in the tree), in the table's units.
   float torque_limit_nm = TorqueAllocator::Params{}.max_torque_nm;  // N m per wheel (paper Sec V: 19, the RV reducer's limit)
   float torque_slew_nmps = TorqueAllocator::Params{}.slew_nmps;     // N m/s per wheel: 0 -> 19 N m in 19 ms
+  protocol::odrive::Generation odrive = app_motor_defaults_generation();  // the drivers' ODrive firmware (0.5 or 0.6)
   float heartbeat_timeout_s = 0.3f;  // s without a driver heartbeat before it counts as missing (3 ODrive beats)
   float telemetry_period_s = 0.01f;  // s between status/state telemetry frames (100 Hz)
   float imu_height_m = AttitudeEstimator::Params{}.imu_height_m;  // m, the IMU up the body axis from the axle

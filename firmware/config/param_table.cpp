@@ -56,6 +56,13 @@ constexpr std::array<ParamField, kParamCount> kFields{
     TWIP_MOTOR("right", 1),
     TWIP_REAL("motor.torque_limit", "N m", 0.1f, 500.0f, "wheel torque limit per motor", torque_limit_nm),
     TWIP_REAL("motor.slew", "N m/s", 1.0f, 1e6f, "wheel torque slew limit per motor", torque_slew_nmps),
+    // The drivers' firmware: 0.5 (ODrive v3.x) or 0.6 (Pro, S1, Micro); the enum's values are 5, 6.
+    ParamField{"motor.odrive", "-", FieldType::kChoice, 0.0f, 1.0f,
+               "the drivers' ODrive firmware generation (0.5: v3.x; 0.6: Pro, S1, Micro)", "0.5, 0.6",
+               [](const FirmwareConfig& c) { return c.odrive == protocol::odrive::Generation::k05 ? 0.0f : 1.0f; },
+               [](FirmwareConfig& c, float v) {
+                 c.odrive = v == 0.0f ? protocol::odrive::Generation::k05 : protocol::odrive::Generation::k06;
+               }},
     TWIP_REAL("motor.heartbeat_timeout", "s", 0.01f, 10.0f, "a driver without a heartbeat this long is missing",
               heartbeat_timeout_s),
     TWIP_REAL("telemetry.period", "s", 0.001f, 1.0f, "time between status and state telemetry frames",

@@ -42,7 +42,7 @@ struct ParamField {
 
 std::span<const ParamField> param_fields();
 // The number of rows: a stored copy's payload words, a generated robot header's values.
-inline constexpr std::size_t kParamCount = 39;
+inline constexpr std::size_t kParamCount = 40;
 // nullptr when no field has this name.
 const ParamField* find_field(std::string_view name);
 // The field's position in the table (its CAN parameter index), or -1.

@@ -33,7 +33,7 @@ std::string fw_usage() {
          "               [--odrive 0.5|0.6] [--param-file FILE]\n"
          "  --bus        socketcan:IFNAME | udp:HOST:PORT[,peer=HOST:PORT] (default udp:127.0.0.1:0,peer=127.0.0.1:11898)\n"
          "               | slcan:/dev/ttyACM0[,bitrate=1000000] (a USB-CAN adapter speaking SLCAN)\n"
-         "  --odrive     the wheel drivers' ODrive firmware generation (default 0.6; 0.5 = ODrive v3.x)\n"
+         "  --odrive     the wheel drivers' ODrive firmware generation (default: motor.odrive, 0.6; 0.5 = ODrive v3.x)\n"
          "  --lockstep   tick on the time master's SYNC (twip-plant); default: real time on CLOCK_MONOTONIC\n"
          "  --scenario   take robot, encoder, torque limit, controller and reference from a scenario file\n"
          "  --robot      take the firmware's whole configuration from a robot file (robots/wip-bot.toml is the default)\n"

@@ -33,7 +33,7 @@ struct FwArgs {
   std::optional<double> speed_mps;            // --speed: reference path speed
   int priority = 80;                          // --priority: SCHED_FIFO priority (real time)
   bool trace = true;                          // --no-trace: no full-resolution trace frames
-  protocol::odrive::Generation odrive = protocol::odrive::Generation::k06;  // --odrive 0.5|0.6: drivers' firmware
+  std::optional<protocol::odrive::Generation> odrive;  // --odrive 0.5|0.6: drivers' firmware (default: the configuration's motor.odrive)
   std::string param_file;                     // --param-file: the parameter store's flash, in a file
   bool help = false;
 };

@@ -81,7 +81,10 @@ Config configure(const FwArgs& a) {
   c.app.drive = drive;
   if (a.speed_mps) c.app.drive.target_speed_mps = static_cast<float>(*a.speed_mps);
   c.app.drive.controller = kind;
-  c.app.motors.generation = a.odrive;
+  if (a.odrive) {  // the flag wins over the configuration's motor.odrive
+    c.settings.odrive = *a.odrive;
+    c.app.motors.generation = *a.odrive;
+  }
   c.app.telemetry.trace = a.trace;
   if (const char* bad = c.app.validate()) throw FwUsageError(std::string("firmware configuration rejected: ") + bad);
   return c;

@@ -68,9 +68,9 @@ app::FirmwareAppParams FirmwareInTheLoop::Params::app(uint32_t rate_hz) const {
 
 namespace {
 
-PlantBusNode::Params checked_node(const Scenario& s) {
+PlantBusNode::Params checked_node(const Scenario& s, protocol::odrive::Generation generation) {
   // The emulated drivers run the generation the firmware's drivers are configured for (app()).
-  const PlantBusNode::Params p = plant_node_params(s, app::CanSimpleMotorsParams{}.generation);
+  const PlantBusNode::Params p = plant_node_params(s, generation);
   if (const char* bad = p.validate()) throw std::invalid_argument(std::string("bus node: bad ") + bad);
   return p;
 }
@@ -89,7 +89,7 @@ FirmwareInTheLoop::FirmwareInTheLoop(const Scenario& scenario, const Params& par
       reference_(scenario.reference),
       oracle_slope_(scenario.oracle_slope),
       app_(bus_.firmware(), checked_app(params)),
-      node_(bus_.plant(), checked_node(scenario), BusFaults{}, scenario.run.seed),
+      node_(bus_.plant(), checked_node(scenario, params.config.odrive), BusFaults{}, scenario.run.seed),
       controller_(node_, options_, scenario) {
   node_.set_schedule(scenario.faults, scenario.plant.tick_s);
   app_.start();

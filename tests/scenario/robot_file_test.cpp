@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "firmware/app/firmware_app.hpp"
 #include "firmware/config/param_table.hpp"
 #include "firmware/control/sliding_surface.hpp"
 #include "scenario_files.hpp"
@@ -153,4 +154,14 @@ TEST_CASE("GIVEN a robot file with the deprecated controller name WHEN loaded TH
   CHECK(parse_robot_file(text, "my.toml").config.controller == twip::ControllerKind::kLqrEpe);
   const std::string now = edited(wip_bot_text(), "kind = ", "kind = \"lqr-epe\"");
   CHECK(parse_robot_file(now, "my.toml").config.controller == twip::ControllerKind::kLqrEpe);
+}
+
+TEST_CASE("GIVEN a robot file with ODrive 0.5 drivers WHEN loaded THEN the firmware's drivers speak 0.5, and the in-process plant's emulate it") {
+  const std::string text = edited(wip_bot_text(), "odrive = ", "odrive = \"0.5\"");
+  const RobotFile f = parse_robot_file(text, "v3.toml");
+  CHECK(f.config.odrive == twip::protocol::odrive::Generation::k05);
+  CHECK(twip::config::firmware_app_params(f.config, twip::ControlLoop::kDefaultDt).motors.generation ==
+        twip::protocol::odrive::Generation::k05);
+  CHECK(error_of(edited(wip_bot_text(), "odrive = ", "odrive = \"0.7\"")).find("unknown value '0.7' (expected one of 0.5, 0.6)") !=
+        std::string::npos);
 }

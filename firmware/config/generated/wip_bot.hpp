@@ -11,7 +11,7 @@
 namespace twip::compiled_robot {
 
 inline constexpr const char* kSource = "robots/wip-bot.toml";
-inline constexpr uint16_t kSchema = 0xD62F;  // config::table_schema() it was made for
+inline constexpr uint16_t kSchema = 0x22A0;  // config::table_schema() it was made for
 
 // One value per parameter table row, in table order (param_table.hpp).
 inline constexpr std::array<float, config::kParamCount> kValues = {
@@ -35,6 +35,7 @@ inline constexpr std::array<float, config::kParamCount> kValues = {
     8192.0f,  // motor.right.encoder_cpr (counts)
     19.0f,  // motor.torque_limit (N m)
     1000.0f,  // motor.slew (N m/s)
+    1.0f,  // motor.odrive (-)
     0.3f,  // motor.heartbeat_timeout (s)
     0.01f,  // telemetry.period (s)
     0.05f,  // imu.height (m)
