@@ -25,7 +25,7 @@ twip_warnings(twip_platform_linux_rt)
 
 # twip-fw: the firmware app as a Linux process (lockstep or real time).
 add_executable(twip-fw twip_fw_main.cpp fw_args.cpp fw_log.cpp)
-target_link_libraries(twip-fw PRIVATE twip_platform_linux twip_platform_linux_rt twip_sim)
+target_link_libraries(twip-fw PRIVATE twip_platform_linux twip_platform_linux_rt twip_scenario)  # not the simulator
 twip_warnings(twip-fw)
 add_subdirectory(teleop)
 add_subdirectory(param)

@@ -1,4 +1,4 @@
-target_sources(twip_sim PRIVATE
+target_sources(twip_scenario PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/controller_choice.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/physical_envelope.cpp

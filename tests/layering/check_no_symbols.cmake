@@ -1,0 +1,20 @@
+# Fails when the binary BIN defines any symbol matching one of the regexes in PATTERNS
+# (comma list), read with nm -C: a check that a program does not link code it must not.
+#   cmake -DBIN=path -DNM=nm -DPATTERNS=re1,re2 -P check_no_symbols.cmake
+execute_process(COMMAND ${NM} -C --defined-only ${BIN} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "check_no_symbols: ${NM} failed on ${BIN}")
+endif()
+string(REPLACE "," ";" patterns "${PATTERNS}")
+set(found "")
+foreach(p ${patterns})
+  string(REGEX MATCHALL "[^\n]*${p}[^\n]*" hits "${syms}")
+  list(LENGTH hits n)
+  if(n GREATER 0)
+    list(GET hits 0 first)
+    string(APPEND found "  ${p}: ${n} symbols, e.g. ${first}\n")
+  endif()
+endforeach()
+if(found)
+  message(FATAL_ERROR "check_no_symbols: ${BIN} defines what it must not link:\n${found}")
+endif()
