@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <regex>
 #include <string>
@@ -167,5 +168,31 @@ TEST_CASE("GIVEN twip-fw with a parameter file in lockstep HIL WHEN twip-param s
   CHECK(r.out == "0.7\n");
   stop(two);
   CHECK(two.fw->out().find("sets applied 0, not applied 0") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("GIVEN twip-fw in STANDBY WHEN twip-param loads a robot file THEN every field runs, the gains designed for that robot; a robot file with a mistake sends nothing") {
+  const std::string dir = scratch_dir("param-load");
+  const std::string scenario = scenario_copy(dir, "paper-piecewise", 60.0);
+  twip::protocol::TelemetryStatus status;
+  Rig rig = start(scenario, dir + "/robot.params", false);
+  REQUIRE(wait_mode(rig, twip::Mode::kStandby, status));
+  // WHEN the heavier, taller robot's file is loaded (it gives no gains)
+  Result r = twip_param(rig, {"load", "robots/heavy-tall.toml"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  // THEN its body runs, with the LQR set CARE designs for it (not the paper's 156.03365)
+  r = twip_param(rig, {"get", "robot.m_b"});
+  CHECK(r.out == "31.552\n");
+  r = twip_param(rig, {"get", "gains.lqr_k1"});
+  CHECK(r.out.rfind("194.05", 0) == 0);
+  // AND a robot file missing a required key is one line naming it, exit 2, and nothing changes
+  std::ofstream(dir + "/bad.toml") << "[robot]\nm_b = 40\n";
+  r = twip_param(rig, {"load", dir + "/bad.toml"});
+  CHECK(r.code == 2);
+  CHECK(r.err.find("bad.toml:1: key 'robot.m_w': missing") != std::string::npos);
+  r = twip_param(rig, {"get", "robot.m_b"});
+  CHECK(r.out == "31.552\n");
+  stop(rig);
   std::filesystem::remove_all(dir);
 }

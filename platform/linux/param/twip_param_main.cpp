@@ -2,6 +2,7 @@
 // list, get, set, save, reset, dump, load. Usage in param_args.cpp. Every command first asks
 // the firmware for its table (info) and refuses a firmware whose table is not this tool's.
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,8 @@
 #include "platform/linux/param/param_args.hpp"
 #include "platform/linux/param/param_client.hpp"
 #include "platform/linux/param/param_text.hpp"
+#include "sim_host/scenario/robot_file.hpp"
+#include "sim_host/scenario/scenario_error.hpp"
 
 namespace {
 
@@ -25,6 +28,24 @@ using namespace twip::platform;
 using protocol::ParamOp;
 using protocol::ParamReason;
 using protocol::ParamResponse;
+
+// A robot file (it has a [robot] table) is read as twip-sim reads one: every required key,
+// the gains it does not give derived for its robot, the whole configuration checked; every
+// field is then sent. A file without [robot] (a few fields to change) sets what it names.
+std::vector<FieldValue> load_values(const std::string& text, const std::string& path) {
+  if (text.find("[robot]") == std::string::npos) return read_toml(text, path);
+  sim::RobotFile robot;
+  try {
+    robot = sim::parse_robot_file(text, path);
+  } catch (const sim::ScenarioError& e) {
+    throw ParamUsageError(e.what());
+  }
+  std::array<float, config::kParamCount> values{};
+  config::to_values(robot.config, values);
+  std::vector<FieldValue> out;
+  for (std::size_t i = 0; i < values.size(); ++i) out.push_back({static_cast<int>(i), values[i]});
+  return out;
+}
 
 constexpr int kExitRefused = 4;
 
@@ -111,7 +132,7 @@ int run(const ParamArgs& a) {
     if (!in) throw ParamUsageError(a.file + ": cannot read");
     std::ostringstream text;
     text << in.rdbuf();
-    file_values = read_toml(text.str(), a.file);
+    file_values = load_values(text.str(), a.file);
   }
   check_peer(c);
   switch (a.command) {
