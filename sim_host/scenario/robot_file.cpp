@@ -190,7 +190,15 @@ RobotFile parse_robot_file(std::string_view text, const std::string& file) {
     out.surface_given = any_surface;
   }
   root.reject_unknown("robot, motor, telemetry, imu, supervisor, controller, gains");
-  c = with_derived_gains(c, out.lqr_given, out.surface_given, file);
+  try {
+    c = with_derived_gains(c, out.lqr_given, out.surface_given, file);
+  } catch (const ScenarioError& e) {
+    // No CARE design for this robot: the error names the file's [robot] table and its line.
+    std::string why = e.what();
+    const std::string prefix = file + ": [robot]: ";
+    if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+    fail_at(file, doc.get("robot"), "robot", why);
+  }
   if (const char* bad = config::validate(c)) {
     // The line of the field the firmware refuses, else of its table (derived gains have none).
     const std::string field = std::string_view(bad) == "gains.lqr" ? "gains.lqr_k1" : bad;

@@ -165,3 +165,14 @@ TEST_CASE("GIVEN a robot file with ODrive 0.5 drivers WHEN loaded THEN the firmw
   CHECK(error_of(edited(wip_bot_text(), "odrive = ", "odrive = \"0.7\"")).find("unknown value '0.7' (expected one of 0.5, 0.6)") !=
         std::string::npos);
 }
+
+// Found by fuzz_robot_file (tests/fuzz/crashes/robot_file/): a robot the CARE solver finds no
+// design for was an error line without a line and key.
+TEST_CASE("GIVEN a robot with no LQR design WHEN its file is loaded THEN the error names the file's [robot] line") {
+  std::string text = edited(wip_bot_text(), "m_b = ", "m_b = 95.293");
+  text = edited(text, "r = ", "r = 0.907");
+  text = edited(text, "l_c = ", "l_c = 1.2");
+  const std::string msg = error_of(text);
+  INFO(msg);
+  CHECK(msg.rfind("my.toml:5: key 'robot': no LQR design for this robot", 0) == 0);
+}
