@@ -251,7 +251,7 @@ class FirmwareAppT {
   const ControlLoop& loop() const { return loop_; }
   uint32_t telemetry_failed_sends() const { return telemetry_.failed_sends(); }
 
- private:
+  // The status frame's content for a tick's output (what step() publishes every telemetry period).
   protocol::TelemetryStatus status(const ControlOutput& out) const {
     protocol::TelemetryStatus s;
     const Telemetry& t = out.telemetry;
@@ -275,6 +275,7 @@ class FirmwareAppT {
     return s;
   }
 
+ private:
   // The parameter server's running set, in place of the table's settings (STANDBY, torque
   // off). Not inlined: its Params stay off step()'s frame on the control path.
   [[gnu::noinline]] void apply_params() {

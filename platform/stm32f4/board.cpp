@@ -15,30 +15,73 @@ app::FirmwareAppParams board_app_params() {
   return p;
 }
 
-Board::Board(const BoardRegs& regs, const app::FirmwareAppParams& params) : Board(regs, bmi088, params) {}
+namespace {
 
-Board::Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams& params)
+// Each of these holds a FirmwareAppParams temporary in its own frame, never beside the boot's
+// validation (main's stack is 4 KiB).
+[[gnu::noinline]] void set_base(app::FirmwareAppParams& out, const app::FirmwareAppParams* base) {
+  out = base != nullptr ? *base : board_app_params();
+}
+// The store's copy in `out`'s table settings; a refused robot header stays refused (a build
+// error: the board never arms until reflashed).
+[[gnu::noinline]] void set_stored(app::FirmwareAppParams& out, const config::FirmwareConfig& stored) {
+  const char* header_error = out.build_config_error;
+  out = app::with_settings(out, stored);
+  out.build_config_error = header_error;
+}
+
+const char* source_name(config::StoreSource s) {
+  switch (s) {
+    case config::StoreSource::kSectorA: return "flash sector A";
+    case config::StoreSource::kSectorB: return "flash sector B";
+    case config::StoreSource::kDefaults: break;
+  }
+  return "compiled-in";
+}
+
+}  // namespace
+
+Board::Board(const BoardRegs& regs) : Board(regs, bmi088, nullptr) {}
+Board::Board(const BoardRegs& regs, hal::Imu& imu) : Board(regs, imu, nullptr) {}
+Board::Board(const BoardRegs& regs, const app::FirmwareAppParams& base) : Board(regs, bmi088, &base) {}
+Board::Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams& base) : Board(regs, imu, &base) {}
+
+Board::Board(const BoardRegs& regs, hal::Imu& imu, const app::FirmwareAppParams* base)
     : console(regs.console),
       spi(regs.spi),
       can(regs.can),
       bmi088(spi, ChipSelect{regs.accel_cs_port, board::kAccelCs.pin}, ChipSelect{regs.gyro_cs_port, board::kGyroCs.pin},
              bmi088::MountingParams{}),
-      app(can, params, imu),
-      timer(regs.timer),
       watchdog(regs.watchdog),
-      loop_error_(params.build_config_error != nullptr ? params.build_config_error : params.loop.validate()) {}
+      flash(regs.flash, regs.param_flash, InternalFlash::Params{}),
+      param_flash(flash, watchdog, {board::kWatchdogTimeoutMs, board::kEraseWatchdogTimeoutMs}),
+      param_server(param_flash, config::compiled_config().config),
+      app(can, boot_params(base), imu),
+      timer(regs.timer),
+      loop_error_(app.params().build_config_error != nullptr ? app.params().build_config_error
+                                                             : app.params().loop.validate()) {
+  app.serve_params(param_server);
+}
+
+const app::FirmwareAppParams& Board::boot_params(const app::FirmwareAppParams* base) {
+  set_base(boot_params_, base);
+  if (param_server.boot() != config::StoreSource::kDefaults) set_stored(boot_params_, param_server.booted());
+  return boot_params_;
+}
 
 void Board::report(const char* what, bool ok) {
   console.write(TextLine{}.text(what).text(ok ? " ok\r\n" : " FAILED\r\n").c_str());
 }
 
 void Board::report_config() {
+  TextLine line;
+  line.text("params ").text(source_name(param_server.source()));
+  if (param_server.stored_rejected()) line.text(" (a stored copy failed validation)");
   if (app.config_error() == nullptr) {
-    console.write("params ok\r\n");
+    console.write(line.text(" ok\r\n").c_str());
     return;
   }
-  TextLine line;
-  line.text("params INVALID: ").text(app.config_error());
+  line.text(" INVALID: ").text(app.config_error());
   if (loop_error_ != nullptr) line.text(".").text(loop_error_);
   console.write(line.text(": the robot will not arm\r\n").c_str());
 }
@@ -89,7 +132,8 @@ void Board::status_line(uint32_t updates, const ControlOutput& out) {
 ControlOutput Board::tick(uint32_t updates) {
   const bool overrun = updates - seen_ > 1;
   seen_ = updates;
-  app.drain();
+  app.drain();    // parameter requests are answered here, a save included (STANDBY only)
+  flash.lock();  // after a save: no stray write can program the store
   const ControlOutput out = app.step(hal::LoopTiming{}, overrun);
   can.poll_errors();
   watchdog.kick();

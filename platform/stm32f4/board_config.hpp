@@ -30,15 +30,19 @@ inline constexpr std::array<PinConfig, 9> kPins{kUsart1Tx, kUsart1Rx, kSpi1Sck, 
 inline constexpr uint32_t kConsoleBaud = 115200;
 inline constexpr uint32_t kSpiBrCode = 3;          // 84 MHz / 16 = 5.25 MHz
 inline constexpr uint32_t kWatchdogTimeoutMs = 20;  // 20 missed ticks at 1 kHz
+inline constexpr uint32_t kEraseWatchdogTimeoutMs = 6000;  // ms while a parameter save erases a sector (<= 4 s)
+// The parameter store's two sectors: device sectors 10 and 11 (128 KiB each), past the image.
+inline constexpr uint32_t kParamFlashAddress = 0x080C0000;
 inline constexpr uint8_t kIrqPriority = 5;         // one level for all: handlers never nest
 
 // The frames the board listens to: both motor nodes (every CANSimple command of the node),
-// SYNC and the operator's drive command (protocol/can_id_map.hpp).
-inline constexpr std::array<CanFilter, 4> kCanFilters{{
+// SYNC, the operator's drive command and parameter requests (protocol/can_id_map.hpp).
+inline constexpr std::array<CanFilter, 5> kCanFilters{{
     {uint32_t{protocol::kLeftMotorNodeId} << 5, 0x7E0},
     {uint32_t{protocol::kRightMotorNodeId} << 5, 0x7E0},
     {protocol::kSyncId, 0x7FF},
     {protocol::kDriveCommandId, 0x7FF},
+    {protocol::kParamRequestId, 0x7FF},
 }};
 
 }  // namespace twip::stm32f4::board

@@ -31,7 +31,10 @@ bool InternalFlash::finish() {
   return idle && last_error_ == 0;
 }
 
-void InternalFlash::lock() { regs_.CR = regs_.CR | flash::kCrLock; }
+void InternalFlash::lock() {
+  const uint32_t cr = regs_.CR;
+  if ((cr & flash::kCrLock) == 0) regs_.CR = cr | flash::kCrLock;
+}
 
 bool InternalFlash::erase(uint32_t sector) {
   if (sector >= p_.sector_count || !unlock()) return false;

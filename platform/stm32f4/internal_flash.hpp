@@ -7,8 +7,8 @@
 // Erasing a 128 KiB sector takes 1-2 s typically (up to 4 s, DS8626 table 42) and stalls
 // every flash read, code fetches included: the store may only be written in STANDBY with
 // torque off, and the caller must first lengthen the independent watchdog's timeout
-// (Iwdg::start again with a longer one) or the 20 ms dog resets the board mid-erase. A
-// reset there is safe (the store keeps a valid copy), but the save is lost.
+// (the board wraps this in WatchdogStretchedFlash) or the 20 ms dog resets the board
+// mid-erase. A reset there is safe (the store keeps a valid copy), but the save is lost.
 
 #include <cstdint>
 
@@ -39,7 +39,8 @@ class InternalFlash final : public hal::FlashSectors {
   }
 
   // Locks the flash controller again (RM0090 3.5.1); the next erase/program unlocks it.
-  // Called once a save is complete.
+  // Called once a save is complete (the board: after every tick's drain; one CR read when
+  // already locked).
   void lock();
   uint32_t last_error() const { return last_error_; }  // the SR error bits of the last failure
 

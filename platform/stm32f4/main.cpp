@@ -1,7 +1,9 @@
 // The board's entry: clocks, pins and interrupt vectors, then one control tick
 // (platform/stm32f4/board.hpp, Board::tick: the FirmwareApp tick every runner runs) per TIM2
 // update. The interrupt only counts; the tick runs in thread mode, so a slow tick shows up
-// as a skipped count (an overrun) instead of a nested interrupt.
+// as a skipped count (an overrun) instead of a nested interrupt. A parameter save (STANDBY
+// only) runs in that tick too, never in an interrupt: its sector erase blocks thread mode and
+// every interrupt for 1-2 s under a lengthened watchdog (board.hpp).
 
 #include <cstdint>
 
@@ -44,7 +46,8 @@ int main() {
   enable_clocks_and_pins();
 
   static Board board(BoardRegs{usart1_regs(), spi1_regs(), gpio_regs('A'), gpio_regs('B'), can1_regs(),
-                               tim2_regs(), iwdg_regs()});
+                               tim2_regs(), iwdg_regs(), flash_regs(),
+                               reinterpret_cast<volatile uint32_t*>(board::kParamFlashAddress)});
   g_board = &board;
   for (Irq irq : {Irq::kTim2, Irq::kCan1Rx0, Irq::kUsart1}) {
     nvic_enable(nvic_regs(), irq, board::kIrqPriority);

@@ -9,6 +9,7 @@ twip_add_test(stm32f4_driver_tests LABEL unit
     peripherals_test.cpp
     cansimple_motors_test.cpp
     internal_flash_test.cpp
+    watchdog_stretched_flash_test.cpp
     board_test.cpp
     ${twip_stm32f4_dir}/board.cpp
     ${twip_stm32f4_dir}/bmi088_imu.cpp

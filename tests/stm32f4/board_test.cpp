@@ -7,14 +7,19 @@
 // drive command, and a driver fault.
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <string>
+#include <vector>
 
 #include "firmware/config/compiled_config.hpp"
+#include "firmware/config/param_table.hpp"
 #include "firmware/protocol/can_id_map.hpp"
 #include "firmware/protocol/drive_command.hpp"
 #include "firmware/loop/sensor_scaling.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
+#include "firmware/protocol/param_frames.hpp"
 #include "platform/stm32f4/board.hpp"
+#include "platform/stm32f4/board_config.hpp"
 
 using namespace twip;
 using namespace twip::stm32f4;
@@ -30,11 +35,15 @@ struct FakeRegs {
   CanRegs can{};
   TimRegs timer{};
   IwdgRegs watchdog{};
+  FlashRegs flash{};  // unlocked, idle: what the hardware shows after the two keys
+  // The store's two 128 KiB sectors, erased; plain memory (the fake controller's erase does not
+  // touch it, its programming writes the word whole).
+  std::vector<uint32_t> param_flash = std::vector<uint32_t>(2 * 32768, ~0u);
   FakeRegs() {
     spi.SR = spi::kSrTxe | spi::kSrRxne;
     can.TSR = can::kTsrTme0 | can::kTsrTme0 << 1 | can::kTsrTme0 << 2;  // every mailbox free
   }
-  BoardRegs board() { return {console, spi, port_a, port_b, can, timer, watchdog}; }
+  BoardRegs board() { return {console, spi, port_a, port_b, can, timer, watchdog, flash, param_flash.data()}; }
 };
 
 // One frame into FIFO0, taken by the receive interrupt as on the board.
@@ -201,4 +210,163 @@ TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros W
   }
   CHECK(out.telemetry.mode == Mode::kBoot);
   CHECK(board.app.imu_check().stuck_samples() > 2990u);  // every sample after the first two repeats
+}
+
+namespace {
+
+using protocol::ParamOp;
+using protocol::ParamReason;
+
+// A parameter request over CAN and the board's answer. The fake mailboxes never empty, so the
+// answer is read from mailbox 0 right after the drain that sent it (the tick's own frames land
+// there next); the tick that follows drains nothing more.
+protocol::ParamResponse ask(FakeRegs& r, Board& b, ParamOp op, uint16_t index = 0, float value = 0.0f) {
+  static uint8_t seq = 0;
+  deliver(r, b, protocol::encode_param_request({op, ++seq, index, value}));
+  r.can.tx[0].TIR = 0;
+  b.app.drain();
+  hal::CanFrame f;
+  f.id = r.can.tx[0].TIR >> 21;
+  f.dlc = static_cast<uint8_t>(r.can.tx[0].TDTR & 0xF);
+  for (int i = 0; i < 4; ++i) {
+    f.data[i] = static_cast<uint8_t>(r.can.tx[0].TDLR >> (8 * i));
+    f.data[4 + i] = static_cast<uint8_t>(r.can.tx[0].TDHR >> (8 * i));
+  }
+  REQUIRE(f.id == protocol::kParamResponseId);
+  const auto d = protocol::decode_param_response(f);
+  REQUIRE(d.ok());
+  CHECK(d.value.seq == seq);
+  return d.value;
+}
+
+// A board on `regs` fed by still drivers and a still IMU, ticked as main.cpp does.
+struct Running {
+  FakeRegs& regs;
+  StillImu imu;
+  Board board;
+  uint32_t updates = 0;
+  ControlOutput out;
+  explicit Running(FakeRegs& r) : regs(r), board(r.board(), imu) {}
+  const ControlOutput& tick() {
+    drivers_report(regs, board, updates);
+    out = board.tick(++updates);
+    return out;
+  }
+  bool run_to_standby() {
+    for (int i = 0; i < 3000; ++i)
+      if (tick().telemetry.mode == Mode::kStandby) return true;
+    return false;
+  }
+  uint8_t status_source() const { return board.app.status(out).config_source; }
+};
+
+const uint16_t kTilt = static_cast<uint16_t>(config::field_index("supervisor.tilt_limit"));
+const uint16_t kTorque = static_cast<uint16_t>(config::field_index("motor.torque_limit"));
+
+// Word `index` of the store's sector `sector` (0: A, device sector 10; 1: B).
+uint32_t& stored(FakeRegs& r, uint32_t sector, uint32_t index) { return r.param_flash[sector * 32768 + index]; }
+
+}  // namespace
+
+TEST_CASE("GIVEN the board with an erased parameter store WHEN powered up THEN it boots the compiled-in header, its status "
+          "frame says so, and it answers info and get over CAN but refuses a set before STANDBY") {
+  FakeRegs regs;
+  Running run(regs);
+  CHECK(run.board.param_server.source() == config::StoreSource::kDefaults);
+  run.tick();
+  CHECK(run.out.telemetry.mode == Mode::kBoot);
+  CHECK(run.status_source() == static_cast<uint8_t>(config::StoreSource::kDefaults));
+
+  const protocol::ParamResponse info = ask(regs, run.board, ParamOp::kInfo);
+  CHECK(info.reason == ParamReason::kOk);
+  CHECK(info.index == config::kParamCount);
+  CHECK(info.value == static_cast<float>(config::table_schema()));
+  const protocol::ParamResponse get = ask(regs, run.board, ParamOp::kGet, kTilt);
+  CHECK(get.reason == ParamReason::kOk);
+  CHECK(get.value == config::compiled_config().config.tilt_limit_rad);
+
+  const protocol::ParamResponse set = ask(regs, run.board, ParamOp::kSet, kTilt, 0.7f);
+  CHECK(set.reason == ParamReason::kNotInStandby);
+  CHECK(run.board.param_server.running().tilt_limit_rad == config::compiled_config().config.tilt_limit_rad);
+}
+
+TEST_CASE("GIVEN the board in STANDBY WHEN parameters are set, committed, saved and the board rebooted THEN it runs, "
+          "stores and boots them, and a corrupt copy is never booted") {
+  FakeRegs regs;
+  const config::FirmwareConfig compiled = config::compiled_config().config;
+  const float tilt = compiled.tilt_limit_rad + 0.1f;
+  {
+    Running run(regs);
+    REQUIRE(run.run_to_standby());
+
+    // WHEN a set and a commit arrive THEN the next tick runs the new value
+    CHECK(ask(regs, run.board, ParamOp::kSet, kTilt, tilt).reason == ParamReason::kOk);
+    CHECK(ask(regs, run.board, ParamOp::kCommit).reason == ParamReason::kOk);
+    run.tick();
+    CHECK(run.board.app.params().loop.supervisor.tilt_limit_rad == tilt);
+    CHECK(ask(regs, run.board, ParamOp::kGet, kTilt).value == tilt);
+    REQUIRE(run.run_to_standby());  // the rebuilt loop calibrates again
+
+    // WHEN saved THEN the fake flash holds the copy in sector A, the watchdog was rewritten
+    // (from values no Iwdg::start writes) to the loop's 20 ms, and the controller is locked again
+    regs.watchdog.PR = 7;
+    regs.watchdog.RLR = 0xFFFF;
+    regs.flash.CR = 0;  // as the two keys leave it: the fake cannot clear LOCK, the board set it each tick
+    CHECK(ask(regs, run.board, ParamOp::kSave).reason == ParamReason::kOk);
+    CHECK(stored(regs, 0, 0) == config::ParamStore::kMagic);
+    CHECK(stored(regs, 0, config::ParamStore::kHeaderWords + kTilt) == std::bit_cast<uint32_t>(tilt));
+    CHECK(stored(regs, 1, 0) == ~0u);  // sector B untouched
+    CHECK(regs.flash.CR == (flash::kCrPsizeX32 | flash::kCrPg));  // the last step programmed a word
+    const IwdgSetup loop = compute_iwdg_setup(board::kWatchdogTimeoutMs);
+    CHECK(regs.watchdog.PR == loop.pr);
+    CHECK(regs.watchdog.RLR == loop.rlr);
+    run.tick();
+    CHECK((regs.flash.CR & flash::kCrLock) != 0);
+  }
+  {
+    // WHEN rebooted over the same flash THEN it boots sector A's copy and its status frame says so
+    Running run(regs);
+    CHECK(run.board.param_server.source() == config::StoreSource::kSectorA);
+    run.tick();
+    CHECK(run.status_source() == static_cast<uint8_t>(config::StoreSource::kSectorA));
+    CHECK(run.board.app.params().loop.supervisor.tilt_limit_rad == tilt);
+    CHECK(ask(regs, run.board, ParamOp::kGet, kTilt).value == tilt);
+
+    // WHEN a second set is saved THEN it goes to sector B, beside A's
+    REQUIRE(run.run_to_standby());
+    CHECK(ask(regs, run.board, ParamOp::kSet, kTorque, 15.0f).reason == ParamReason::kOk);
+    CHECK(ask(regs, run.board, ParamOp::kCommit).reason == ParamReason::kOk);
+    run.tick();
+    regs.flash.CR = 0;
+    CHECK(ask(regs, run.board, ParamOp::kSave).reason == ParamReason::kOk);
+    CHECK(stored(regs, 1, 0) == config::ParamStore::kMagic);
+  }
+  {
+    Running run(regs);
+    CHECK(run.board.param_server.source() == config::StoreSource::kSectorB);
+    run.tick();
+    CHECK(run.status_source() == static_cast<uint8_t>(config::StoreSource::kSectorB));
+    CHECK(run.board.app.params().loop.allocator.max_torque_nm == 15.0f);
+    CHECK(run.board.app.params().loop.supervisor.tilt_limit_rad == tilt);
+  }
+  // WHEN a word of sector B's copy flips THEN the board boots A's older copy
+  stored(regs, 1, config::ParamStore::kHeaderWords + kTorque) ^= 1u << 20;
+  {
+    Running run(regs);
+    CHECK(run.board.param_server.source() == config::StoreSource::kSectorA);
+    CHECK(run.board.app.params().loop.allocator.max_torque_nm == compiled.torque_limit_nm);
+    CHECK(run.board.app.params().loop.supervisor.tilt_limit_rad == tilt);
+  }
+  // WHEN a word of A's flips too THEN it boots the compiled-in header and its status frame says defaults
+  stored(regs, 0, config::ParamStore::kHeaderWords + kTilt) ^= 1u;
+  {
+    Running run(regs);
+    CHECK(run.board.param_server.source() == config::StoreSource::kDefaults);
+    CHECK_FALSE(run.board.param_server.stored_rejected());  // the CRC refused them before validate()
+    run.tick();
+    CHECK(run.status_source() == static_cast<uint8_t>(config::StoreSource::kDefaults));
+    CHECK(run.board.app.config_error() == nullptr);
+    CHECK(run.board.app.params().loop.supervisor.tilt_limit_rad == compiled.tilt_limit_rad);
+    CHECK(config::ParamServer::same(run.board.param_server.running(), compiled));
+  }
 }

@@ -57,16 +57,20 @@ TEST_CASE("GIVEN a clock with no exact split WHEN timing THEN the result is inva
   CHECK(p.validate() == doctest::String("sjw_tq"));
 }
 
-TEST_CASE("GIVEN the board's filters WHEN built THEN both motor nodes, SYNC and the drive command pass and nothing else") {
+TEST_CASE("GIVEN the board's filters WHEN built THEN both motor nodes, SYNC, the drive command and parameter requests pass and nothing else") {
   const CanFilterBanks b = build_can_filter_banks(board::kCanFilters.data(), board::kCanFilters.size());
   REQUIRE(b.valid);
-  CHECK(b.active_mask == 0b11u);                       // 4 filters in 2 banks
+  CHECK(b.active_mask == 0b111u);                      // 5 filters in 3 banks
+  CHECK(b.bank[2].fr1 == ((((0x7FFu << 5) | 0x18u) << 16) | (0x130u << 5)));
+  CHECK(b.bank[2].fr2 == b.bank[2].fr1);               // the odd last slot repeats it
   CHECK(b.bank[0].fr1 == ((((0x7E0u << 5) | 0x18u) << 16) | (0x020u << 5)));
   CHECK(b.bank[1].fr2 == ((((0x7FFu << 5) | 0x18u) << 16) | (0x090u << 5)));
   CHECK(board_accepts(b, 0x021));                      // node 1 heartbeat
   CHECK(board_accepts(b, 0x049));                      // node 2 encoder estimates
   CHECK(board_accepts(b, 0x080));                      // SYNC
   CHECK(board_accepts(b, 0x090));                      // operator drive command
+  CHECK(board_accepts(b, 0x130));                      // parameter request
+  CHECK_FALSE(board_accepts(b, 0x131));                // parameter response: ours
   CHECK_FALSE(board_accepts(b, 0x091));
   CHECK_FALSE(board_accepts(b, 0x061));                // node 3
   CHECK_FALSE(board_accepts(b, 0x081));
@@ -96,7 +100,7 @@ TEST_CASE("GIVEN initialisation mode WHEN configured THEN timing, filters and th
   REQUIRE(can.enter_init());
   REQUIRE(can.configure(board_params()));
   CHECK(regs.BTR == 0x001A0002u);
-  CHECK(regs.FA1R == 0b11u);
+  CHECK(regs.FA1R == 0b111u);
   CHECK((regs.FMR & can::kFmrFinit) == 0);  // filters active again
   CHECK(regs.FS1R == 0);                    // 16-bit scale
   CHECK(regs.FM1R == 0);                    // mask mode
