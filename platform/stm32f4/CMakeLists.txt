@@ -19,7 +19,9 @@ twip_firmware_image(twip-fw-stm32f4
   LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld
   SOURCES main.cpp
   LIBS twip_stm32f4_startup twip_stm32f4_drivers twip_firmware
-  INDIRECT_CALLEES Bmi088Imu::read)  # Board reads its IMU through hal::Imu (board.hpp)
+  # Board reads its IMU through hal::Imu (board.hpp); the parameter store writes through
+  # hal::FlashSectors (WatchdogStretchedFlash over InternalFlash), which starts hal::Watchdog (Iwdg).
+  INDIRECT_CALLEES Bmi088Imu::read WatchdogStretchedFlash InternalFlash Iwdg::)
 
 # `cmake --build --preset stm32f4 --target flash`: program over an ST-Link with Debian's
 # openocd (not run in CI). toolchain/openocd-stm32f4.cfg holds the interface and target.
