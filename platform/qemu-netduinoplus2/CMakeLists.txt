@@ -59,6 +59,19 @@ if(TWIP_QEMU_SYSTEM_ARM)
                    --estop-at 1)
   set_tests_properties(pil_paper_piecewise_estop PROPERTIES LABELS pil TIMEOUT 300
                        FIXTURES_REQUIRED "pil_host;pil_image" PASS_REGULAR_EXPRESSION "twip-pil: PASS")
+  # twip-param reaches the image's parameters through twip-pil's relay (--params).
+  add_test(NAME pil_param_relay_host_build
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${TWIP_HOST_BUILD_DIR}
+                   -DTARGET=twip-param -P ${CMAKE_CURRENT_SOURCE_DIR}/build_host_tool.cmake)
+  set_tests_properties(pil_param_relay_host_build PROPERTIES LABELS pil FIXTURES_SETUP pil_param_tool TIMEOUT 1200
+                       FIXTURES_REQUIRED pil_host)
+  add_test(NAME pil_param_relay
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/pil/param_relay.sh ${TWIP_HOST_BUILD_DIR}/sim_host/pil/twip-pil
+                   $<TARGET_FILE:twip-pil-qemu> ${TWIP_QEMU_SYSTEM_ARM}
+                   ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-piecewise.toml
+                   ${TWIP_HOST_BUILD_DIR}/platform/linux/param/twip-param)
+  set_tests_properties(pil_param_relay PROPERTIES LABELS pil TIMEOUT 300
+                       FIXTURES_REQUIRED "pil_host;pil_image;pil_param_tool" PASS_REGULAR_EXPRESSION "param_relay: PASS")
 endif()
 
 # The firmware core's doctest suites on the target (label target).
