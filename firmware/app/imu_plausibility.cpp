@@ -10,6 +10,7 @@ bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 const char* ImuPlausibility::Params::validate() const {
   if (!positive_finite(max_gyro_step_radps)) return "max_gyro_step_radps";
+  if (!positive_finite(max_gyro_step_other_radps)) return "max_gyro_step_other_radps";
   if (!positive_finite(max_accel_step_mps2)) return "max_accel_step_mps2";
   if (reanchor_samples < 1u) return "reanchor_samples";
   return nullptr;
@@ -17,7 +18,8 @@ const char* ImuPlausibility::Params::validate() const {
 
 bool ImuPlausibility::jumped(const ImuSample& s) const {
   for (int i = 0; i < 3; ++i) {
-    if (std::fabs(s.gyro_radps[i] - reference_.gyro_radps[i]) > params_.max_gyro_step_radps) return true;
+    const float limit = i == 1 ? params_.max_gyro_step_radps : params_.max_gyro_step_other_radps;  // y: pitch
+    if (std::fabs(s.gyro_radps[i] - reference_.gyro_radps[i]) > limit) return true;
     if (std::fabs(s.accel_mps2[i] - reference_.accel_mps2[i]) > params_.max_accel_step_mps2) return true;
   }
   return false;

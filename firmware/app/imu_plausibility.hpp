@@ -19,7 +19,8 @@ namespace twip::app {
 class ImuPlausibility {
  public:
   struct Params {
-    float max_gyro_step_radps = 0.5f;    // rad/s, largest change of a rate from the last accepted sample: paper-piecewise's x = 9 m valley impacts step the pitch rate by up to 0.155 per 1 ms tick (seeds 1-8, 0.3 m/s); a 0.6 rad/s gyro jump below 1.0 ran the robot away unfaulted
+    float max_gyro_step_radps = 0.5f;    // rad/s, largest change of the PITCH rate from the last accepted sample: paper-piecewise's x = 9 m valley impacts step it by up to 0.155 per 1 ms tick (seeds 1-8, 0.3 m/s); a 0.6 rad/s pitch-gyro jump below 1.0 ran the robot away unfaulted
+    float max_gyro_step_other_radps = 1.0f;  // rad/s, the same for the roll and yaw axes: a wheel dropping off a 3 cm bump (MuJoCo) steps the yaw rate past 0.5
     float max_accel_step_mps2 = 200.0f;  // m/s^2, largest change of a specific force from the last accepted sample: the wheel's impacts in paper-piecewise's x = 9 m valley step it by up to 61 m/s^2 in one sample (30 faulted a balancing robot there); a BMI088 reads +-24 g
     uint32_t reanchor_samples = 10;      // rejected jumps in a row after which the new level is accepted
     uint32_t max_identical_samples = 2;  // repeats of the previous sample still used; the next is stuck

@@ -42,7 +42,7 @@ TEST_CASE("GIVEN accepted IMU samples WHEN one jumps by more than the step limit
   app::ImuPlausibility check(app::ImuPlausibility::Params{});
   CHECK(check.check(imu(0.1f, 0.2f)).fresh);
   CHECK(check.check(imu(0.15f, 0.3f)).fresh);
-  // WHEN the pitch rate jumps by 2 rad/s (limit 1 rad/s)
+  // WHEN the pitch rate jumps by 2 rad/s (limit 0.5 rad/s)
   CHECK_FALSE(check.check(imu(2.15f, 0.3f)).fresh);
   CHECK(check.jump_samples() == 1u);
   // THEN a sample near the last accepted one is used again
@@ -62,6 +62,29 @@ TEST_CASE("GIVEN accepted IMU samples WHEN one jumps by more than the step limit
   ImuSample stale = imu(100.0f, 0.0f);
   stale.fresh = false;
   CHECK_FALSE(check.check(stale).fresh);
+}
+
+TEST_CASE("GIVEN accepted IMU samples WHEN the roll or yaw rate steps by 0.8 rad/s THEN it is accepted (a wheel dropping off a bump), a 0.8 rad/s pitch-rate step or a 1.2 rad/s yaw step is not") {
+  app::ImuPlausibility check(app::ImuPlausibility::Params{});
+  ImuSample s = imu(0.1f, 0.2f);
+  CHECK(check.check(s).fresh);
+  // WHEN the yaw rate steps by 0.8 rad/s (roll/yaw limit 1.0)
+  s.gyro_radps[2] += 0.8f;
+  CHECK(check.check(s).fresh);
+  // AND the roll rate by 0.8 rad/s
+  s.gyro_radps[0] += 0.8f;
+  CHECK(check.check(s).fresh);
+  // THEN nothing was refused
+  CHECK(check.jump_samples() == 0u);
+  // BUT the same 0.8 rad/s step on the pitch axis (limit 0.5) is refused
+  ImuSample pitch = s;
+  pitch.gyro_radps[1] += 0.8f;
+  CHECK_FALSE(check.check(pitch).fresh);
+  // AND a yaw step past 1.0 rad/s is refused
+  ImuSample yaw = s;
+  yaw.gyro_radps[2] += 1.2f;
+  CHECK_FALSE(check.check(yaw).fresh);
+  CHECK(check.jump_samples() == 2u);
 }
 
 TEST_CASE("GIVEN an IMU WHEN a sample repeats all six values THEN two repeats are used and from the third none is fresh until the values move") {
