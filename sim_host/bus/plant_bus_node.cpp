@@ -32,7 +32,14 @@ constexpr od::Version kEmulatedVersion{.fw_major = 0, .fw_minor = 6, .fw_revisio
 // the nearest integer of value / lsb is raw (|raw| <= 32768, the quotient is within 1e-3).
 int16_t raw_from_value(float value, float lsb) {
   const double counts = std::clamp(static_cast<double>(value) / static_cast<double>(lsb), -32768.0, 32767.0);
-  return static_cast<int16_t>(std::lround(counts));
+  // std::lround's half-away-from-zero, inline (the library call was 1.5 % of a sweep's CPU):
+  // counts - trunc(counts) is exact, so the tie test is too.
+  if (std::isnan(counts)) return 0;  // what lround's unspecified result truncated to here
+  auto n = static_cast<int32_t>(counts);
+  const double frac = counts - static_cast<double>(n);
+  if (frac >= 0.5) ++n;
+  else if (frac <= -0.5) --n;
+  return static_cast<int16_t>(n);
 }
 
 const protocol::MotorParams& motor_of(const MotorDrivers& d, int wheel) {

@@ -1,6 +1,8 @@
 #include "sim_host/plant/terrain.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 
@@ -119,7 +121,30 @@ GroundPoint HarmonicGround::at(double x_m) const {
   return g;
 }
 
-std::string terrain_violation(const TerrainSpec& spec, double wheel_radius_m) {
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+
+// Bit-for-bit the same ground (so a -0.0 phase is not taken for a +0.0 one).
+bool same_ground(const TerrainSpec& a, const TerrainSpec& b) {
+  if (a.kind != b.kind || !same_bits(a.flat_slope_rad, b.flat_slope_rad) || !same_bits(a.a0_m, b.a0_m) ||
+      !same_bits(a.alpha_max_rad, b.alpha_max_rad) || a.terms.size() != b.terms.size() ||
+      a.points.size() != b.points.size())
+    return false;
+  for (std::size_t i = 0; i < a.terms.size(); ++i) {
+    const HarmonicTerm& u = a.terms[i];
+    const HarmonicTerm& v = b.terms[i];
+    if (u.is_sin != v.is_sin || !same_bits(u.amplitude_m, v.amplitude_m) ||
+        !same_bits(u.wavelength_m, v.wavelength_m) || !same_bits(u.phase_rad, v.phase_rad))
+      return false;
+  }
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    if (!same_bits(a.points[i].first, b.points[i].first) || !same_bits(a.points[i].second, b.points[i].second))
+      return false;
+  return true;
+}
+
+std::string check_terrain(const TerrainSpec& spec, double wheel_radius_m) {
   if (!(spec.alpha_max_rad > 0.0) || !(spec.alpha_max_rad < 0.5 * std::numbers::pi)) {
     return "alpha_max must be in (0, 90) deg";
   }
@@ -137,6 +162,28 @@ std::string terrain_violation(const TerrainSpec& spec, double wheel_radius_m) {
       return check_piecewise(spec, wheel_radius_m);
   }
   return "unknown terrain kind";
+}
+
+}  // namespace
+
+std::string terrain_violation(const TerrainSpec& spec, double wheel_radius_m) {
+  // A ground is checked where it is loaded and again where a plant is built on it (several
+  // runs of one sweep case): the last answer per thread is kept, as the harmonic scan of
+  // [-100, 100] m costs as much as 15 s of simulation.
+  struct Checked {
+    bool valid = false;
+    TerrainSpec spec;
+    double wheel_radius_m = 0.0;
+    std::string violation;
+  };
+  thread_local Checked last;
+  if (last.valid && same_bits(last.wheel_radius_m, wheel_radius_m) && same_ground(last.spec, spec))
+    return last.violation;
+  last.violation = check_terrain(spec, wheel_radius_m);
+  last.spec = spec;
+  last.wheel_radius_m = wheel_radius_m;
+  last.valid = true;
+  return last.violation;
 }
 
 }  // namespace twip::sim

@@ -101,3 +101,18 @@ TEST_CASE("malformed terrains and configs are one-line errors, not crashes") {
   TwipPlant ok(c, 0.0, PlantState{});
   CHECK_THROWS_AS(ok.step({NAN, 0.0}), std::invalid_argument);
 }
+
+TEST_CASE("GIVEN a ground just checked WHEN it is checked again, changed in one term, or with another wheel THEN each answer is the one a first check gives") {
+  TerrainSpec t = cosine(0.03, 0.3);  // sharper than the 0.1 m wheel at its valleys
+  const std::string first = terrain_violation(t);
+  REQUIRE(first != "");
+  CHECK(terrain_violation(t) == first);          // the kept answer for the same ground
+  CHECK(terrain_violation(t, 0.05) == "");      // a smaller wheel fits the valleys
+  t.terms[0].amplitude_m = 0.001;                // a gentler ground: valid now
+  CHECK(terrain_violation(t) == "");
+  t.terms[0].amplitude_m = 0.03;                 // back: rejected again, same text
+  CHECK(terrain_violation(t) == first);
+  t.terms.push_back(t.terms[0]);                 // two terms: twice the curvature, a new answer
+  CHECK(terrain_violation(t) != "");
+  CHECK(terrain_violation(t) != first);
+}
