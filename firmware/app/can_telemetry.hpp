@@ -1,11 +1,13 @@
 #pragma once
 // Telemetry onto the CAN bus (hal::TelemetrySink): the scaled state/torque/timing frames
 // and the operator status frames (arm state, heading, yaw rate, link rejections) every
-// `every_ticks` ticks, and, for lockstep host-in-the-loop, the full-resolution trace frames
-// every tick. A send that fails is counted, never retried (the loop must not wait).
+// period_s (in ticks of dt_s, derived once), and, for lockstep host-in-the-loop, the
+// full-resolution trace frames every tick. A send that fails is counted, never retried (the loop must not wait).
 
+#include <cmath>
 #include <cstdint>
 
+#include "firmware/loop/ticks.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
 #include "hal/can_bus.hpp"
@@ -14,8 +16,16 @@
 namespace twip::app {
 
 struct CanTelemetryParams {
-  uint32_t every_ticks = 10;  // ticks between telemetry sets; 0 = none (10 keeps a 1 Mbit/s bus ~10 % busy)
-  bool trace = false;         // full-resolution trace frames every tick (not for a 1 Mbit/s bus)
+  float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, the tick publish() is called at
+  float period_s = 0.01f;  // s between telemetry sets (100 Hz keeps a 1 Mbit/s bus ~10 % busy)
+  bool trace = false;      // full-resolution trace frames every tick (not for a 1 Mbit/s bus)
+
+  // nullptr, or the bad field ("period_s": under half a tick of dt_s, or over an hour).
+  const char* validate() const {
+    if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+    if (!(period_s <= 3600.0f) || ticks_of(period_s, dt_s) == 0) return "period_s";
+    return nullptr;
+  }
 };
 
 template <typename Bus>
@@ -23,7 +33,10 @@ class CanTelemetryT final : public hal::TelemetrySink {
  public:
   using Params = CanTelemetryParams;
 
-  CanTelemetryT(Bus& bus, const Params& params) : bus_(bus), params_(params) {}
+  CanTelemetryT(Bus& bus, const Params& params)
+      : bus_(bus), params_(params), every_ticks_(ticks_of(params.period_s, params.dt_s)) {}
+
+  uint32_t every_ticks() const { return every_ticks_; }  // period_s in ticks (0, none, for bad params)
 
   // The trace part: call before the tick's torque commands, so that a time master that
   // waits for the torques has the trace of the same tick.
@@ -54,13 +67,14 @@ class CanTelemetryT final : public hal::TelemetrySink {
   uint32_t failed_sends() const { return failed_sends_; }
 
  private:
-  bool due(uint32_t tick) const { return params_.every_ticks != 0 && tick % params_.every_ticks == 0; }
+  bool due(uint32_t tick) const { return every_ticks_ != 0 && tick % every_ticks_ == 0; }
   void send(const hal::CanFrame& frame) {
     if (bus_.send(frame) != hal::CanResult::kOk) ++failed_sends_;
   }
 
   Bus& bus_;
   Params params_;
+  uint32_t every_ticks_;  // period_s in ticks of dt_s, derived once
   uint32_t failed_sends_ = 0;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // The two ODrive CANSimple wheel drivers behind hal::WheelMotors, shared by the board and
-// the Linux firmware. A driver whose heartbeat is older than heartbeat_timeout_ticks, or
+// the Linux firmware. A driver whose heartbeat is older than heartbeat_timeout_s, or
 // that reports an axis error, is a driver_fault. The drivers' firmware generation is a
 // setting (Params::generation): it picks the heartbeat layout and the wheel's position
 // message (0.5: Get_Encoder_Count 0x0A, configured cyclic on the driver; 0.6: the position
@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/loop/ticks.hpp"
 #include "firmware/protocol/motor_mapping.hpp"
 #include "firmware/protocol/odrive_cansimple.hpp"
 #include "hal/can_bus.hpp"
@@ -31,10 +32,12 @@ namespace twip::app {
 struct CanSimpleMotorsParams {
   std::array<protocol::MotorParams, kWheelCount> motor{protocol::left_motor_defaults(),
                                                        protocol::right_motor_defaults()};
-  uint32_t heartbeat_timeout_ticks = 300;  // ticks (300 ms at 1 kHz; ODrive beats every 100 ms)
-  uint32_t max_frames_per_read = 32;       // bound on frames drained per tick by read()
+  float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, the tick collect() is called at
+  float heartbeat_timeout_s = 0.3f;   // s without a heartbeat before a driver is missing (ODrive beats every 0.1 s)
+  uint32_t max_frames_per_read = 32;  // bound on frames drained per tick by read()
   protocol::odrive::Generation generation = protocol::odrive::Generation::k06;  // drivers' firmware (default 0.6)
 
+  // nullptr, or the bad field ("heartbeat_timeout_s": under half a tick of dt_s, or over an hour).
   const char* validate() const;
 };
 
@@ -48,9 +51,10 @@ enum class FrameUse : uint8_t {
 template <typename Bus>
 class CanSimpleMotors final : public hal::WheelMotors {
  public:
-  CanSimpleMotors(Bus& bus, const CanSimpleMotorsParams& params) : bus_(bus), params_(params) {
+  CanSimpleMotors(Bus& bus, const CanSimpleMotorsParams& params)
+      : bus_(bus), params_(params), timeout_ticks_(ticks_of(params.heartbeat_timeout_s, params.dt_s)) {
     // Until a first heartbeat arrives, a driver counts as missing.
-    ticks_since_heartbeat_.fill(params_.heartbeat_timeout_ticks);
+    ticks_since_heartbeat_.fill(timeout_ticks_);
   }
 
   void arm() override {
@@ -166,6 +170,8 @@ class CanSimpleMotors final : public hal::WheelMotors {
   };
   const LayoutRefusal& layout_refused(size_t wheel) const { return refused_[wheel]; }
   protocol::odrive::Generation generation() const { return params_.generation; }
+  // heartbeat_timeout_s in ticks of dt_s (0 for params that fail validate(): never fresh).
+  uint32_t heartbeat_timeout_ticks() const { return timeout_ticks_; }
 
   // Heartbeats that reported closed-loop control, both drivers (a FAULT idles them again
   // when one still does: the first idle request may have been lost).
@@ -212,7 +218,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
     if (!refused_[w].refused) refused_[w] = {true, by_version, frame};
   }
   bool heartbeat_missing(size_t w) const {
-    return ticks_since_heartbeat_[w] >= params_.heartbeat_timeout_ticks;
+    return ticks_since_heartbeat_[w] >= timeout_ticks_;
   }
   void send_torque(size_t wheel, float wheel_torque_nm) {
     const auto& m = params_.motor[wheel];
@@ -222,6 +228,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
 
   Bus& bus_;
   CanSimpleMotorsParams params_;
+  uint32_t timeout_ticks_;  // heartbeat_timeout_s in ticks of dt_s, derived once
   std::array<WheelSample, kWheelCount> latest_{};
   std::array<int32_t, kWheelCount> shadow_count_{};
   std::array<float, kWheelCount> motor_vel_turns_per_s_{};

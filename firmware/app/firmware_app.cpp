@@ -7,7 +7,7 @@ namespace twip::app {
 const char* FirmwareAppParams::validate() const {
   if (build_config_error != nullptr) return "build_config";
   if (loop.validate() != nullptr) return "loop";
-  if (motors.validate() != nullptr) return "motors";
+  if (motors.validate() != nullptr || motors.dt_s != loop.dt_s) return "motors";
   if (max_frames_per_tick == 0) return "max_frames_per_tick";
   if (!is_controller_kind(drive.controller) ||
       static_cast<uint8_t>(drive.reference) > static_cast<uint8_t>(ReferenceMode::kRemote)) {
@@ -16,6 +16,7 @@ const char* FirmwareAppParams::validate() const {
   if (link().validate() != nullptr) return "link";
   if (imu_check.validate() != nullptr) return "imu_check";
   if (encoder_check().validate() != nullptr) return "encoder_check";
+  if (telemetry.validate() != nullptr || telemetry.dt_s != loop.dt_s) return "telemetry";
   return nullptr;
 }
 
@@ -34,13 +35,12 @@ FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::Fir
 
 config::FirmwareConfig settings_of(const FirmwareAppParams& app) {
   config::FirmwareConfig c;
-  const float dt = app.loop.dt_s;
-  c.robot = app.loop.slope.robot;
+  c.robot = app.loop.robot;
   c.motor = app.motors.motor;
   c.torque_limit_nm = app.loop.allocator.max_torque_nm;
   c.torque_slew_nmps = app.loop.allocator.slew_nmps;
-  c.heartbeat_timeout_s = static_cast<float>(app.motors.heartbeat_timeout_ticks) * dt;
-  c.telemetry_period_s = static_cast<float>(app.telemetry.every_ticks) * dt;
+  c.heartbeat_timeout_s = app.motors.heartbeat_timeout_s;
+  c.telemetry_period_s = app.telemetry.period_s;
   c.imu_height_m = app.loop.attitude.imu_height_m;
   const Supervisor::Params& s = app.loop.supervisor;
   c.balance_entry_rad = s.balance_entry_rad;
@@ -62,7 +62,8 @@ uint8_t FirmwareAppParams::config_error_code() const {
   const char* bad = validate();
   if (bad == nullptr) return 0;
   constexpr const char* kParts[] = {"loop",      "motors",        "max_frames_per_tick", "drive",
-                                    "link",      "imu_check",     "encoder_check",       "build_config"};
+                                    "link",      "imu_check",     "encoder_check",       "build_config",
+                                    "telemetry"};
   for (uint8_t i = 0; i < sizeof(kParts) / sizeof(kParts[0]); ++i) {
     if (std::strcmp(bad, kParts[i]) == 0) return static_cast<uint8_t>(i + 1u);
   }

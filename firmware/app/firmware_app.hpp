@@ -62,11 +62,13 @@ struct FirmwareAppParams {
   const char* build_config_error = nullptr;
   float max_encoder_step_error_rad = 0.05f;  // rad, a wheel count off its velocity by more is a jump (EncoderMonitor)
 
-  // nullptr, or the bad part: "loop", "motors", "max_frames_per_tick", "drive", "link",
-  // "imu_check", "encoder_check".
+  // nullptr, or the bad part: "build_config", "loop", "motors", "max_frames_per_tick", "drive",
+  // "link", "imu_check", "encoder_check", "telemetry" ("motors" and "telemetry" also when
+  // their dt_s is not the loop's).
   const char* validate() const;
   // 0 when valid, else the bad part's number in the status frame (1 loop, 2 motors,
-  // 3 max_frames_per_tick, 4 drive, 5 link, 6 imu_check, 7 encoder_check).
+  // 3 max_frames_per_tick, 4 drive, 5 link, 6 imu_check, 7 encoder_check, 8 build_config,
+  // 9 telemetry).
   uint8_t config_error_code() const;
   // The operator link's timing: the loop's tick and its reference's remote timeout.
   OperatorLink::Params link() const { return {loop.dt_s, loop.reference.remote_timeout_s}; }
@@ -79,7 +81,7 @@ struct FirmwareAppParams {
 // the table does not hold (the reference and its targets, the drivers' ODrive generation, the
 // trace, the frame budget, the IMU and encoder checks) stays as `base` has it.
 FirmwareAppParams with_settings(const FirmwareAppParams& base, const config::FirmwareConfig& c);
-// The parameter table's settings of `app` read back (durations as its ticks times dt): what a
+// The parameter table's settings of `app` read back: what a
 // runner configured otherwise (twip-fw from a scenario) serves as its parameter defaults.
 config::FirmwareConfig settings_of(const FirmwareAppParams& app);
 

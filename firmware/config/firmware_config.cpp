@@ -1,6 +1,5 @@
 #include "firmware/config/firmware_config.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -23,10 +22,6 @@ static_assert(app::CanSimpleMotorsParams{}.generation == app_motor_defaults_gene
               "FirmwareConfig's default ODrive generation is the drivers' default");
 
 namespace {
-
-uint32_t ticks_of(float duration_s, float dt_s, uint32_t at_least) {
-  return std::max(at_least, static_cast<uint32_t>(std::lround(duration_s / dt_s)));
-}
 
 // A sliding mode's bad field (Smc::Params::validate) as its table name.
 const char* surface_field(const char* bad, const char* rho_field) {
@@ -53,8 +48,6 @@ const char* supervisor_field(const char* bad) {
 // holds the surface it runs).
 Controllers::Params controller_params(const FirmwareConfig& c) {
   Controllers::Params k;
-  k.lqr.robot = c.robot;
-  k.smc.robot = c.robot;
   k.smc.c1 = c.gains.surface.c1;
   k.smc.c2 = c.gains.surface.c2;
   k.smc.c3 = c.gains.surface.c3;
@@ -62,7 +55,6 @@ Controllers::Params controller_params(const FirmwareConfig& c) {
   k.smc.phi = c.gains.phi;
   k.smc_epe.smc = k.smc;
   k.smc_epe.smc.rho = c.gains.smc_epe_rho;
-  k.lqr_epe = LqrEpe::Params::for_robot(c.robot);
   k.set_balance_gain(c.gains.lqr);
   return k;
 }
@@ -105,8 +97,10 @@ app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) 
   // Both wheels must count alike (validate()); the loop's odometry takes the left one's.
   p.loop.odometry.counts_per_rev = static_cast<int32_t>(std::lround(protocol::wheel_counts_per_rev(c.motor[0])));
   p.motors.generation = c.odrive;
-  p.motors.heartbeat_timeout_ticks = ticks_of(c.heartbeat_timeout_s, dt_s, 3);
-  p.telemetry.every_ticks = ticks_of(c.telemetry_period_s, dt_s, 1);
+  p.motors.dt_s = dt_s;
+  p.motors.heartbeat_timeout_s = c.heartbeat_timeout_s;
+  p.telemetry.dt_s = dt_s;
+  p.telemetry.period_s = c.telemetry_period_s;
   p.drive.controller = c.controller;
   p.drive.reference = ReferenceMode::kRemote;
   return p;
@@ -125,15 +119,15 @@ const char* validate(const FirmwareConfig& c) {
   // The whole: the gains against the robot (the parts FirmwareApp's own validation would name
   // only as "loop"); every other derived component takes table fields already in range.
   const Controllers::Params k = controller_params(c);
-  if (const char* bad = k.smc.validate()) return surface_field(bad, "gains.smc_rho");
-  if (const char* bad = k.smc_epe.validate()) return surface_field(bad, "gains.smc_epe_rho");
+  if (const char* bad = k.smc.validate(c.robot)) return surface_field(bad, "gains.smc_rho");
+  if (const char* bad = k.smc_epe.validate(c.robot)) return surface_field(bad, "gains.smc_epe_rho");
   // The switching term alone, rho / |c g-hat| at upright, must fit the planar torque budget
   // (both motors): beyond it the law saturates with the robot upright and still.
   const float switching_per_rho = switching_torque_per_rho(c);
   if (!(c.gains.smc_rho * switching_per_rho <= 2.0f * c.torque_limit_nm)) return "gains.smc_rho";
   if (!(c.gains.smc_epe_rho * switching_per_rho <= 2.0f * c.torque_limit_nm)) return "gains.smc_epe_rho";
   // A gain set whose closed loop on this robot is unstable (state_feedback_check.hpp).
-  if (k.lqr.validate() != nullptr || k.lqr_epe.validate() != nullptr) return "gains.lqr";
+  if (k.lqr.validate(c.robot) != nullptr || k.lqr_epe.validate(c.robot) != nullptr) return "gains.lqr";
   if (const char* bad = supervisor_params(c, ControlLoop::kDefaultDt).validate()) return supervisor_field(bad);
   return nullptr;
 }

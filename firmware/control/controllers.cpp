@@ -4,10 +4,8 @@ namespace twip {
 
 Controllers::Params Controllers::Params::for_robot(const RobotParams& robot) {
   Params p;
-  p.lqr.robot = robot;
   p.smc = Smc::Params::for_robot(robot);
   p.smc_epe = SmcEpe::Params::for_robot(robot);
-  p.lqr_epe = LqrEpe::Params::for_robot(robot);
   return p;
 }
 
@@ -16,11 +14,11 @@ void Controllers::Params::set_balance_gain(const std::array<float, 4>& gain) {
   lqr_epe.gain = gain;
 }
 
-const char* Controllers::Params::validate() const {
-  if (lqr.validate() != nullptr) return "lqr";
-  if (smc.validate() != nullptr) return "smc";
-  if (smc_epe.validate() != nullptr) return "smc_epe";
-  if (lqr_epe.validate() != nullptr) return "lqr_epe";
+const char* Controllers::Params::validate(const RobotParams& robot) const {
+  if (lqr.validate(robot) != nullptr) return "lqr";
+  if (smc.validate(robot) != nullptr) return "smc";
+  if (smc_epe.validate(robot) != nullptr) return "smc_epe";
+  if (lqr_epe.validate(robot) != nullptr) return "lqr_epe";
   return nullptr;
 }
 

@@ -2,7 +2,7 @@
 // The balancing controllers behind one run-time switch on ControllerKind (no virtual calls).
 //
 // Usage:
-//   twip::Controllers ctl{twip::Controllers::Params::for_robot(robot)};
+//   twip::Controllers ctl{robot, twip::Controllers::Params::for_robot(robot)};
 //   twip::ControllerOutput out = ctl.update(command.controller, input);
 //
 // To add a kind: its row in controller_kinds.hpp, its class as a member with its Params
@@ -27,19 +27,23 @@ class Controllers {
     SmcEpe::Params smc_epe{};
     LqrEpe::Params lqr_epe{};
 
-    // Every controller's model and wheel radius set from one robot description, the sliding
-    // surfaces designed for it (Smc::Params::for_robot); the LQR gain set stays the
-    // compiled-in one (lqr_gains.hpp), which a host runner replaces by set_balance_gain().
+    // The sliding surfaces designed for `robot` (Smc::Params::for_robot); the LQR gain set
+    // stays the compiled-in one (lqr_gains.hpp), which a host runner replaces by
+    // set_balance_gain().
     static Params for_robot(const RobotParams& robot);
     // The state feedback of lqr and of lqr-epe (one CARE design serves both).
     void set_balance_gain(const std::array<float, 4>& gain);
-    // nullptr, or the mode whose params are bad: "lqr", "smc", "smc_epe", "lqr_epe"
-    // (that mode's Params::validate() names the field).
-    const char* validate() const;
+    // nullptr, or the mode whose params are bad on `robot`: "lqr", "smc", "smc_epe", "lqr_epe"
+    // (that mode's Params::validate(robot) names the field).
+    const char* validate(const RobotParams& robot) const;
   };
 
-  explicit Controllers(const Params& params)
-      : lqr_(params.lqr), smc_(params.smc), smc_epe_(params.smc_epe), lqr_epe_(params.lqr_epe) {}
+  // Every controller runs on `robot` (its model and wheel radius).
+  Controllers(const RobotParams& robot, const Params& params)
+      : lqr_(robot, params.lqr),
+        smc_(robot, params.smc),
+        smc_epe_(robot, params.smc_epe),
+        lqr_epe_(robot, params.lqr_epe) {}
   void reset();
   ControllerOutput update(ControllerKind kind, const ControllerInput& in);
 

@@ -6,7 +6,7 @@
 
 namespace twip {
 
-const char* Lqr::Params::validate() const {
+const char* Lqr::Params::validate(const RobotParams& robot) const {
   if (const char* bad = robot.validate()) return bad;
   for (float k : gain)
     if (!std::isfinite(k)) return "gain";
@@ -15,7 +15,7 @@ const char* Lqr::Params::validate() const {
 }
 
 ControllerOutput Lqr::update(const ControllerInput& in) const {
-  const float inv_r = 1.0f / p_.robot.r;
+  const float inv_r = 1.0f / r_m_;
   const float e_wheel = in.theta_w_rad - in.pos_ref_m * inv_r;
   const float e_wheel_rate = in.dtheta_w_radps - in.vel_ref_mps * inv_r;
   ControllerOutput out;

@@ -12,13 +12,7 @@ float clamp(float v, float lim) { return v > lim ? lim : (v < -lim ? -lim : v); 
 
 }  // namespace
 
-LqrEpe::Params LqrEpe::Params::for_robot(const RobotParams& robot) {
-  Params p;
-  p.robot = robot;
-  return p;
-}
-
-const char* LqrEpe::Params::validate() const {
+const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   for (float k : gain)
     if (!std::isfinite(k)) return "gain";
@@ -31,18 +25,18 @@ const char* LqrEpe::Params::validate() const {
   return nullptr;
 }
 
-LqrEpe::LqrEpe(const Params& params)
-    : p_(params), n12_(InertiaTerms::from(params.robot).n12), trim_(params.trim) {}
+LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
+    : p_(params), r_m_(robot.r), n12_(InertiaTerms::from(robot).n12), trim_(params.trim) {}
 
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
-  const float inv_r = 1.0f / p_.robot.r;
+  const float inv_r = 1.0f / r_m_;
   const float d = in.wheel_disturbance_nm;
   const float s_max = std::sin(p_.lean_max_rad);
   // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
   // plus the attitude estimate's offset, which the trim learns
   const float theta_eq = std::asin(clamp(d / n12_, s_max));
   const float theta_ref = theta_eq + trim_.update(in.theta_b_rad - theta_eq, in.saturated);
-  const float e_pos = clamp(in.pos_ref_m - p_.robot.r * in.theta_w_rad, p_.position_error_limit_m);
+  const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;
   out.tau_nm = d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -
                p_.position_gain_scale * p_.gain[2] * e_pos * inv_r +

@@ -5,7 +5,7 @@
 // idea needs on our plant. Not a sliding-mode law (it was called smc-epe-plus before).
 //
 // Usage:
-//   twip::LqrEpe lqr_epe{twip::LqrEpe::Params::for_robot(robot)};
+//   twip::LqrEpe lqr_epe{robot, twip::LqrEpe::Params{}};  // robot: n12 (the lean), r (the path)
 //   twip::ControllerOutput out = lqr_epe.update(input);  // input.wheel_disturbance_nm from
 //                                                        // the WheelDisturbanceObserver
 //
@@ -40,7 +40,6 @@ namespace twip {
 class LqrEpe {
  public:
   struct Params {
-    RobotParams robot{};  // n12 (the lean) and r (the path reference)
     // N m/rad, N m s/rad, N m/rad, N m s/rad: feedback on [th_b, dth_b, th_w, dth_w] errors
     std::array<float, 4> gain = lqr_gains::kGain;
     float position_gain_scale = 0.8f;     // -, k_p: the position gain is k_p * gain[2]
@@ -48,17 +47,19 @@ class LqrEpe {
     float lean_max_rad = 0.6f;            // rad, |theta_b_ref| clamp (34 deg)
     LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass)
 
-    static Params for_robot(const RobotParams& robot);
-    const char* validate() const;
+    // nullptr, or "robot", or the first bad field ("gain": the feedback with k_p does not
+    // stabilise `robot`).
+    const char* validate(const RobotParams& robot) const;
   };
 
-  explicit LqrEpe(const Params& params);
+  LqrEpe(const RobotParams& robot, const Params& params);
   void reset() { trim_.reset(); }  // at each release; the observer belongs to the ControlLoop
   ControllerOutput update(const ControllerInput& in);
   float trim_rad() const { return trim_.trim_rad(); }
 
  private:
   Params p_;
+  float r_m_;  // m, wheel radius
   float n12_;
   LeanTrim trim_;
 };

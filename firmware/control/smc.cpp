@@ -17,7 +17,7 @@ float upright_cg(const InertiaTerms& m, float c2) {
 
 }  // namespace
 
-const char* Smc::Params::validate() const {
+const char* Smc::Params::validate(const RobotParams& robot) const {
   if (const char* bad = robot.validate()) return bad;
   if (!positive_finite(c1)) return "c1";
   if (!positive_finite(c2)) return "c2";
@@ -33,7 +33,6 @@ const char* Smc::Params::validate() const {
 
 Smc::Params Smc::Params::for_robot(const RobotParams& robot) {
   Params p;
-  p.robot = robot;
   const SurfaceGains c = surface_for_robot(robot);
   p.c1 = c.c1;
   p.c2 = c.c2;
@@ -41,20 +40,22 @@ Smc::Params Smc::Params::for_robot(const RobotParams& robot) {
   return p;
 }
 
-Smc::Smc(const Params& params)
+Smc::Smc(const RobotParams& robot, const Params& params)
     : p_(params),
-      m_(InertiaTerms::from(params.robot)),
+      r_m_(robot.r),
+      c_w_(robot.c_w),
+      m_(InertiaTerms::from(robot)),
       cg_floor_(upright_cg(m_, params.c2) * params.min_cg_fraction) {}
 
 ControllerOutput Smc::law(const ControllerInput& in, float theta_b_ref, float theta_b_ref_rate,
                           float alpha_model) const {
-  const float inv_r = 1.0f / p_.robot.r;
+  const float inv_r = 1.0f / r_m_;
   const float th_w_ref = in.pos_ref_m * inv_r;
   const float dth_w_ref = in.vel_ref_mps * inv_r;
   const float ddth_w_ref = in.acc_ref_mps2 * inv_r;
   const float s = p_.c1 * (in.theta_b_rad - theta_b_ref) + p_.c2 * in.dtheta_b_radps +
                   p_.c3 * (in.theta_w_rad - th_w_ref) + (in.dtheta_w_radps - dth_w_ref);  // (17)
-  const TwipAffine d = twip_affine(m_, p_.robot.c_w, in.theta_b_rad, in.dtheta_b_radps,
+  const TwipAffine d = twip_affine(m_, c_w_, in.theta_b_rad, in.dtheta_b_radps,
                                    in.dtheta_w_radps, alpha_model);
   const float cf = p_.c1 * in.dtheta_b_radps + p_.c2 * d.f1 + p_.c3 * in.dtheta_w_radps + d.f2;
   const float ref_terms = -p_.c1 * theta_b_ref_rate - p_.c3 * dth_w_ref - ddth_w_ref;

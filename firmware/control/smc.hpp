@@ -2,7 +2,7 @@
 // Sliding-mode balancing and tracking controller, eq (17)-(20), with a boundary layer.
 //
 // Usage:
-//   twip::Smc smc{twip::Smc::Params{}};              // paper: c = [15, 6, 0.5, 1], rho = 10
+//   twip::Smc smc{robot, twip::Smc::Params{}};       // paper: c = [15, 6, 0.5, 1], rho = 10
 //   twip::ControllerOutput out = smc.update(input);  // plain SMC: theta_b_ref = 0, alpha = 0
 //   // SmcEpe calls smc.law(input, theta_b_ref, its rate, alpha_hat) instead.
 //
@@ -32,7 +32,6 @@ namespace twip {
 class Smc {
  public:
   struct Params {
-    RobotParams robot{};   // the model f-hat, g-hat is built from (paper values, c_w incl.)
     float c1 = SurfaceGains{}.c1;  // 1/s, pitch-error weight of s (paper Sec IV: 15)
     float c2 = SurfaceGains{}.c2;  // -, pitch-rate weight of s (paper Sec IV: 6)
     float c3 = SurfaceGains{}.c3;  // 1/s, wheel-angle-error weight of s (paper Sec IV: 0.5)
@@ -42,15 +41,16 @@ class Smc {
     float min_singular_tilt_rad = 0.5236f;  // rad, 30 deg: c g-hat keeps its upright sign at
                                             // least this far (the paper's surface: 45.3 deg)
 
-    // `robot` and the surface with the paper's zero dynamics on it (surface_for_robot).
+    // The surface with the paper's zero dynamics on `robot` (surface_for_robot).
     static Params for_robot(const RobotParams& robot);
     SurfaceGains surface() const { return SurfaceGains{c1, c2, c3}; }
     // nullptr, or the first bad field: the robot's, "c1".."c3" (surface_fault: zero dynamics
     // unstable on `robot`, or c g-hat singular inside min_singular_tilt_rad), "rho", ...
-    const char* validate() const;
+    const char* validate(const RobotParams& robot) const;
   };
 
-  explicit Smc(const Params& params);
+  // `robot`: the model f-hat, g-hat is built from (masses, inertias, r, c_w).
+  Smc(const RobotParams& robot, const Params& params);
   void reset() {}  // stateless
   // The paper's plain SMC: theta_b_ref = 0 and the model at alpha = 0.
   ControllerOutput update(const ControllerInput& in) const { return law(in, 0.0f, 0.0f, 0.0f); }
@@ -60,6 +60,8 @@ class Smc {
 
  private:
   Params p_;
+  float r_m_;    // m, wheel radius
+  float c_w_;    // N m s/rad, the model's wheel damping
   InertiaTerms m_;
   float cg_floor_;  // rad/s^2 per N m, signed: c g-hat at upright times min_cg_fraction
 };

@@ -2,7 +2,7 @@
 // SMC with equilibrium-point estimation, the paper's proposed controller (Sec III-B, C).
 //
 // Usage:
-//   twip::SmcEpe smc_epe{twip::SmcEpe::Params{}};       // paper: rho = 5
+//   twip::SmcEpe smc_epe{robot, twip::SmcEpe::Params{}};  // paper: rho = 5
 //   twip::ControllerOutput out = smc_epe.update(input);
 //
 // The Smc law of eq (17)-(18) with theta_b_ref = the EPE estimate input.theta_b_eq_rad
@@ -27,10 +27,10 @@ class SmcEpe {
       p.smc.rho = kRho;
       return p;
     }
-    const char* validate() const { return smc.validate(); }
+    const char* validate(const RobotParams& robot) const { return smc.validate(robot); }
   };
 
-  explicit SmcEpe(const Params& params) : smc_(params.smc) {}
+  SmcEpe(const RobotParams& robot, const Params& params) : smc_(robot, params.smc) {}
   void reset() { smc_.reset(); }
   ControllerOutput update(const ControllerInput& in) const {
     return smc_.law(in, in.theta_b_eq_rad, in.theta_b_eq_rate_radps, in.alpha_hat_rad);

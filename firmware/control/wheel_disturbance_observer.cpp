@@ -4,7 +4,7 @@
 
 namespace twip {
 
-const char* WheelDisturbanceObserver::Params::validate() const {
+const char* WheelDisturbanceObserver::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
   // Forward Euler of a first-order lag is stable and monotone for K dt < 1.
@@ -13,8 +13,8 @@ const char* WheelDisturbanceObserver::Params::validate() const {
   return nullptr;
 }
 
-WheelDisturbanceObserver::WheelDisturbanceObserver(const Params& params)
-    : p_(params), m_(InertiaTerms::from(params.robot)) {}
+WheelDisturbanceObserver::WheelDisturbanceObserver(const RobotParams& robot, const Params& params)
+    : p_(params), c_w_(robot.c_w), m_(InertiaTerms::from(robot)) {}
 
 float WheelDisturbanceObserver::momentum(const Input& in) const {
   return m_.m22 * in.dtheta_w_radps + m_.m12 * std::cos(in.theta_b_rad + est_.alpha_rad) * in.dtheta_b_radps;
@@ -29,7 +29,7 @@ void WheelDisturbanceObserver::reset(const Input& in) {
 WheelDisturbance WheelDisturbanceObserver::update(const Input& in) {
   const float p = momentum(in);
   const float phi_dot = in.dtheta_w_radps - in.dtheta_b_radps;
-  const float next = p_hat_ + p_.dt_s * (in.tau_applied_nm - p_.robot.c_w * phi_dot - est_.torque_nm);
+  const float next = p_hat_ + p_.dt_s * (in.tau_applied_nm - c_w_ * phi_dot - est_.torque_nm);
   if (!std::isfinite(p) || !std::isfinite(next) || !std::isfinite(in.tau_applied_nm)) return est_;
   p_hat_ = next;
   est_.torque_nm = p_.gain_per_s * (p_hat_ - p);

@@ -3,7 +3,7 @@
 // from the motion and the applied torque (a generalised-momentum observer, no acceleration
 // is differentiated). lqr-epe feeds it forward and leans for it.
 //
-//   WheelDisturbanceObserver dob(WheelDisturbanceObserver::Params{});
+//   WheelDisturbanceObserver dob(robot, WheelDisturbanceObserver::Params{});  // robot: m12, m22, n22, c_w
 //   dob.reset(in);                              // when balancing starts
 //   const WheelDisturbance d = dob.update(in);  // every tick while balancing
 //
@@ -29,12 +29,11 @@ struct WheelDisturbance {
 class WheelDisturbanceObserver {
  public:
   struct Params {
-    RobotParams robot{};  // m12, m22, n22, c_w of the wheel equation
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
     float gain_per_s = 18.0f;       // 1/s, K: bandwidth of d_hat (tuned in the issue 4 study)
     float alpha_max_rad = 0.610865f;  // rad, 35 deg: clamp of alpha_rad (terrain bound, eq 12)
 
-    const char* validate() const;
+    const char* validate(const RobotParams& robot) const;  // nullptr, "robot" or the bad field
   };
 
   struct Input {
@@ -44,7 +43,8 @@ class WheelDisturbanceObserver {
     float tau_applied_nm = 0.0f;  // planar torque applied over the tick just ended
   };
 
-  explicit WheelDisturbanceObserver(const Params& params);
+  // `robot`: the wheel equation's m12, m22, n22 and c_w.
+  WheelDisturbanceObserver(const RobotParams& robot, const Params& params);
   // Starts from zero disturbance at the momentum `in` describes.
   void reset(const Input& in);
   // A non-finite input leaves the estimate as it was.
@@ -54,6 +54,7 @@ class WheelDisturbanceObserver {
   float momentum(const Input& in) const;
 
   Params p_;
+  float c_w_;  // N m s/rad, wheel damping
   InertiaTerms m_;
   float p_hat_ = 0.0f;  // kg m^2/s, predicted wheel momentum
   WheelDisturbance est_{};

@@ -9,7 +9,7 @@ bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 }  // namespace
 
-const char* YawRateController::Params::validate() const {
+const char* YawRateController::Params::validate(const RobotParams& robot) const {
   if (!positive_finite(dt_s)) return "dt_s";
   if (robot.validate() != nullptr) return "robot";
   if (!positive_finite(kp_per_s)) return "kp_per_s";
@@ -18,8 +18,8 @@ const char* YawRateController::Params::validate() const {
   return nullptr;
 }
 
-YawRateController::YawRateController(const Params& params)
-    : p_(params), yaw_(YawTermsT<float>::from(params.robot)) {}
+YawRateController::YawRateController(const RobotParams& robot, const Params& params)
+    : p_(params), c_w_(robot.c_w), yaw_(YawTermsT<float>::from(robot)) {}
 
 YawCommand YawRateController::update(const Input& in) {
   YawCommand out;
@@ -39,7 +39,7 @@ YawCommand YawRateController::update(const Input& in) {
   const float accel =
       in.yaw_accel_ref_radps2 + p_.kp_per_s * e + p_.ki_per_s2 * integral_rad_;
   out.diff_torque_nm =
-      j / yaw_.k_track * accel + p_.robot.c_w * yaw_.k_track * in.yaw_rate_ref_radps;
+      j / yaw_.k_track * accel + c_w_ * yaw_.k_track * in.yaw_rate_ref_radps;
   out.rate_error_radps = e;
   return out;
 }

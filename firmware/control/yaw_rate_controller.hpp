@@ -2,7 +2,7 @@
 // YawRateController: the wheels' torque difference tau_R - tau_L that makes the yaw rate
 // follow its reference.
 //
-//   YawRateController yaw(YawRateController::Params{});    // params.validate() == nullptr
+//   YawRateController yaw(robot, YawRateController::Params{});  // params.validate(robot) == nullptr
 //   const YawCommand c = yaw.update({ref.yaw_rate_radps, ref.yaw_accel_radps2,
 //                                    head.yaw_rate_radps, att.theta_b_rad, yaw_clipped});
 //   alloc.update(tau_nm, c.diff_torque_nm);
@@ -33,12 +33,11 @@ class YawRateController {
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
     bool enabled = true;          // false: no torque difference at all (the planar robot)
-    RobotParams robot{};          // the yaw model: r, track_m, I_bz, m_w, I_w, m_b, l_c, I_b, c_w
     float kp_per_s = 20.0f;       // 1/s, proportional gain on the yaw-rate error
     float ki_per_s2 = 100.0f;     // 1/s^2, integral gain (double pole at sqrt(ki) = 10 rad/s)
     float max_integral_rad = 0.05f;  // rad, |int e dt| bound: ki x 0.05 = 5 rad/s^2 of correction
 
-    const char* validate() const;
+    const char* validate(const RobotParams& robot) const;  // nullptr, "robot" or the bad field
   };
 
   struct Input {
@@ -49,12 +48,14 @@ class YawRateController {
     bool clipped = false;               // the allocator clipped the previous difference
   };
 
-  explicit YawRateController(const Params& params);
+  // `robot`: the yaw model (r, track_m, I_bz, m_w, I_w, m_b, l_c, I_b, c_w).
+  YawRateController(const RobotParams& robot, const Params& params);
   void reset() { integral_rad_ = 0.0f; }
   YawCommand update(const Input& in);
 
  private:
   Params p_;
+  float c_w_;  // N m s/rad, wheel damping
   YawTermsT<float> yaw_;
   float integral_rad_ = 0.0f;  // int e dt
 };

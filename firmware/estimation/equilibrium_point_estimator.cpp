@@ -4,9 +4,8 @@
 
 namespace twip {
 
-EquilibriumPointEstimator::EquilibriumPointEstimator(const Params& params)
-    : ratio_((params.robot.m_w + params.robot.m_b) * params.robot.r /
-             (params.robot.m_b * params.robot.l_c)) {}
+EquilibriumPointEstimator::EquilibriumPointEstimator(const RobotParams& robot)
+    : ratio_((robot.m_w + robot.m_b) * robot.r / (robot.m_b * robot.l_c)) {}
 
 EquilibriumPoint EquilibriumPointEstimator::update(float alpha_hat_rad) const {
   EquilibriumPoint out;

@@ -2,7 +2,7 @@
 // EquilibriumPointEstimator: the pitch at which the robot stands still on a slope, eq (27):
 //   theta_b* = asin((m_w + m_b) r sin(alpha_hat) / (m_b l_c))     (eq 10: n12 sin th* = n22 sin a)
 //
-//   EquilibriumPointEstimator epe(EquilibriumPointEstimator::Params{});
+//   EquilibriumPointEstimator epe(robot);                    // robot.validate() == nullptr
 //   const EquilibriumPoint eq = epe.update(slope.alpha_rad);  // eq.theta_b_rad: the pitch
 //   reference
 //
@@ -25,12 +25,8 @@ struct EquilibriumPoint {
 
 class EquilibriumPointEstimator {
  public:
-  struct Params {
-    RobotParams robot{};  // masses, wheel radius, l_c of eq (27)
-    const char* validate() const { return robot.validate() != nullptr ? "robot" : nullptr; }
-  };
-
-  explicit EquilibriumPointEstimator(const Params& params);
+  // `robot`: the masses, wheel radius and l_c of eq (27).
+  explicit EquilibriumPointEstimator(const RobotParams& robot);
   void reset() {}  // stateless: the equilibrium depends on the current slope only
   EquilibriumPoint update(float alpha_hat_rad) const;
 

@@ -11,10 +11,9 @@ constexpr float kPi = 3.14159265358979f;
 
 }  // namespace
 
-const char* HeadingEstimator::Params::validate() const {
+const char* HeadingEstimator::Params::validate(const RobotParams& robot) const {
   if (!positive_finite(dt_s)) return "dt_s";
-  if (!positive_finite(wheel_radius_m)) return "wheel_radius_m";
-  if (!positive_finite(track_m)) return "track_m";
+  if (robot.validate() != nullptr) return "robot";
   if (!positive_finite(bias_tau_s)) return "bias_tau_s";
   if (!(max_bias_radps >= 0.0f) || !std::isfinite(max_bias_radps)) return "max_bias_radps";
   return nullptr;
@@ -28,7 +27,7 @@ HeadingEstimate HeadingEstimator::update(const Input& in) {
   const float previous_rate = est_.yaw_rate_radps;
   if (wheels) {
     est_.wheel_yaw_rate_radps =
-        p_.wheel_radius_m * (in.wheel_dphi_radps[1] - in.wheel_dphi_radps[0]) / p_.track_m;
+        r_m_ * (in.wheel_dphi_radps[1] - in.wheel_dphi_radps[0]) / track_m_;
   }
   if (imu) {
     const float vertical =

@@ -2,7 +2,7 @@
 // HeadingEstimator: heading psi and yaw rate about the vertical, from the gyro fused with the
 // wheels' speed difference.
 //
-//   HeadingEstimator head(HeadingEstimator::Params{});      // params.validate() == nullptr
+//   HeadingEstimator head(robot, HeadingEstimator::Params{});  // params.validate(robot) == nullptr
 //   HeadingEstimator::Input in{frame.imu.gyro_radps, att.theta_b_rad,
 //                              {left.velocity_radps, right.velocity_radps}, imu_ok, wheels_ok};
 //   const HeadingEstimate h = head.update(in);              // h.heading_rad, h.yaw_rate_radps
@@ -20,6 +20,8 @@
 
 #include <array>
 
+#include "firmware/model/robot_params.hpp"
+
 namespace twip {
 
 struct HeadingEstimate {
@@ -33,12 +35,10 @@ class HeadingEstimator {
  public:
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    float wheel_radius_m = 0.107f;  // m, r (RobotParams::r)
-    float track_m = 0.5f;           // m, distance between the wheels (RobotParams::track_m)
     float bias_tau_s = 2.0f;        // s, time constant of the gyro bias learnt from the wheels
     float max_bias_radps = 0.1f;    // rad/s, |bias| clamp (BMI088 zero-rate offset is 0.017)
 
-    const char* validate() const;
+    const char* validate(const RobotParams& robot) const;  // nullptr, "robot" or the bad field
   };
 
   struct Input {
@@ -49,12 +49,16 @@ class HeadingEstimator {
     bool wheels_valid = false;             // both wheel rates are fresh and finite
   };
 
-  explicit HeadingEstimator(const Params& params) : p_(params) {}
+  // `robot`: the wheel radius r and the track between the wheels.
+  HeadingEstimator(const RobotParams& robot, const Params& params)
+      : p_(params), r_m_(robot.r), track_m_(robot.track_m) {}
   void reset() { est_ = HeadingEstimate{}; }
   HeadingEstimate update(const Input& in);
 
  private:
   Params p_;
+  float r_m_;      // m, wheel radius
+  float track_m_;  // m, distance between the wheels
   HeadingEstimate est_{};
 };
 

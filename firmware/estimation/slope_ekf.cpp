@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "firmware/loop/ticks.hpp"
+
 namespace twip {
 
 namespace {
@@ -25,13 +27,14 @@ Integrands integrands(float theta_b, float dtheta_b, float dtheta_w) {
 
 }  // namespace
 
-const char* SlopeEkf::Params::validate() const {
+const char* SlopeEkf::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   if (model != SlopeObservationModel::kWheelTorque && model != SlopeObservationModel::kPaperBody &&
       model != SlopeObservationModel::kTorqueFree)
     return "model";
   if (!positive_finite(dt_s)) return "dt_s";
-  if (window_ticks == 0 || window_ticks > 10000) return "window_ticks";
+  const uint32_t window_ticks = ticks_of(window_s, dt_s);
+  if (window_ticks == 0 || window_ticks > 10000 || !whole_ticks(window_s, dt_s)) return "window_s";
   if (!non_negative_finite(process_noise_rad2ps)) return "process_noise_rad2ps";
   if (!non_negative_finite(process_noise_rad2pm)) return "process_noise_rad2pm";
   if (!non_negative_finite(curvature_noise_rad2pm3)) return "curvature_noise_rad2pm3";
@@ -51,8 +54,12 @@ const char* SlopeEkf::Params::validate() const {
   return nullptr;
 }
 
-SlopeEkf::SlopeEkf(const Params& params)
-    : params_(params), terms_(InertiaTerms::from(params.robot)) {
+SlopeEkf::SlopeEkf(const RobotParams& robot, const Params& params)
+    : params_(params),
+      r_m_(robot.r),
+      c_w_(robot.c_w),
+      terms_(InertiaTerms::from(robot)),
+      window_ticks_(ticks_of(params.window_s, params.dt_s)) {
   reset();
 }
 
@@ -101,7 +108,7 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
     // Frozen: alpha and kappa hold (the wheels may spin in the air, so no travel is trusted);
     // the slope's variance still grows with time and speed up to p_max, as the ground under
     // the robot may change meanwhile.
-    const float speed = finite ? std::fabs(params_.robot.r * in.dtheta_w_radps) : 0.0f;
+    const float speed = finite ? std::fabs(r_m_ * in.dtheta_w_radps) : 0.0f;
     p_(0, 0) = std::min(
         p_(0, 0) +
             (params_.process_noise_rad2ps + params_.process_noise_rad2pm * speed) * params_.dt_s,
@@ -124,12 +131,12 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
   window_.mean_sin_theta_b += 0.5f * (before.sin_b + now.sin_b);
   window_.mean_sin_rates += 0.5f * (before.sin_rates + now.sin_rates);
   window_.mean_cos_rates += 0.5f * (before.cos_rates + now.cos_rates);
-  distance_m_ += 0.5f * params_.robot.r * (window_.dtheta_w1 + in.dtheta_w_radps) * params_.dt_s;
+  distance_m_ += 0.5f * r_m_ * (window_.dtheta_w1 + in.dtheta_w_radps) * params_.dt_s;
   window_.theta_b1 = in.theta_b_rad;
   window_.dtheta_b1 = in.dtheta_b_radps;
   window_.dtheta_w1 = in.dtheta_w_radps;
   sum_tau_ += in.tau_applied_nm;
-  if (++ticks_ < params_.window_ticks) return est_;
+  if (++ticks_ < window_ticks_) return est_;
 
   close_window();
   start_window(in);  // windows share their end sample
@@ -151,7 +158,7 @@ void SlopeEkf::close_window() {
   // The window's torque balance at the slope of its middle, alpha + kappa ds / 2, split into
   // the momentum change and the rest: h = (M_end - M_start) / T + g (slope_observation.hpp).
   const float alpha_mid = est_.alpha_rad + 0.5f * ds * est_.curvature_radpm;
-  const SlopeObservationT<float> o = observe(params_.model, terms_, params_.robot.c_w, w, alpha_mid);
+  const SlopeObservationT<float> o = observe(params_.model, terms_, c_w_, w, alpha_mid);
   const SlopeMomentumT<float> m0 =
       momentum(params_.model, terms_, w.theta_b0, w.dtheta_b0, w.dtheta_w0, alpha_mid);
   const SlopeMomentumT<float> m1m =

@@ -3,7 +3,7 @@
 // state [alpha, kappa, M]: kappa = d alpha / ds, the path's curvature, and M the model's
 // generalised momentum (eq 2's wheel momentum by default) at the open window's start.
 //
-//   SlopeEkf ekf(SlopeEkf::Params{});                       // params.validate() == nullptr
+//   SlopeEkf ekf(robot, SlopeEkf::Params{});                // params.validate(robot) == nullptr
 //   SlopeEkf::Input in{att.theta_b_rad, att.dtheta_b_radps, odo.dtheta_w_radps,
 //                      last_applied_tau_nm, mode == Mode::kBalance, last_tick_saturated};
 //   const SlopeEstimate s = ekf.update(in);                 // s.alpha_rad (call every tick)
@@ -11,7 +11,7 @@
 // Observation model: eq (2), the wheel equation, by default; the paper's eq (24) stays
 // selectable through Params::model (slope_observation.hpp derives both and gives the numbers:
 // dh/dalpha = 34 N m/rad for eq (2) against 0..0.4 N m/rad for eq (24)). Both are used in
-// impulse form over a window of window_ticks ticks (20 ms): tau = dM/dt + g (g: gravity,
+// impulse form over a window of window_s (20 ms, whole ticks of dt_s): tau = dM/dt + g (g: gravity,
 // damping, Coriolis), so over a window M_end = M_start + T (mean tau - mean g), no
 // acceleration has to be differentiated. The filter integrates M with the applied torque and
 // measures it at each window's end sample (z = M(sample, alpha), R = momentum_noise): a
@@ -75,11 +75,10 @@ struct SlopeEstimate {
 class SlopeEkf {
  public:
   struct Params {
-    RobotParams robot{};  // the model's masses, inertias, c_w
     SlopeObservationModel model =
         SlopeObservationModel::kWheelTorque;                       // eq (2); kPaperBody = eq (24)
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    uint32_t window_ticks = 20;          // ticks per measurement window (20 ms at 1 kHz)
+    float window_s = 0.02f;              // s, measurement window: a whole number of ticks of dt_s
     float process_noise_rad2ps = 1e-5f;  // rad^2/s, random walk in time q_t (0.18 deg/sqrt(s))
     float process_noise_rad2pm =
         5e-4f;  // rad^2/m, random walk per metre travelled q_s (1.3 deg/sqrt(m))
@@ -99,7 +98,8 @@ class SlopeEkf {
     uint32_t reacquire_windows = 3;   // rejections in a row that mean the slope changed
     float p_min_rad2 = 1e-8f;         // rad^2, covariance floor
     float p_max_rad2 = 0.3731f;       // rad^2, covariance ceiling: alpha_max^2
-    const char* validate() const;
+    // nullptr, "robot", or the first bad field ("window_s": not 1..10000 whole ticks of dt_s).
+    const char* validate(const RobotParams& robot) const;
   };
 
   struct Input {
@@ -111,10 +111,12 @@ class SlopeEkf {
     bool saturated = false;       // a motor saturated in the previous tick
   };
 
-  explicit SlopeEkf(const Params& params);
+  // `robot`: the model's masses, inertias, r and c_w.
+  SlopeEkf(const RobotParams& robot, const Params& params);
   void reset();
   SlopeEstimate update(const Input& in);
   uint32_t rejected_count() const { return rejected_total_; }  // gated-out windows since reset
+  uint32_t window_ticks() const { return window_ticks_; }       // window_s in ticks of dt_s
 
  private:
   void start_window(const Input& in);
@@ -126,7 +128,10 @@ class SlopeEkf {
   void store(const Eigen::Vector3f& x, SlopeUpdateStatus status);
 
   Params params_;
+  float r_m_;    // m, wheel radius
+  float c_w_;    // N m s/rad, wheel damping
   InertiaTerms terms_;
+  uint32_t window_ticks_;  // window_s in ticks of dt_s, derived once
   SlopeWindowT<float> window_{};  // start sample and running sums of the open window
   float sum_tau_ = 0.0f;
   float distance_m_ = 0.0f;  // m, path travelled in the open window (r dth_w, trapezoidal)

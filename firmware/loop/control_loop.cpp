@@ -19,78 +19,51 @@ Command rest_command(const Command& command) {
 ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, float dt_s) {
   Params p;
   p.dt_s = dt_s;
+  p.robot = robot;
   p.calibration.dt_s = dt_s;
   p.calibration.g_mps2 = robot.g;
   p.attitude.dt_s = dt_s;
   p.attitude.g_mps2 = robot.g;
   p.odometry.dt_s = dt_s;
   p.heading.dt_s = dt_s;
-  p.heading.wheel_radius_m = robot.r;
-  p.heading.track_m = robot.track_m;
   p.rate.dt_s = dt_s;
-  p.slope.robot = robot;
   p.slope.dt_s = dt_s;
-  p.epe.robot = robot;
   p.reference.dt_s = dt_s;
-  p.disturbance.robot = robot;
   p.disturbance.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
   p.controllers.lqr_epe.trim.dt_s = dt_s;
   p.yaw.dt_s = dt_s;
-  p.yaw.robot = robot;
   p.allocator.dt_s = dt_s;
   p.supervisor.dt_s = dt_s;
   p.runaway.dt_s = dt_s;
   return p;
 }
 
-namespace {
-
-bool same_robot(const RobotParams& a, const RobotParams& b) {
-  return a.m_w == b.m_w && a.m_b == b.m_b && a.I_b == b.I_b && a.I_w == b.I_w && a.r == b.r && a.l_c == b.l_c &&
-         a.g == b.g && a.c_w == b.c_w && a.track_m == b.track_m && a.I_bz == b.I_bz;
-}
-
-}  // namespace
-
-const char* ControlLoop::Params::robot_mismatch() const {
-  const RobotParams& r = slope.robot;
-  if (!same_robot(epe.robot, r)) return "epe.robot";
-  if (!same_robot(disturbance.robot, r)) return "disturbance.robot";
-  if (!same_robot(controllers.lqr.robot, r)) return "controllers.lqr.robot";
-  if (!same_robot(controllers.smc.robot, r)) return "controllers.smc.robot";
-  if (!same_robot(controllers.smc_epe.smc.robot, r)) return "controllers.smc_epe.robot";
-  if (!same_robot(controllers.lqr_epe.robot, r)) return "controllers.lqr_epe.robot";
-  if (!same_robot(yaw.robot, r)) return "yaw.robot";
-  if (heading.wheel_radius_m != r.r || heading.track_m != r.track_m) return "heading";
-  if (attitude.g_mps2 != r.g || calibration.g_mps2 != r.g) return "attitude.g_mps2";
-  return nullptr;
-}
-
 const char* ControlLoop::Params::validate() const {
   if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
-  // Every model-based component runs on one robot (for_robot sets them all from one).
-  if (const char* bad = robot_mismatch()) return bad;
+  if (robot.validate() != nullptr) return "robot";
   if (calibration.validate() != nullptr) return "calibration";
   if (calibration.dt_s != dt_s) return "calibration.dt_s";
+  // The IMU's two users hold gravity themselves; it is the robot's.
+  if (calibration.g_mps2 != robot.g) return "calibration.g_mps2";
   if (attitude.validate() != nullptr) return "attitude";
   if (attitude.dt_s != dt_s) return "attitude.dt_s";
+  if (attitude.g_mps2 != robot.g) return "attitude.g_mps2";
   if (odometry.validate() != nullptr) return "odometry";
   if (odometry.dt_s != dt_s) return "odometry.dt_s";
-  if (heading.validate() != nullptr) return "heading";
+  if (heading.validate(robot) != nullptr) return "heading";
   if (heading.dt_s != dt_s) return "heading.dt_s";
   if (rate.validate() != nullptr) return "rate";
   if (rate.dt_s != dt_s) return "rate.dt_s";
-  if (slope.validate() != nullptr) return "slope";
+  if (slope.validate(robot) != nullptr) return "slope";
   if (slope.dt_s != dt_s) return "slope.dt_s";
-  if (epe.validate() != nullptr) return "epe";
   if (reference.validate() != nullptr) return "reference";
   if (reference.dt_s != dt_s) return "reference.dt_s";
-  if (disturbance.validate() != nullptr) return "disturbance";
+  if (disturbance.validate(robot) != nullptr) return "disturbance";
   if (disturbance.dt_s != dt_s) return "disturbance.dt_s";
-  if (controllers.validate() != nullptr) return "controllers";
+  if (controllers.validate(robot) != nullptr) return "controllers";
   if (controllers.lqr_epe.trim.dt_s != dt_s) return "controllers.lqr_epe.trim.dt_s";
-  if (yaw.validate() != nullptr) return "yaw";
+  if (yaw.validate(robot) != nullptr) return "yaw";
   if (yaw.dt_s != dt_s) return "yaw.dt_s";
   if (allocator.validate() != nullptr) return "allocator";
   if (allocator.dt_s != dt_s) return "allocator.dt_s";
@@ -103,21 +76,21 @@ const char* ControlLoop::Params::validate() const {
 
 ControlLoop::ControlLoop(const Params& params)
     : params_(params),
-      wheel_radius_m_(params.slope.robot.r),
+      wheel_radius_m_(params.robot.r),
       calibration_(params.calibration),
       attitude_(params.attitude),
       odometry_(params.odometry),
-      heading_(params.heading),
+      heading_(params.robot, params.heading),
       pitch_rate_(params.rate),
       wheel_rate_(params.rate),
       supervisor_(params.supervisor),
       runaway_(params.runaway),
-      slope_ekf_(params.slope),
-      epe_(params.epe),
+      slope_ekf_(params.robot, params.slope),
+      epe_(params.robot),
       reference_(params.reference),
-      disturbance_observer_(params.disturbance),
-      controllers_(params.controllers),
-      yaw_(params.yaw),
+      disturbance_observer_(params.robot, params.disturbance),
+      controllers_(params.robot, params.controllers),
+      yaw_(params.robot, params.yaw),
       allocator_(params.allocator) {
   reset();
 }

@@ -43,6 +43,8 @@ class ControlLoop {
 
   struct Params {
     float dt_s = kDefaultDt;  // s, the fixed tick; every component's dt_s must equal it
+    // The one robot every model-based component is built on (passed to it at construction).
+    RobotParams robot{};
     // Arming waits for one still, plausible window; its gyro bias seeds the attitude estimator.
     ImuCalibration::Params calibration{};
     AttitudeEstimator::Params attitude{};
@@ -53,7 +55,6 @@ class ControlLoop {
     // rate noise out of the derivative at a lag the 0.2 rad/s attitude crossover never sees.
     RateDifferentiator::Params rate{.dt_s = kDefaultDt, .tau_s = 0.02f};
     SlopeEkf::Params slope{};
-    EquilibriumPointEstimator::Params epe{};
     ReferenceGenerator::Params reference{};
     // The ground's torque on the wheel, for lqr-epe (runs while balancing).
     WheelDisturbanceObserver::Params disturbance{};
@@ -63,13 +64,14 @@ class ControlLoop {
     Supervisor::Params supervisor{};
     RunawayMonitor::Params runaway{};  // trips FAULT (kRunaway) on a robot that no longer tracks
 
-    // Every model-based component set from one robot and one tick.
+    // `robot`, every component's tick dt_s, the sliding surfaces designed for the robot
+    // (Controllers::Params::for_robot) and the gravity the IMU's users expect (robot.g).
     static Params for_robot(const RobotParams& robot, float dt_s = kDefaultDt);
-    // nullptr, or the component whose params are bad ("slope"), or "<component>.dt_s" when
-    // its tick differs from dt_s, or the component whose robot differs from slope.robot
-    // (robot_mismatch(): the components each hold the robot, all set by for_robot).
+    // nullptr, or "robot" (its bad field: RobotParams::validate), or the component whose
+    // params are bad on `robot` ("slope"), or "<component>.dt_s" when its tick differs from
+    // dt_s, or "calibration.g_mps2" / "attitude.g_mps2" when the gravity those two hold
+    // differs from robot.g.
     const char* validate() const;
-    const char* robot_mismatch() const;
   };
 
   explicit ControlLoop(const Params& params);
@@ -85,7 +87,7 @@ class ControlLoop {
   void hold_valid_wheels(const SensorFrame& frame);
 
   Params params_;
-  float wheel_radius_m_;
+  float wheel_radius_m_;  // m, params_.robot.r
   ImuCalibration calibration_;
   AttitudeEstimator attitude_;
   WheelOdometry odometry_;

@@ -31,7 +31,7 @@ std::string pil_config_mismatch(const Scenario& s) {
   const Command cmd = qemu::pil_command();
   if (std::abs(s.plant.tick_s * TWIP_CONTROL_RATE_HZ - 1.0) > 1e-12)
     return "plant tick (the image runs at " + std::to_string(TWIP_CONTROL_RATE_HZ) + " Hz)";
-  if (!same_robot(want.loop.slope.robot, have.loop.slope.robot)) return "robot parameters (the image models the paper's robot)";
+  if (!same_robot(want.loop.robot, have.loop.robot)) return "robot parameters (the image models the paper's robot)";
   if (want.loop.allocator.max_torque_nm != have.loop.allocator.max_torque_nm) return "motor torque limit (the image: 19 Nm)";
   if (want.loop.odometry.counts_per_rev != have.loop.odometry.counts_per_rev) return "encoder counts per turn";
   if (!same_motor(want.motors.left, have.motors.motor[0]) || !same_motor(want.motors.right, have.motors.motor[1]))

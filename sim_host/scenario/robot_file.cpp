@@ -125,7 +125,7 @@ std::string config_rejection(const config::FirmwareConfig& c) {
   const app::FirmwareAppParams p = config::firmware_app_params(c, ControlLoop::kDefaultDt);
   if (field == "gains.c1" || field == "gains.c2" || field == "gains.c3") {
     const Smc::Params& smc = p.loop.controllers.smc;
-    const char* f = smc.validate();
+    const char* f = smc.validate(c.robot);
     return surface_rejection(f != nullptr ? f : bad + 6, c.robot, smc);
   }
   if (field == "gains.smc_rho" || field == "gains.smc_epe_rho") {

@@ -17,7 +17,7 @@ RunMetrics measured_run(const Scenario& s, double start_window_s, RunLog* log) {
   // The SMC law of the firmware's defaults, asked only whether it would guard its inversion.
   const bool smc = c == ControllerKind::kSmc || c == ControllerKind::kSmcEpe;
   const ControlLoop::Params loop = ControlLoop::Params::for_robot(RobotParams{});
-  const Smc law(c == ControllerKind::kSmc ? loop.controllers.smc : loop.controllers.smc_epe.smc);
+  const Smc law(loop.robot, c == ControllerKind::kSmc ? loop.controllers.smc : loop.controllers.smc_epe.smc);
   long guarded = 0, window = 0;
   auto sink = [&](const RunLogRow& row) {
     acc.add(row);

@@ -40,9 +40,38 @@ TEST_CASE("GIVEN the default config WHEN validated and derived THEN it is the bo
   CHECK(p.loop.controllers.smc_epe.smc.rho == want.controllers.smc_epe.smc.rho);
   CHECK(p.loop.allocator.max_torque_nm == 19.0f);
   CHECK(p.loop.odometry.counts_per_rev == 8192);
-  CHECK(p.motors.heartbeat_timeout_ticks == static_cast<uint32_t>(std::lround(0.3f / dt)));
-  CHECK(p.telemetry.every_ticks == static_cast<uint32_t>(std::lround(0.01f / dt)));
+  CHECK(p.motors.heartbeat_timeout_s == 0.3f);
+  CHECK(p.telemetry.period_s == 0.01f);
   CHECK(p.drive.controller == twip::ControllerKind::kSmcEpe);
+  // AND the config's defaults are the components' own
+  CHECK(c.heartbeat_timeout_s == twip::app::CanSimpleMotorsParams{}.heartbeat_timeout_s);
+  CHECK(c.telemetry_period_s == twip::app::CanTelemetryParams{}.period_s);
+}
+
+TEST_CASE("GIVEN the default config derived for 1 kHz and for 500 Hz THEN every component has that tick and the same seconds") {
+  const FirmwareConfig c;
+  for (const float dt : {twip::ControlLoop::kDefaultDt, 0.002f}) {
+    CAPTURE(dt);
+    const twip::app::FirmwareAppParams p = twip::config::firmware_app_params(c, dt);
+    CHECK(p.validate() == nullptr);
+    CHECK(p.loop.dt_s == dt);
+    CHECK(p.motors.dt_s == dt);
+    CHECK(p.telemetry.dt_s == dt);
+    CHECK(p.motors.heartbeat_timeout_s == c.heartbeat_timeout_s);
+    CHECK(p.telemetry.period_s == c.telemetry_period_s);
+    CHECK(p.loop.slope.window_s == 0.02f);
+    CHECK(p.loop.supervisor.disarm_hold_s == c.disarm_hold_s);
+    // AND the one robot the loop's components are built on is the config's
+    CHECK(p.loop.robot.m_b == c.robot.m_b);
+  }
+  // AND a drivers' or telemetry tick that is not the loop's is named
+  twip::app::FirmwareAppParams p = twip::config::firmware_app_params(c, twip::ControlLoop::kDefaultDt);
+  p.motors.dt_s = 0.002f;
+  CHECK(std::string(p.validate()) == "motors");
+  p = twip::config::firmware_app_params(c, twip::ControlLoop::kDefaultDt);
+  p.telemetry.dt_s = 0.002f;
+  CHECK(std::string(p.validate()) == "telemetry");
+  CHECK(p.config_error_code() == 9);
 }
 
 TEST_CASE("GIVEN the table WHEN walked THEN names are unique, every default is in range and reads back") {

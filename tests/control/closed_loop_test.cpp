@@ -24,11 +24,12 @@ struct Settling {
 // A constant slope alpha, true state fed back (this checks the laws, not the estimators;
 // SmcEpe gets the true slope and eq (27)'s equilibrium), 1 kHz ZOH torque through the
 // allocator, plant = eq (1)-(2) by RK4 at 4 substeps per tick.
-// The robot is the plant's and the controllers' (their params default to for_robot(robot)).
+// The robot is the plant's and the one the controllers are built on (their params default to
+// for_robot(robot)).
 Settling run(ControllerKind kind, double theta_b0, float speed_mps, double duration_s, double alpha = 0.0,
              const twip::RobotParams& robot = twip::RobotParams{}, const twip::Controllers::Params* params = nullptr) {
   const auto plant = robot.as<double>();
-  twip::Controllers ctl{params != nullptr ? *params : twip::Controllers::Params::for_robot(robot)};
+  twip::Controllers ctl{robot, params != nullptr ? *params : twip::Controllers::Params::for_robot(robot)};
   twip::ReferenceGenerator ref{twip::ReferenceGenerator::Params{}};
   twip::TorqueAllocator alloc{twip::TorqueAllocator::Params{}};
   ref.reset(0.0f);
@@ -127,8 +128,8 @@ TEST_CASE("a body 40 % lighter: the paper's surface tips it over at release, the
     p->c3 = 0.5f;
   }
   // THEN validate() refuses the paper's c on it
-  CHECK(std::string(paper_surface.validate()) == "smc");
-  CHECK(std::string(paper_surface.smc.validate()) == "c2");
+  CHECK(std::string(paper_surface.validate(light)) == "smc");
+  CHECK(std::string(paper_surface.smc.validate(light)) == "c2");
   for (const ControllerKind kind : {ControllerKind::kSmc, ControllerKind::kSmcEpe}) {
     CAPTURE(static_cast<int>(kind));
     // WHEN released at 0.2 rad with the paper's c: the body falls within half a second

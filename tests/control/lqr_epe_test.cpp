@@ -16,7 +16,7 @@ TEST_CASE("at the equilibrium of a slope, lqr-epe asks exactly the slope torque 
   // the lean eq (10) gives for it, on its reference
   const InertiaTerms m = InertiaTerms::from(RobotParams{});
   const float d = m.n22 * std::sin(15.0f * 3.14159265f / 180.0f);
-  LqrEpe lqr_epe{LqrEpe::Params{}};
+  LqrEpe lqr_epe{RobotParams{}, LqrEpe::Params{}};
   ControllerInput in;
   in.wheel_disturbance_nm = d;
   in.theta_b_rad = std::asin(d / m.n12);
@@ -29,15 +29,16 @@ TEST_CASE("at the equilibrium of a slope, lqr-epe asks exactly the slope torque 
 
 TEST_CASE("with no disturbance its first tick is the LQR law with the softer, clipped position term and one tick of lean trim") {
   const LqrEpe::Params p;
+  const RobotParams robot;
   // each call on a robot just released: the trim has seen one tick of the 0.05 rad offset
-  const auto first_tick = [&p](const ControllerInput& in) { return LqrEpe{p}.update(in); };
+  const auto first_tick = [&](const ControllerInput& in) { return LqrEpe{robot, p}.update(in); };
   ControllerInput in;
   in.theta_b_rad = 0.05f;
   in.dtheta_b_radps = -0.1f;
   in.dtheta_w_radps = 2.0f;
   in.vel_ref_mps = 0.3f;
   in.pos_ref_m = 0.02f;  // 2 cm ahead: inside the clip
-  const float r = p.robot.r;
+  const float r = robot.r;
   const auto& k = p.gain;
   const float trim = 0.05f * p.trim.dt_s / p.trim.tau_s;
   const float expected = k[0] * (0.05f - trim) + k[1] * -0.1f - p.position_gain_scale * k[2] * 0.02f / r +
@@ -54,24 +55,28 @@ TEST_CASE("with no disturbance its first tick is the LQR law with the softer, cl
 }
 
 TEST_CASE("Controllers dispatches kLqrEpe, and its params name the bad field") {
-  twip::Controllers ctl{twip::Controllers::Params::for_robot(RobotParams{})};
+  const RobotParams robot;
+  twip::Controllers ctl{robot, twip::Controllers::Params::for_robot(robot)};
   ControllerInput in;
   in.theta_b_rad = 0.1f;
   in.wheel_disturbance_nm = 3.0f;
   CHECK(ctl.update(twip::ControllerKind::kLqrEpe, in).tau_nm ==
-        LqrEpe{LqrEpe::Params{}}.update(in).tau_nm);
+        LqrEpe{robot, LqrEpe::Params{}}.update(in).tau_nm);
   LqrEpe::Params p;
-  CHECK(p.validate() == nullptr);
+  CHECK(p.validate(robot) == nullptr);
   p.position_error_limit_m = 0.0f;
-  CHECK(std::string(p.validate()) == "position_error_limit_m");
+  CHECK(std::string(p.validate(robot)) == "position_error_limit_m");
   p = LqrEpe::Params{};
   p.position_gain_scale = -1.0f;
-  CHECK(std::string(p.validate()) == "position_gain_scale");
+  CHECK(std::string(p.validate(robot)) == "position_gain_scale");
+  RobotParams weightless = robot;
+  weightless.m_b = 0.0f;
+  CHECK(std::string(LqrEpe::Params{}.validate(weightless)) == "robot");
 }
 
 TEST_CASE("GIVEN the pitch estimate reads 31 mrad more than the ground's equilibrium (an accelerometer x offset) WHEN "
           "it balances for 5 s THEN the lean reference has moved onto the offset, so the torque no longer fights it") {
-  LqrEpe lqr_epe{LqrEpe::Params{}};
+  LqrEpe lqr_epe{RobotParams{}, LqrEpe::Params{}};
   ControllerInput in;
   in.theta_b_rad = 0.3f / 9.8f;
   twip::ControllerOutput out;

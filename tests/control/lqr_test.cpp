@@ -17,7 +17,7 @@ using twip::Controllers;
 using twip::Lqr;
 
 TEST_CASE("LQR torque is +K (x - x_ref) with the generated gains (eq 29, tau = -u)") {
-  const Lqr lqr{Lqr::Params{}};
+  const Lqr lqr{twip::RobotParams{}, Lqr::Params{}};
   ControllerInput in;
   in.theta_b_rad = 0.1f;
   in.dtheta_b_radps = -0.2f;
@@ -35,7 +35,8 @@ TEST_CASE("LQR torque is +K (x - x_ref) with the generated gains (eq 29, tau = -
 }
 
 TEST_CASE("Controllers dispatches on ControllerKind and refuses unknown kinds with zero torque") {
-  Controllers ctl{Controllers::Params{}};
+  const twip::RobotParams robot;
+  Controllers ctl{robot, Controllers::Params{}};
   ControllerInput in;
   in.theta_b_rad = 0.2f;
   in.alpha_hat_rad = 0.1f;
@@ -43,9 +44,9 @@ TEST_CASE("Controllers dispatches on ControllerKind and refuses unknown kinds wi
   const auto lqr = ctl.update(ControllerKind::kLqr, in);
   const auto smc = ctl.update(ControllerKind::kSmc, in);
   const auto epe = ctl.update(ControllerKind::kSmcEpe, in);
-  CHECK(lqr.tau_nm == Lqr{Lqr::Params{}}.update(in).tau_nm);
-  CHECK(smc.tau_nm == twip::Smc{twip::Smc::Params{}}.update(in).tau_nm);
-  CHECK(epe.tau_nm == twip::SmcEpe{twip::SmcEpe::Params{}}.update(in).tau_nm);
+  CHECK(lqr.tau_nm == Lqr{robot, Lqr::Params{}}.update(in).tau_nm);
+  CHECK(smc.tau_nm == twip::Smc{robot, twip::Smc::Params{}}.update(in).tau_nm);
+  CHECK(epe.tau_nm == twip::SmcEpe{robot, twip::SmcEpe::Params{}}.update(in).tau_nm);
   CHECK(epe.theta_b_ref_rad == 0.05f);
   CHECK(lqr.tau_nm != smc.tau_nm);
   CHECK(smc.tau_nm != epe.tau_nm);
@@ -54,45 +55,63 @@ TEST_CASE("Controllers dispatches on ControllerKind and refuses unknown kinds wi
   CHECK(bad.status == ControllerStatus::kUnknownKind);
 }
 
-TEST_CASE("for_robot gives every controller the same robot, and validate names bad fields") {
+TEST_CASE("Controllers built on a robot run every controller on that robot, and validate names bad fields") {
+  // GIVEN a robot on 12 cm wheels (the paper's: 10.7 cm) and its controllers
   twip::RobotParams robot;
   robot.r = 0.12f;
+  const twip::RobotParams paper;
   const auto p = Controllers::Params::for_robot(robot);
-  CHECK(p.lqr.robot.r == 0.12f);
-  CHECK(p.smc.robot.r == 0.12f);
-  CHECK(p.smc_epe.smc.robot.r == 0.12f);
-  CHECK(p.validate() == nullptr);
+  CHECK(p.validate(robot) == nullptr);
+  // WHEN each kind is asked for the torque on a path error and a slope torque
+  ControllerInput in;
+  in.theta_b_rad = 0.05f;
+  in.pos_ref_m = 0.1f;
+  in.wheel_disturbance_nm = 2.0f;
+  const auto on = [&](ControllerKind kind, const twip::RobotParams& r, const Controllers::Params& cp) {
+    Controllers ctl{r, cp};
+    return ctl.update(kind, in).tau_nm;
+  };
+  // THEN each is its own class built on the loop's robot, and not the paper robot's torque
+  CHECK(on(ControllerKind::kLqr, robot, p) == Lqr{robot, p.lqr}.update(in).tau_nm);
+  CHECK(on(ControllerKind::kSmc, robot, p) == twip::Smc{robot, p.smc}.update(in).tau_nm);
+  CHECK(on(ControllerKind::kSmcEpe, robot, p) == twip::SmcEpe{robot, p.smc_epe}.update(in).tau_nm);
+  twip::LqrEpe lqr_epe{robot, p.lqr_epe};
+  CHECK(on(ControllerKind::kLqrEpe, robot, p) == lqr_epe.update(in).tau_nm);
+  for (ControllerKind kind : {ControllerKind::kLqr, ControllerKind::kSmc, ControllerKind::kSmcEpe, ControllerKind::kLqrEpe})
+    CHECK(on(kind, robot, p) != on(kind, paper, p));
   Lqr::Params lp;
   lp.gain[1] = INFINITY;
-  CHECK(std::string(lp.validate()) == "gain");
+  CHECK(std::string(lp.validate(paper)) == "gain");
   lp = {};
-  lp.robot.r = 0.0f;
-  CHECK(std::string(lp.validate()) == "r");
+  twip::RobotParams flat = paper;
+  flat.r = 0.0f;
+  CHECK(std::string(lp.validate(flat)) == "r");
   auto cp = Controllers::Params{};
   cp.smc_epe.smc.phi = -1.0f;
-  CHECK(std::string(cp.validate()) == "smc_epe");
-  CHECK(std::string(cp.smc_epe.validate()) == "phi");
+  CHECK(std::string(cp.validate(paper)) == "smc_epe");
+  CHECK(std::string(cp.smc_epe.validate(paper)) == "phi");
 }
 
 TEST_CASE("a gain set that does not stabilise the robot it runs on is refused as 'gain'") {
   // GIVEN the paper's LQR gains: they stabilise the paper's robot
+  const twip::RobotParams robot;
   Lqr::Params lp;
-  CHECK(lp.validate() == nullptr);
-  CHECK(twip::check_state_feedback(lp.robot, lp.gain).stable);
+  CHECK(lp.validate(robot) == nullptr);
+  CHECK(twip::check_state_feedback(robot, lp.gain).stable);
   // WHEN the pitch gain drops to 60 N m/rad (closed-loop poles +0.80 +- 4.0i)
   lp.gain[0] = 60.0f;
   // THEN validate names the gain, and so does lqr-epe's (the same feedback)
-  CHECK(std::string(lp.validate()) == "gain");
+  CHECK(std::string(lp.validate(robot)) == "gain");
   twip::LqrEpe::Params lqr_epe;
   lqr_epe.gain = lp.gain;
-  CHECK(std::string(lqr_epe.validate()) == "gain");
+  CHECK(std::string(lqr_epe.validate(robot)) == "gain");
   // AND set_balance_gain gives lqr and lqr-epe the one design
   auto cp = Controllers::Params::for_robot(twip::RobotParams{});
   cp.set_balance_gain({160.0f, 42.0f, 6.0f, 5.0f});
   CHECK(cp.lqr.gain[0] == 160.0f);
   CHECK(cp.lqr_epe.gain[3] == 5.0f);
   cp.set_balance_gain(lp.gain);
-  CHECK(std::string(cp.validate()) == "lqr");
+  CHECK(std::string(cp.validate(robot)) == "lqr");
 }
 
 TEST_CASE("the closed-loop polynomial of the check has the poles the CARE tool printed") {

@@ -80,9 +80,7 @@ TEST_CASE("a 40 % lighter body makes c2 = 6 unstable: c2* = 6.30 and a zero-dyna
   const Eigen::Vector3cd z = zero_dynamics_poles(light, paper);
   CHECK(z(0).real() == doctest::Approx(43.45).epsilon(1e-2));
   // AND Smc refuses it by name (smc and smc-epe share the surface)
-  twip::Smc::Params p;
-  p.robot = light;
-  CHECK(std::string(p.validate()) == "c2");
+  CHECK(std::string(twip::Smc::Params{}.validate(light)) == "c2");
 }
 
 TEST_CASE("I_b x1.4 leaves c2 = 6 just above c2* = 5.976: singular at 6.9 deg, a pole at -489 1/s") {
@@ -114,8 +112,8 @@ TEST_CASE("for_robot gives each robot of the study the paper's zero dynamics, an
     const twip::Smc::Params smc = twip::Smc::Params::for_robot(robot);
     const twip::SmcEpe::Params epe = twip::SmcEpe::Params::for_robot(robot);
     // THEN both validate, keep their rho, and the motion on s = 0 is the paper's
-    CHECK(smc.validate() == nullptr);
-    CHECK(epe.validate() == nullptr);
+    CHECK(smc.validate(robot) == nullptr);
+    CHECK(epe.validate(robot) == nullptr);
     CHECK(smc.rho == 10.0f);
     CHECK(epe.smc.rho == 5.0f);
     CHECK(epe.smc.c2 == smc.c2);

@@ -42,14 +42,14 @@ TEST_CASE("s is c . (x - x_ref) of eq (17) with c = [15, 6, 0.5, 1]") {
   ControllerInput in = state(0.1f, -0.2f, 1.0f, 0.5f);
   in.pos_ref_m = 0.8f * kR;
   in.vel_ref_mps = 0.3f * kR;
-  const auto out = Smc{Smc::Params{}}.update(in);
+  const auto out = Smc{kRobot, Smc::Params{}}.update(in);
   // THEN s = 1.5 - 1.2 + 0.1 + 0.2 = 0.6
   CHECK(out.surface == doctest::Approx(0.6).epsilon(1e-5));
   CHECK(out.theta_b_ref_rad == 0.0f);
 }
 
 TEST_CASE("the torque makes s_dot = -rho sat(s/phi) under the true model (eq 18 + reference terms)") {
-  const Smc smc{Smc::Params{}};
+  const Smc smc{kRobot, Smc::Params{}};
   const float rho = 10.0f;
   const float phi = 0.5f;
   // GIVEN states inside and outside the boundary layer, with moving and accelerating references
@@ -72,14 +72,14 @@ TEST_CASE("a robot exactly on a constant-velocity reference has s = 0 and only c
   ControllerInput in = state(0.0f, 0.0f, 25.0f, 0.3f / kR);
   in.pos_ref_m = 25.0f * kR;
   in.vel_ref_mps = 0.3f;
-  const auto out = Smc{Smc::Params{}}.update(in);
+  const auto out = Smc{kRobot, Smc::Params{}}.update(in);
   CHECK(out.surface == doctest::Approx(0.0).scale(1.0).epsilon(1e-5));
   // the torque holds the speed against the wheel damping c_w dtheta_w = 0.1 * 2.804 N m
   CHECK(out.tau_nm == doctest::Approx(0.1 * 0.3 / 0.107).epsilon(1e-3));
 }
 
 TEST_CASE("the boundary layer keeps the torque continuous across s = 0 (no chatter)") {
-  const Smc smc{Smc::Params{}};
+  const Smc smc{kRobot, Smc::Params{}};
   // GIVEN two states with s = -/+6e-5 rad/s either side of 0
   const auto lo = smc.update(state(-1e-5f / 15.0f, 0.0f, 0.0f, -5e-5f));
   const auto hi = smc.update(state(1e-5f / 15.0f, 0.0f, 0.0f, 5e-5f));
@@ -104,8 +104,8 @@ TEST_CASE("on a 10 deg slope at equilibrium SmcEpe holds with the static torque,
   in.theta_b_eq_rad = th_eq;
   in.alpha_hat_rad = alpha;
   // WHEN SmcEpe and Smc see the robot standing still at that equilibrium
-  const auto epe = SmcEpe{SmcEpe::Params{}}.update(in);
-  const auto smc = Smc{Smc::Params{}}.update(in);
+  const auto epe = SmcEpe{kRobot, SmcEpe::Params{}}.update(in);
+  const auto smc = Smc{kRobot, Smc::Params{}}.update(in);
   // THEN SmcEpe's surface is 0 and its torque is the holding torque n22 sin(alpha) = 5.993 N m
   const double hold = 34.5126 * std::sin(10.0 * M_PI / 180.0);
   CHECK(epe.surface == doctest::Approx(0.0).scale(1.0));
@@ -121,7 +121,7 @@ TEST_CASE("on a 10 deg slope at equilibrium SmcEpe holds with the static torque,
 }
 
 TEST_CASE("SmcEpe's reference-rate term is the -c1 dtheta_b_ref of s_dot") {
-  const SmcEpe epe{SmcEpe::Params{}};
+  const SmcEpe epe{kRobot, SmcEpe::Params{}};
   ControllerInput in = state(0.05f, 0.1f, 0.0f, 0.0f);
   in.theta_b_eq_rad = 0.04f;
   in.theta_b_eq_rate_radps = 0.2f;
@@ -135,36 +135,36 @@ TEST_CASE("near the c g-hat singularity (|theta_b + alpha| ~ 45 deg) the divisio
   ControllerInput in = state(0.1f, 0.0f, 0.0f, 0.0f);
   in.alpha_hat_rad = 0.75f;
   in.theta_b_eq_rad = 0.1f;
-  const auto out = SmcEpe{SmcEpe::Params{}}.update(in);
+  const auto out = SmcEpe{kRobot, SmcEpe::Params{}}.update(in);
   // THEN the floor is used, the status says so and the torque stays finite and bounded
   CHECK(out.status == ControllerStatus::kModelGuarded);
   CHECK(std::isfinite(out.tau_nm));
   CHECK(std::fabs(out.tau_nm) < 500.0f);
   // and in the normal workspace the guard is inactive
   in.alpha_hat_rad = 0.17f;
-  CHECK(SmcEpe{SmcEpe::Params{}}.update(in).status == ControllerStatus::kOk);
+  CHECK(SmcEpe{kRobot, SmcEpe::Params{}}.update(in).status == ControllerStatus::kOk);
 }
 
 TEST_CASE("bad Smc parameters are named by validate()") {
-  CHECK(Smc::Params{}.validate() == nullptr);
-  CHECK(SmcEpe::Params{}.validate() == nullptr);
+  CHECK(Smc::Params{}.validate(kRobot) == nullptr);
+  CHECK(SmcEpe::Params{}.validate(kRobot) == nullptr);
   CHECK(SmcEpe::Params{}.smc.rho == 5.0f);
   Smc::Params p;
   p.rho = 0.0f;
-  CHECK(std::string(p.validate()) == "rho");
+  CHECK(std::string(p.validate(kRobot)) == "rho");
   p = {};
   p.phi = NAN;
-  CHECK(std::string(p.validate()) == "phi");
+  CHECK(std::string(p.validate(kRobot)) == "phi");
   p = {};
   p.c3 = -1.0f;
-  CHECK(std::string(p.validate()) == "c3");
+  CHECK(std::string(p.validate(kRobot)) == "c3");
   p = {};
   p.c2 = 4.996f;  // (m11 + m12) / (m22 + m12): c g-hat = 0 at upright
-  CHECK(std::string(p.validate()) == "c2");
+  CHECK(std::string(p.validate(kRobot)) == "c2");
   p = {};
   p.min_cg_fraction = 0.0f;
-  CHECK(std::string(p.validate()) == "min_cg_fraction");
-  p = {};
-  p.robot.r = -0.1f;
-  CHECK(std::string(p.validate()) == "r");
+  CHECK(std::string(p.validate(kRobot)) == "min_cg_fraction");
+  twip::RobotParams inside_out = kRobot;
+  inside_out.r = -0.1f;
+  CHECK(std::string(Smc::Params{}.validate(inside_out)) == "r");
 }

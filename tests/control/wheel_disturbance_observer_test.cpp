@@ -29,7 +29,7 @@ TEST_CASE("standing still on a slope, the observer converges to the holding torq
   const InertiaTerms m = InertiaTerms::from(RobotParams{});
   const float alpha = 10.0f * 3.14159265f / 180.0f;
   const float hold = m.n22 * std::sin(alpha);
-  WheelDisturbanceObserver dob{WheelDisturbanceObserver::Params{}};
+  WheelDisturbanceObserver dob{RobotParams{}, WheelDisturbanceObserver::Params{}};
   dob.reset(standing(hold));
   // WHEN one time constant (1/K = 55.6 ms = 56 ticks) passes
   twip::WheelDisturbance d{};
@@ -45,7 +45,7 @@ TEST_CASE("standing still on a slope, the observer converges to the holding torq
 TEST_CASE("rolling at constant speed on level ground against wheel damping, the observer reads no disturbance") {
   // GIVEN 0.3 m/s upright, the motor torque just cancelling the damping c_w phi_dot
   const RobotParams robot{};
-  WheelDisturbanceObserver dob{WheelDisturbanceObserver::Params{}};
+  WheelDisturbanceObserver dob{robot, WheelDisturbanceObserver::Params{}};
   WheelDisturbanceObserver::Input in;
   in.dtheta_w_radps = 0.3f / robot.r;
   in.tau_applied_nm = robot.c_w * in.dtheta_w_radps;
@@ -58,7 +58,7 @@ TEST_CASE("rolling at constant speed on level ground against wheel damping, the 
 
 TEST_CASE("an impossible disturbance is clamped to the terrain bound as a slope, and bad input is held") {
   WheelDisturbanceObserver::Params p;
-  WheelDisturbanceObserver dob{p};
+  WheelDisturbanceObserver dob{RobotParams{}, p};
   dob.reset(standing(0.0f));
   twip::WheelDisturbance d{};
   // WHEN the torque says 100 N m (beyond n22 = 34.5 N m: no slope explains it)
@@ -77,13 +77,17 @@ TEST_CASE("an impossible disturbance is clamped to the terrain bound as a slope,
 
 TEST_CASE("observer params name the bad field") {
   WheelDisturbanceObserver::Params p;
-  CHECK(p.validate() == nullptr);
+  const RobotParams robot;
+  CHECK(p.validate(robot) == nullptr);
   p.gain_per_s = 600.0f;  // K dt = 0.6: beyond the monotone Euler range
-  CHECK(std::string(p.validate()) == "gain_per_s");
+  CHECK(std::string(p.validate(robot)) == "gain_per_s");
   p = WheelDisturbanceObserver::Params{};
   p.dt_s = 0.0f;
-  CHECK(std::string(p.validate()) == "dt_s");
+  CHECK(std::string(p.validate(robot)) == "dt_s");
   p = WheelDisturbanceObserver::Params{};
   p.alpha_max_rad = -1.0f;
-  CHECK(std::string(p.validate()) == "alpha_max_rad");
+  CHECK(std::string(p.validate(robot)) == "alpha_max_rad");
+  RobotParams no_wheels = robot;
+  no_wheels.m_w = 0.0f;
+  CHECK(std::string(WheelDisturbanceObserver::Params{}.validate(no_wheels)) == "robot");
 }

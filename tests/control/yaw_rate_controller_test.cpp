@@ -23,19 +23,21 @@ struct YawPlant {
 
 TEST_CASE("params: the defaults are valid and each bad field is named") {
   YawRateController::Params p;
-  CHECK(p.validate() == nullptr);
+  twip::RobotParams robot;
+  CHECK(p.validate(robot) == nullptr);
   p.kp_per_s = 0.0f;
-  CHECK(std::string(p.validate()) == "kp_per_s");
+  CHECK(std::string(p.validate(robot)) == "kp_per_s");
   p = {};
-  p.robot.track_m = -1.0f;
-  CHECK(std::string(p.validate()) == "robot");
+  robot.track_m = -1.0f;
+  CHECK(std::string(p.validate(robot)) == "robot");
 }
 
 TEST_CASE("the feed-forward inverts the yaw model: a reference ramp is tracked with no error") {
   // GIVEN the model plant and a reference ramping at 4 rad/s^2 to 0.5 rad/s
   YawRateController::Params p;
-  YawRateController c(p);
-  YawPlant plant{twip::YawTermsT<float>::from(p.robot), p.robot.c_w};
+  const twip::RobotParams robot;
+  YawRateController c(robot, p);
+  YawPlant plant{twip::YawTermsT<float>::from(robot), robot.c_w};
   float ref = 0.0f, worst = 0.0f;
   for (int i = 0; i < 1000; ++i) {
     const float accel = ref < 0.5f ? 4.0f : 0.0f;
@@ -52,8 +54,9 @@ TEST_CASE("the feed-forward inverts the yaw model: a reference ramp is tracked w
 TEST_CASE("the PI removes a model error: a plant 50 % heavier in yaw still settles") {
   // GIVEN a plant with 1.5 times the modelled yaw inertia and the reference ramp of above
   YawRateController::Params p;
-  YawRateController c(p);
-  YawPlant plant{twip::YawTermsT<float>::from(p.robot), p.robot.c_w};
+  const twip::RobotParams robot;
+  YawRateController c(robot, p);
+  YawPlant plant{twip::YawTermsT<float>::from(robot), robot.c_w};
   plant.t.j0 *= 1.5f;
   float ref = 0.0f, peak = 0.0f;
   for (int i = 0; i < 3000; ++i) {
@@ -70,13 +73,14 @@ TEST_CASE("the PI removes a model error: a plant 50 % heavier in yaw still settl
 
 TEST_CASE("the integral stops while the allocator clips the difference, and is bounded") {
   YawRateController::Params p;
-  YawRateController c(p);
+  const twip::RobotParams robot;
+  YawRateController c(robot, p);
   // GIVEN a large persistent error while clipped
   twip::YawCommand clipped{};
   for (int i = 0; i < 1000; ++i) clipped = c.update({1.0f, 0.0f, 0.0f, 0.0f, true});
   // THEN the output is the proportional part alone (no integral grew)
-  const twip::YawTermsT<float> t = twip::YawTermsT<float>::from(p.robot);
-  const float p_only = t.j0 / t.k_track * p.kp_per_s * 1.0f + p.robot.c_w * t.k_track * 1.0f;
+  const twip::YawTermsT<float> t = twip::YawTermsT<float>::from(robot);
+  const float p_only = t.j0 / t.k_track * p.kp_per_s * 1.0f + robot.c_w * t.k_track * 1.0f;
   CHECK(clipped.diff_torque_nm == doctest::Approx(p_only).epsilon(1e-5));
   // AND unclipped for 10 s the integral stops at its bound
   twip::YawCommand free{};
@@ -87,9 +91,10 @@ TEST_CASE("the integral stops while the allocator clips the difference, and is b
 
 TEST_CASE("a pitched body turns heavier: the command scales with J(theta_b)") {
   YawRateController::Params p;
-  p.robot.c_w = 0.0f;
-  YawRateController a(p), b(p);
-  const twip::YawTermsT<float> t = twip::YawTermsT<float>::from(p.robot);
+  twip::RobotParams robot;
+  robot.c_w = 0.0f;
+  YawRateController a(robot, p), b(robot, p);
+  const twip::YawTermsT<float> t = twip::YawTermsT<float>::from(robot);
   const float upright = a.update({0.0f, 1.0f, 0.0f, 0.0f, false}).diff_torque_nm;
   const float pitched = b.update({0.0f, 1.0f, 0.0f, 0.5f, false}).diff_torque_nm;
   const float s = std::sin(0.5f);
@@ -98,10 +103,11 @@ TEST_CASE("a pitched body turns heavier: the command scales with J(theta_b)") {
 
 TEST_CASE("disabled, or given a non-finite input, it asks for no difference at all") {
   YawRateController::Params p;
+  const twip::RobotParams robot;
   p.enabled = false;
-  YawRateController off(p);
+  YawRateController off(robot, p);
   CHECK(off.update({0.5f, 4.0f, 0.0f, 0.0f, false}).diff_torque_nm == 0.0f);
-  YawRateController on(YawRateController::Params{});
+  YawRateController on(robot, YawRateController::Params{});
   CHECK(on.update({NAN, 0.0f, 0.0f, 0.0f, false}).diff_torque_nm == 0.0f);
   CHECK(on.update({0.5f, 0.0f, INFINITY, 0.0f, false}).diff_torque_nm == 0.0f);
 }

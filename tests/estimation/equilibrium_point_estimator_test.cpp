@@ -13,7 +13,7 @@ constexpr double kDeg = 3.14159265358979 / 180.0;
 
 TEST_CASE("eq (27) gives the lean that balances the slope torque (eq 10)") {
   // GIVEN the paper's robot
-  const EquilibriumPointEstimator epe(EquilibriumPointEstimator::Params{});
+  const EquilibriumPointEstimator epe(twip::RobotParams{});
   const twip::RobotParamsT<double> p{};
   const auto t = twip::InertiaTermsT<double>::from(p);
   for (const double slope_deg : {0.0, 5.0, 10.0, 20.0, 35.0}) {
@@ -36,12 +36,12 @@ TEST_CASE("eq (27) gives the lean that balances the slope torque (eq 10)") {
 
 TEST_CASE("with no static equilibrium the asin argument is clamped and flagged") {
   // GIVEN a light body on heavy wheels: (m_w + m_b) r / (m_b l_c) = (20 + 1) 0.1 / (1 * 0.3) = 7
-  EquilibriumPointEstimator::Params params;
-  params.robot.m_w = 20.0f;
-  params.robot.m_b = 1.0f;
-  params.robot.r = 0.1f;
-  params.robot.l_c = 0.3f;
-  const EquilibriumPointEstimator epe(params);
+  twip::RobotParams robot;
+  robot.m_w = 20.0f;
+  robot.m_b = 1.0f;
+  robot.r = 0.1f;
+  robot.l_c = 0.3f;
+  const EquilibriumPointEstimator epe(robot);
   // WHEN the slope is 10 deg (7 sin 10 deg = 1.22 > 1)
   const auto e = epe.update(static_cast<float>(10 * kDeg));
   const auto n = epe.update(static_cast<float>(-10 * kDeg));

@@ -9,14 +9,15 @@ using twip::HeadingEstimator;
 
 namespace {
 
+const twip::RobotParams kRobot{};
+
 // The inputs of a robot pitched theta_b turning at `rate` about the vertical: body gyro
 // (x, z) from the rotation of the vertical into body axes, wheels from r dphi / track.
-HeadingEstimator::Input turning(const HeadingEstimator::Params& p, float rate, float theta_b,
-                                float gyro_bias_z = 0.0f) {
+HeadingEstimator::Input turning(float rate, float theta_b, float gyro_bias_z = 0.0f) {
   HeadingEstimator::Input in;
   in.gyro_radps = {-rate * std::sin(theta_b), 0.0f, rate * std::cos(theta_b) + gyro_bias_z};
   in.theta_b_rad = theta_b;
-  const float spin = 0.5f * rate * p.track_m / p.wheel_radius_m;  // each wheel, rad/s
+  const float spin = 0.5f * rate * kRobot.track_m / kRobot.r;  // each wheel, rad/s
   in.wheel_dphi_radps = {2.0f - spin, 2.0f + spin};               // driving forward, turning
   in.imu_valid = true;
   in.wheels_valid = true;
@@ -27,21 +28,22 @@ HeadingEstimator::Input turning(const HeadingEstimator::Params& p, float rate, f
 
 TEST_CASE("params: the defaults are valid and each bad field is named") {
   HeadingEstimator::Params p;
-  CHECK(p.validate() == nullptr);
-  p.track_m = 0.0f;
-  CHECK(std::string(p.validate()) == "track_m");
+  CHECK(p.validate(kRobot) == nullptr);
+  twip::RobotParams no_track = kRobot;
+  no_track.track_m = 0.0f;
+  CHECK(std::string(p.validate(no_track)) == "robot");
   p = {};
   p.bias_tau_s = NAN;
-  CHECK(std::string(p.validate()) == "bias_tau_s");
+  CHECK(std::string(p.validate(kRobot)) == "bias_tau_s");
 }
 
 TEST_CASE("a pitched robot's yaw rate is the vertical component of the body rate") {
   // GIVEN a robot leaning 0.3 rad turning at 0.5 rad/s, gyro and wheels agreeing
   HeadingEstimator::Params p;
-  HeadingEstimator h(p);
+  HeadingEstimator h(kRobot, p);
   twip::HeadingEstimate e;
   // WHEN 1 s passes
-  for (int i = 0; i < 1000; ++i) e = h.update(turning(p, 0.5f, 0.3f));
+  for (int i = 0; i < 1000; ++i) e = h.update(turning(0.5f, 0.3f));
   // THEN the rate is 0.5 rad/s (not the body-z reading 0.5 cos 0.3 = 0.478), the wheels say
   // the same, and the heading is the trapezoid integral from a rate of 0 before the first
   // sample: 0.5 rad less half a tick, 0.49975 rad
@@ -54,13 +56,13 @@ TEST_CASE("a pitched robot's yaw rate is the vertical component of the body rate
 TEST_CASE("the wheels' difference calibrates a gyro bias with the bias time constant") {
   // GIVEN a gyro reading 0.02 rad/s too high on z, the robot not turning
   HeadingEstimator::Params p;
-  HeadingEstimator h(p);
+  HeadingEstimator h(kRobot, p);
   twip::HeadingEstimate e;
   // WHEN one time constant passes, then five
-  for (int i = 0; i < 2000; ++i) e = h.update(turning(p, 0.0f, 0.0f, 0.02f));
+  for (int i = 0; i < 2000; ++i) e = h.update(turning(0.0f, 0.0f, 0.02f));
   // THEN the learnt bias is 1 - 1/e of it, then all of it, and the rate error goes with it
   CHECK(e.gyro_bias_radps == doctest::Approx(0.02f * (1.0f - std::exp(-1.0f))).epsilon(0.01));
-  for (int i = 0; i < 8000; ++i) e = h.update(turning(p, 0.0f, 0.0f, 0.02f));
+  for (int i = 0; i < 8000; ++i) e = h.update(turning(0.0f, 0.0f, 0.02f));
   CHECK(e.gyro_bias_radps == doctest::Approx(0.02f).epsilon(0.01));
   CHECK(std::fabs(e.yaw_rate_radps) < 2e-4f);
 }
@@ -68,12 +70,12 @@ TEST_CASE("the wheels' difference calibrates a gyro bias with the bias time cons
 TEST_CASE("a momentary wheel slip moves the gyro's rate only through the slow bias filter") {
   // GIVEN a steady turn at 0.5 rad/s, then 20 ms in which the wheels read 2 rad/s of yaw
   HeadingEstimator::Params p;
-  HeadingEstimator h(p);
-  for (int i = 0; i < 1000; ++i) h.update(turning(p, 0.5f, 0.0f));
+  HeadingEstimator h(kRobot, p);
+  for (int i = 0; i < 1000; ++i) h.update(turning(0.5f, 0.0f));
   twip::HeadingEstimate e;
   for (int i = 0; i < 20; ++i) {
-    HeadingEstimator::Input in = turning(p, 0.5f, 0.0f);
-    in.wheel_dphi_radps = turning(p, 2.0f, 0.0f).wheel_dphi_radps;
+    HeadingEstimator::Input in = turning(0.5f, 0.0f);
+    in.wheel_dphi_radps = turning(2.0f, 0.0f).wheel_dphi_radps;
     e = h.update(in);
   }
   // THEN the fused rate moved by at most 1.5 rad/s * 20 ms / 2 s = 0.015 rad/s
@@ -82,8 +84,8 @@ TEST_CASE("a momentary wheel slip moves the gyro's rate only through the slow bi
 
 TEST_CASE("without an IMU sample the wheels' rate is used, without either the rate is held") {
   HeadingEstimator::Params p;
-  HeadingEstimator h(p);
-  HeadingEstimator::Input in = turning(p, 0.4f, 0.0f);
+  HeadingEstimator h(kRobot, p);
+  HeadingEstimator::Input in = turning(0.4f, 0.0f);
   in.imu_valid = false;
   CHECK(h.update(in).yaw_rate_radps == doctest::Approx(0.4f).epsilon(1e-5));
   in.wheels_valid = false;
@@ -92,7 +94,7 @@ TEST_CASE("without an IMU sample the wheels' rate is used, without either the ra
   CHECK(e.yaw_rate_radps == doctest::Approx(0.4f).epsilon(1e-5));
   CHECK(std::isfinite(e.heading_rad));
   // AND a non-finite gyro counts as no IMU
-  in = turning(p, 0.1f, 0.0f);
+  in = turning(0.1f, 0.0f);
   in.gyro_radps[2] = INFINITY;
   CHECK(h.update(in).yaw_rate_radps == doctest::Approx(0.1f).epsilon(1e-5));
 }
@@ -100,11 +102,11 @@ TEST_CASE("without an IMU sample the wheels' rate is used, without either the ra
 TEST_CASE("the heading wraps to (-pi, pi]") {
   // GIVEN a turn at 2 rad/s for 2 s: 4 rad
   HeadingEstimator::Params p;
-  HeadingEstimator h(p);
+  HeadingEstimator h(kRobot, p);
   twip::HeadingEstimate e;
-  for (int i = 0; i < 2000; ++i) e = h.update(turning(p, 2.0f, 0.0f));
+  for (int i = 0; i < 2000; ++i) e = h.update(turning(2.0f, 0.0f));
   // THEN the heading reads 4 - 2 pi
   CHECK(e.heading_rad == doctest::Approx(4.0f - 2.0f * 3.14159265f).epsilon(1e-3));
   h.reset();
-  CHECK(h.update(turning(p, 0.0f, 0.0f)).heading_rad == 0.0f);
+  CHECK(h.update(turning(0.0f, 0.0f)).heading_rad == 0.0f);
 }

@@ -32,7 +32,7 @@ struct Scenario {
   double amplitude_m = 0.3;  // of the back-and-forth reference
   twip::SlopeEstimate last{};
 
-  Scenario(double alpha, const SlopeEkf::Params& params) : plant(alpha, kDt), ekf(params) {}
+  Scenario(double alpha, const SlopeEkf::Params& params) : plant(alpha, kDt), ekf(twip::RobotParams{}, params) {}
 
   SlopeEkf::Input sense() {
     const auto& s = plant.state();
@@ -213,7 +213,7 @@ TEST_CASE("a rate glitch at a window boundary is gated out") {
   // WHEN the window's end sample carries a 5 rad/s wheel-rate glitch (an encoder hiccup)
   int closed = 0;
   int rejected = 0;
-  const int w = static_cast<int>(SlopeEkf::Params{}.window_ticks);
+  const int w = static_cast<int>(sc.ekf.window_ticks());
   for (int i = 0; i < 2 * w; ++i) {
     SlopeEkf::Input in = sc.sense();
     if (i == w - 1) in.dtheta_w_radps += 5.0f;
@@ -297,14 +297,39 @@ TEST_CASE("non-finite input leaves the estimate untouched and is reported") {
 }
 
 TEST_CASE("validate names the bad field") {
+  const twip::RobotParams robot;
   SlopeEkf::Params p;
-  CHECK(p.validate() == nullptr);
-  p.window_ticks = 0;
-  CHECK(std::string(p.validate()) == "window_ticks");
+  CHECK(p.validate(robot) == nullptr);
+  p.window_s = 0.0004f;  // under half a tick at 1 kHz
+  CHECK(std::string(p.validate(robot)) == "window_s");
+  p.window_s = 0.0205f;  // 20.5 ticks: the window would not be the 20.5 ms asked for
+  CHECK(std::string(p.validate(robot)) == "window_s");
   p = {};
   p.torque_noise_nm2 = NAN;
-  CHECK(std::string(p.validate()) == "torque_noise_nm2");
+  CHECK(std::string(p.validate(robot)) == "torque_noise_nm2");
   p = {};
-  p.robot.m_b = -1.0f;
-  CHECK(std::string(p.validate()) == "robot");
+  twip::RobotParams bodyless = robot;
+  bodyless.m_b = -1.0f;
+  CHECK(std::string(p.validate(bodyless)) == "robot");
+}
+
+TEST_CASE("the window is held in seconds: 20 ticks at 1 kHz, 10 at 500 Hz, each window 20 ms long") {
+  const twip::RobotParams robot;
+  for (const float dt : {0.001f, 0.002f}) {
+    CAPTURE(dt);
+    // GIVEN the default window_s on a loop of tick dt
+    SlopeEkf::Params p;
+    p.dt_s = dt;
+    REQUIRE(p.validate(robot) == nullptr);
+    SlopeEkf ekf(robot, p);
+    CHECK(ekf.window_ticks() == static_cast<uint32_t>(std::lround(0.02f / dt)));
+    // WHEN a balancing robot stands still (the first update opens the window)
+    SlopeEkf::Input in;
+    in.balancing = true;
+    REQUIRE(ekf.update(in).status == SlopeUpdateStatus::kPending);
+    int ticks = 1;
+    while (ekf.update(in).status == SlopeUpdateStatus::kPending && ticks < 100) ++ticks;
+    // THEN the first window closes after 20 ms of ticks
+    CHECK(static_cast<float>(ticks) * dt == doctest::Approx(0.02f));
+  }
 }

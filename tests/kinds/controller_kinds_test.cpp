@@ -80,13 +80,14 @@ std::string error_of(Parse parse) {
   return "accepted";
 }
 
-// Each kind's class on its own, with the Params Controllers was given.
-twip::ControllerOutput alone(ControllerKind kind, const twip::Controllers::Params& p, const twip::ControllerInput& in) {
+// Each kind's class on its own, on the robot and with the Params Controllers was given.
+twip::ControllerOutput alone(ControllerKind kind, const twip::RobotParams& robot, const twip::Controllers::Params& p,
+                              const twip::ControllerInput& in) {
   switch (kind) {
-    case ControllerKind::kLqr: return twip::Lqr(p.lqr).update(in);
-    case ControllerKind::kSmc: return twip::Smc(p.smc).update(in);
-    case ControllerKind::kSmcEpe: return twip::SmcEpe(p.smc_epe).update(in);
-    case ControllerKind::kLqrEpe: return twip::LqrEpe(p.lqr_epe).update(in);
+    case ControllerKind::kLqr: return twip::Lqr(robot, p.lqr).update(in);
+    case ControllerKind::kSmc: return twip::Smc(robot, p.smc).update(in);
+    case ControllerKind::kSmcEpe: return twip::SmcEpe(robot, p.smc_epe).update(in);
+    case ControllerKind::kLqrEpe: return twip::LqrEpe(robot, p.lqr_epe).update(in);
   }
   throw std::logic_error("a kind of the table with no class in this test");
 }
@@ -195,7 +196,8 @@ TEST_CASE("GIVEN the study, --controller all and a sweep without controllers THE
 }
 
 TEST_CASE("GIVEN the firmware's Controllers WHEN each kind of the table is asked THEN it answers with that kind's own controller") {
-  const twip::Controllers::Params params = twip::Controllers::Params::for_robot(twip::RobotParams{});
+  const twip::RobotParams robot;
+  const twip::Controllers::Params params = twip::Controllers::Params::for_robot(robot);
   // a state where every law gives a different torque (leaning, moving, on a slope)
   twip::ControllerInput in;
   in.theta_b_rad = 0.05f;
@@ -210,9 +212,9 @@ TEST_CASE("GIVEN the firmware's Controllers WHEN each kind of the table is asked
   std::set<float> torques;
   for (const ControllerKindRow& row : kControllerKinds) {
     CAPTURE(row.name);
-    twip::Controllers controllers{params};
+    twip::Controllers controllers{robot, params};
     const twip::ControllerOutput out = controllers.update(row.kind, in);
-    const twip::ControllerOutput own = alone(row.kind, params, in);
+    const twip::ControllerOutput own = alone(row.kind, robot, params, in);
     CHECK(out.status == own.status);
     CHECK(out.tau_nm == own.tau_nm);
     CHECK(out.theta_b_ref_rad == own.theta_b_ref_rad);
@@ -221,7 +223,7 @@ TEST_CASE("GIVEN the firmware's Controllers WHEN each kind of the table is asked
   }
   CHECK(torques.size() == kControllerKinds.size());  // no two kinds share a law here
   // AND a number outside the table gives zero torque and says so
-  twip::Controllers controllers{params};
+  twip::Controllers controllers{robot, params};
   const twip::ControllerOutput stray = controllers.update(static_cast<ControllerKind>(200), in);
   CHECK(stray.status == twip::ControllerStatus::kUnknownKind);
   CHECK(stray.tau_nm == 0.0f);

@@ -281,16 +281,50 @@ TEST_CASE("validate accepts the defaults and for_robot, and names a component wh
   CHECK(std::string(p.validate()) == "dt_s");
 }
 
-TEST_CASE("GIVEN a loop whose components were told different robots WHEN validated THEN the odd one is named") {
-  twip::RobotParams heavy;
-  heavy.m_b = 40.0f;
-  ControlLoop::Params p = ControlLoop::Params::for_robot(heavy);
+TEST_CASE("GIVEN a loop whose one robot is bad, or whose IMU users expect another gravity WHEN validated THEN that is named") {
+  ControlLoop::Params p;
+  p.robot.m_b = -1.0f;
+  CHECK(std::string(p.validate()) == "robot");
+  p = ControlLoop::Params{};
+  p.attitude.g_mps2 = 9.81f;  // the attitude estimator holds its own g (robot.g: 9.8)
+  CHECK(std::string(p.validate()) == "attitude.g_mps2");
+  p = ControlLoop::Params{};
+  p.calibration.g_mps2 = 9.81f;
+  CHECK(std::string(p.validate()) == "calibration.g_mps2");
+}
+
+TEST_CASE("GIVEN a loop built on a robot with 12 cm wheels and a 0.6 m track THEN its estimates and its lean use that robot") {
+  twip::RobotParams wide;
+  wide.r = 0.12f;
+  wide.track_m = 0.6f;
+  const ControlLoop::Params p = ControlLoop::Params::for_robot(wide);
   REQUIRE(p.validate() == nullptr);
-  p.controllers.lqr_epe.robot = twip::RobotParams{};  // a hand edit of one copy
-  CHECK(std::string(p.validate()) == "controllers.lqr_epe.robot");
-  p = ControlLoop::Params::for_robot(heavy);
-  p.heading.track_m = 0.6f;
-  CHECK(std::string(p.validate()) == "heading");
+  // WHEN the wheels spin apart at +-1 rad/s with no IMU sample (the heading takes the wheels' rate)
+  {
+    ControlLoop loop{p};
+    SensorFrame f = still_frame();
+    f.imu.fresh = false;
+    f.wheel[twip::kLeftWheel].velocity_radps = -1.0f;
+    f.wheel[twip::kRightWheel].velocity_radps = 1.0f;
+    ControlOutput out;
+    for (int i = 0; i < 3; ++i) out = loop.step(f, request(ModeRequest::kNone));
+    // THEN the yaw rate is r (dphi_R - dphi_L) / track of this robot (0.4 rad/s; the paper's: 0.428)
+    CHECK(out.telemetry.yaw_rate_radps == doctest::Approx(wide.r * 2.0f / wide.track_m).epsilon(1e-6));
+  }
+  // WHEN it balances with smc-epe on a slope of 0.1 rad given to the loop (Command::slope_override)
+  ControlLoop loop{p};
+  start_balancing(loop, still_frame(0.0f, 4096), ControllerKind::kSmcEpe);
+  Command on_slope = request(ModeRequest::kNone, ControllerKind::kSmcEpe);
+  on_slope.slope_override = true;
+  on_slope.slope_override_rad = 0.1f;
+  const ControlOutput out = loop.step(still_frame(0.0f, 4096 + 1000), on_slope);  // the wheels rolled on
+  // THEN the lean reference is eq (27) for this robot, and the position is this robot's r theta_w
+  REQUIRE(out.telemetry.mode == Mode::kBalance);
+  const float lean = twip::EquilibriumPointEstimator(wide).update(0.1f).theta_b_rad;
+  CHECK(out.telemetry.theta_b_ref_rad == lean);
+  CHECK(lean != twip::EquilibriumPointEstimator(twip::RobotParams{}).update(0.1f).theta_b_rad);
+  CHECK(out.telemetry.pos_m == wide.r * out.telemetry.theta_w_rad);
+  CHECK(out.telemetry.theta_w_rad != 0.0f);
 }
 
 TEST_CASE("a disarm while driving ramps the reference to rest at the acceleration limit, holds disarm_hold_s, then turns the torque off") {

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "firmware/protocol/odrive_cansimple.hpp"
@@ -33,7 +34,7 @@ struct FakeBus final : hal::CanBus {
 TEST_CASE("GIVEN no heartbeat yet WHEN read THEN both drivers are faulted; a heartbeat clears it until it goes stale") {
   FakeBus bus;
   CanSimpleMotorsParams p;
-  p.heartbeat_timeout_ticks = 3;
+  p.heartbeat_timeout_s = 0.003f;  // 3 ticks at 1 kHz
   CanSimpleMotors<FakeBus> m(bus, p);
   auto s = m.read();
   CHECK(s[0].driver_fault);
@@ -47,6 +48,32 @@ TEST_CASE("GIVEN no heartbeat yet WHEN read THEN both drivers are faulted; a hea
   CHECK(m.read()[0].driver_fault);  // 3 ticks without a beat
   bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_error = 0x40, .axis_state = od::AxisState::kIdle}, od::Generation::k06));
   CHECK(m.read()[0].driver_fault);  // axis error reported
+}
+
+TEST_CASE("GIVEN the 0.3 s heartbeat timeout at 1 kHz and at 500 Hz THEN a driver goes missing 0.3 s after its beat at either rate") {
+  for (const float dt : {0.001f, 0.002f}) {
+    CAPTURE(dt);
+    FakeBus bus;
+    CanSimpleMotorsParams p;
+    p.dt_s = dt;
+    REQUIRE(p.validate() == nullptr);
+    CanSimpleMotors<FakeBus> m(bus, p);
+    CHECK(m.heartbeat_timeout_ticks() == static_cast<uint32_t>(std::lround(0.3f / dt)));
+    // WHEN one beat arrives and then none
+    bus.inbox.push_back(od::encode(1, od::Heartbeat{.axis_state = od::AxisState::kClosedLoopControl}, od::Generation::k06));
+    REQUIRE_FALSE(m.read()[0].driver_fault);
+    int ticks = 1;
+    while (!m.read()[0].driver_fault && ticks < 1000) ++ticks;
+    // THEN the driver is missing 0.3 s of ticks later
+    CHECK(static_cast<float>(ticks) * dt == doctest::Approx(0.3f));
+  }
+  // AND a timeout under half a tick, or no tick at all, is refused by name
+  CanSimpleMotorsParams p;
+  p.heartbeat_timeout_s = 0.0004f;
+  CHECK(std::string(p.validate()) == "heartbeat_timeout_s");
+  p = {};
+  p.dt_s = 0.0f;
+  CHECK(std::string(p.validate()) == "dt_s");
 }
 
 TEST_CASE("GIVEN ODrive 0.5 encoder counts WHEN read THEN counts arrive in the wheel's forward sense and are fresh once") {
@@ -83,7 +110,7 @@ TEST_CASE("GIVEN ODrive 0.6 (no Get_Encoder_Count) WHEN the estimates arrive THE
 TEST_CASE("GIVEN a heartbeat in the other generation's layout WHEN read THEN that driver is refused for good") {
   FakeBus bus;
   CanSimpleMotorsParams p;
-  p.heartbeat_timeout_ticks = 100;
+  p.heartbeat_timeout_s = 0.1f;
   SUBCASE("a 0.5 beat (trajectory done at bit 63) on a 0.6 setting") {
     CanSimpleMotors<FakeBus> m(bus, p);
     const od::Heartbeat hb{.axis_state = od::AxisState::kClosedLoopControl, .trajectory_done = true};

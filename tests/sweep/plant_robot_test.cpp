@@ -59,8 +59,8 @@ TEST_CASE("[robot] sets plant and firmware; [plant_robot] sets the plant alone, 
   CHECK(s.plant.robot.I_b == plant.I_b);
   // AND the firmware is configured from [robot], not from the plant
   const auto fw = FirmwareInTheLoop::Params::for_scenario(s, twip::ControllerKind::kLqr);
-  CHECK(fw.loop.slope.robot.m_b == 30.0f);
-  CHECK(fw.loop.slope.robot.l_c == static_cast<float>(PlantRobotParams{}.l_c));
+  CHECK(fw.loop.robot.m_b == 30.0f);
+  CHECK(fw.loop.robot.l_c == static_cast<float>(PlantRobotParams{}.l_c));
   // AND a payload without its height is an error naming the key
   CHECK_THROWS_WITH_AS(parse_scenario(kBase + "[plant_robot]\npayload_mass = 2.0\n", "p.toml"),
                        doctest::Contains("key 'plant_robot.payload_mass': needs payload_height"), ScenarioError);
