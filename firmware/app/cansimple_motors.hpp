@@ -170,7 +170,7 @@ class CanSimpleMotors final : public hal::WheelMotors {
   };
   const LayoutRefusal& layout_refused(size_t wheel) const { return refused_[wheel]; }
   protocol::odrive::Generation generation() const { return params_.generation; }
-  // heartbeat_timeout_s in ticks of dt_s (0 for params that fail validate(): never fresh).
+  // heartbeat_timeout_s in ticks of dt_s (0 for params that fail validate(): always missing).
   uint32_t heartbeat_timeout_ticks() const { return timeout_ticks_; }
 
   // Heartbeats that reported closed-loop control, both drivers (a FAULT idles them again

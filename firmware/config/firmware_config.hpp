@@ -3,7 +3,8 @@
 // file (robots/*.toml) is this value written down; the board gets it at build time from a
 // generated header, host runners at start-up, and the parameter store keeps it across power
 // cycles. Every component's Params is derived from it by one function (firmware_app_params);
-// durations are in seconds here and become ticks of the loop's dt there, once.
+// durations stay in seconds there, and each component turns them into ticks of its dt once,
+// when it is built.
 //
 //   twip::config::FirmwareConfig c;                       // the paper's WIP-Bot
 //   c.robot.m_b = 31.5f;                                  // a heavier body
@@ -89,7 +90,8 @@ const char* validate(const FirmwareConfig& c);
 // surface on its robot. validate() keeps rho times this within 2 x torque_limit.
 float switching_torque_per_rho(const FirmwareConfig& c);
 
-// Every component's Params from `c`, durations turned into ticks of `dt_s` here and nowhere else.
+// Every component's Params from `c`, each on the tick `dt_s` (durations stay seconds) and the
+// loop's one robot c.robot.
 app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s);
 
 }  // namespace twip::config

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/loop/ticks.hpp"
+
 namespace twip {
 
 namespace {
@@ -54,10 +56,9 @@ Supervisor::Supervisor() : Supervisor(Params{}) {}
 // their durations stay at the defaults below.
 Supervisor::Supervisor(const Params& params) : params_(params) {
   if (params.validate() != nullptr) return;
-  const auto ticks = [&params](float duration_s) { return static_cast<uint32_t>(std::lround(duration_s / params.dt_s)); };
-  disarm_hold_ticks_ = ticks(params.disarm_hold_s);
-  boot_fresh_ticks_ = std::max<uint32_t>(1u, ticks(params.boot_fresh_s));
-  max_stale_ticks_ = ticks(params.max_stale_s);
+  disarm_hold_ticks_ = ticks_of(params.disarm_hold_s, params.dt_s);
+  boot_fresh_ticks_ = std::max<uint32_t>(1u, ticks_of(params.boot_fresh_s, params.dt_s));
+  max_stale_ticks_ = ticks_of(params.max_stale_s, params.dt_s);
 }
 
 void Supervisor::reset() {

@@ -58,7 +58,7 @@ class FirmwareInTheLoop {
     // nullptr, or "loop.<component>" / "motors" naming what is bad.
     const char* validate() const;
     // The FirmwareApp around `loop`, `motors` and `command` at `rate_hz` (the driver timeout
-    // and telemetry period of `config` in ticks of it), trace frames on (the lockstep log is
+    // and telemetry period of `config` on that tick), trace frames on (the lockstep log is
     // read from them).
     app::FirmwareAppParams app(uint32_t rate_hz) const;
   };
