@@ -11,8 +11,8 @@
 // Observation model: eq (2), the wheel equation, by default; the paper's eq (24) stays
 // selectable through Params::model (slope_observation.hpp derives both and gives the numbers:
 // dh/dalpha = 34 N m/rad for eq (2) against 0..0.4 N m/rad for eq (24)). Both are used in
-// impulse form over a window of window_s (20 ms, whole ticks of dt_s): tau = dM/dt + g (g: gravity,
-// damping, Coriolis), so over a window M_end = M_start + T (mean tau - mean g), no
+// impulse form over a window of window_s (20 ms, in whole ticks of dt_s): tau = dM/dt + g
+// (g: gravity, damping, Coriolis), so over a window M_end = M_start + T (mean tau - mean g), no
 // acceleration has to be differentiated. The filter integrates M with the applied torque and
 // measures it at each window's end sample (z = M(sample, alpha), R = momentum_noise): a
 // sample's rate noise enters once, where a per-window innovation (M_end - M_start)/T would

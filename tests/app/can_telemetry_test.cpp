@@ -33,7 +33,8 @@ TEST_CASE("GIVEN the 0.01 s telemetry period at 1 kHz and at 500 Hz THEN the fra
     CHECK(telemetry.every_ticks() == static_cast<uint32_t>(std::lround(0.01f / dt)));
     // WHEN 0.1 s of ticks publish
     const auto ticks = static_cast<uint32_t>(std::lround(0.1f / dt));
-    for (bus.tick = 0; bus.tick < ticks; ++bus.tick) telemetry.publish(bus.tick, twip::ControlOutput{}, twip::hal::LoopTiming{});
+    for (bus.tick = 0; bus.tick < ticks; ++bus.tick)
+      telemetry.publish(bus.tick, twip::ControlOutput{}, twip::hal::LoopTiming{});
     // THEN ten sets of three frames went out, the second 0.01 s after the first
     REQUIRE(bus.sent_at.size() == 30u);
     CHECK(static_cast<float>(bus.sent_at[3] - bus.sent_at[0]) * dt == doctest::Approx(0.01f));
