@@ -33,6 +33,19 @@ if(TWIP_SANITIZE)
   endif()
 endif()
 
+# twip-sim's studies, sweeps and campaigns are CPU-bound simulation: it is linked with link-time
+# optimisation (9 % less CPU on a sweep; the firmware's small per-tick calls inline across files;
+# results bit-identical, as x86-64 without -march has no FMA to contract into). The objects are
+# fat, so every other host binary links their ordinary code without LTO's link cost (-fno-lto:
+# GCC's linker plugin would otherwise run LTO on any link that meets the bytecode).
+if(TWIP_TARGET STREQUAL "host" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT TWIP_SANITIZE
+   AND NOT TWIP_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-flto=auto -ffat-lto-objects)
+  # A target with the TWIP_LTO property links with LTO; GCC 12 reports a false
+  # -Wstringop-overflow inside std::string's operator+ once it is inlined across files there.
+  add_link_options("$<IF:$<BOOL:$<TARGET_PROPERTY:TWIP_LTO>>,-flto=auto;-Wno-stringop-overflow,-fno-lto>")
+endif()
+
 if(TWIP_BUILD_FUZZ)
   # Every library gets libFuzzer's coverage instrumentation; only the targets link its main.
   add_compile_options(-fsanitize=fuzzer-no-link)

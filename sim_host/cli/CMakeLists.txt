@@ -19,4 +19,5 @@ twip_warnings(twip_sim_cli)
 
 add_executable(twip-sim main.cpp)
 target_link_libraries(twip-sim PRIVATE twip_sim_cli)
+set_target_properties(twip-sim PROPERTIES TWIP_LTO ON)  # link-time optimised (top CMakeLists.txt)
 twip_warnings(twip-sim)

@@ -93,7 +93,8 @@ int read_config_section(TomlFields& t, std::string_view section, config::Firmwar
   for (const config::ParamField& f : config::param_fields()) {
     if (section_of(f) != section) continue;
     const std::string_view key = key_of(f);
-    hint += (hint.empty() ? "" : ", ") + std::string(key);
+    if (!hint.empty()) hint += ", ";
+    hint += key;
     if (!required && t.node(key) == nullptr) continue;  // the default stays
     const float v = field_value(t, key, f);
     const config::SetResult r = config::set_field(c, f, v);

@@ -1,15 +1,17 @@
 # Fails when a static library or object references the heap, exceptions or stdio: the
-# firmware's no-heap, no-exceptions, no-I/O rule, checked on what the compiler emitted.
-#   cmake -DNM=<nm> -DLIB=<archive> [-DEXPECT=<name,name...>] -P check_symbols.cmake
+# firmware's no-heap, no-exceptions, no-I/O rule, checked on what the compiler emitted: the
+# ELF symbol tables, read by readelf (nm would list a fat LTO object's bytecode symbols through
+# GCC's plugin, where builtins such as malloc and printf are not references).
+#   cmake -DREADELF=<readelf> -DLIB=<archive> [-DEXPECT=<name,name...>] -P check_symbols.cmake
 # With EXPECT the check is inverted, to prove it can fail: it succeeds only when it finds
 # forbidden symbols and each EXPECT entry is a substring of one of them.
 
-if(NOT NM OR NOT LIB)
-  message(FATAL_ERROR "usage: cmake -DNM=<nm> -DLIB=<library> [-DEXPECT=...] -P check_symbols.cmake")
+if(NOT READELF OR NOT LIB)
+  message(FATAL_ERROR "usage: cmake -DREADELF=<readelf> -DLIB=<library> [-DEXPECT=...] -P check_symbols.cmake")
 endif()
-execute_process(COMMAND ${NM} -C ${LIB} OUTPUT_VARIABLE listing ERROR_VARIABLE err RESULT_VARIABLE rc)
+execute_process(COMMAND ${READELF} -sW -C ${LIB} OUTPUT_VARIABLE listing ERROR_VARIABLE err RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "check_symbols: '${NM} -C ${LIB}' failed: ${err}")
+  message(FATAL_ERROR "check_symbols: '${READELF} -sW -C ${LIB}' failed: ${err}")
 endif()
 
 # Whole symbol names (an optional @version suffix aside), so "free" does not match "freeze".
@@ -28,8 +30,8 @@ set(prefix "^(operator new|operator delete|std::__throw_|std::cout|std::cerr|std
 string(REPLACE "\n" ";" lines "${listing}")
 set(found "")
 foreach(line IN LISTS lines)
-  # nm lines are "<addr> <type> <name>" or "         U <name>"; keep the name.
-  if(line MATCHES "^[0-9a-fA-F ]* [A-Za-z] (.+)$")
+  # readelf lines are "<num>: <value> <size> <type> <bind> <vis> <ndx> <name>"; keep the name.
+  if(line MATCHES "^ *[0-9]+: [0-9a-fA-F]+ +[0-9]+ [A-Z_]+ +[A-Z_]+ +[A-Z_]+ +[A-Z0-9_]+ (.+)$")
     set(name "${CMAKE_MATCH_1}")
     if(name MATCHES "${whole}" OR name MATCHES "${prefix}")
       list(APPEND found "${name}")

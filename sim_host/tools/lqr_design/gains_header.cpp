@@ -23,7 +23,10 @@ std::string float_literal(double v) {
 
 std::string float_array(const double* v, int n) {
   std::string s = "{";
-  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + float_literal(v[i]);
+  for (int i = 0; i < n; ++i) {
+    if (i) s += ", ";
+    s += float_literal(v[i]);
+  }
   return s + "}";
 }
 
