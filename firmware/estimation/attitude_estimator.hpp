@@ -1,12 +1,26 @@
 #pragma once
-// AttitudeEstimator: body pitch theta_b and pitch rate from the IMU (gyro + accelerometer).
+// AttitudeEstimator: body pitch theta_b, its rate, and roll from the IMU (gyro + accelerometer).
 //
 //   AttitudeEstimator att(AttitudeEstimator::Params{});      // params.validate() == nullptr
 //   AttitudeEstimator::Input in{frame.imu};
 //   in.motors_off = (mode != Mode::kBalance);                 // allows standstill calibration
 //   in.path_accel_mps2 = r * ddtheta_w;  in.pitch_accel_radps2 = ddtheta_b;  // optional
+//   in.path_speed_mps = r * dtheta_w;                         // optional (a turn's v dpsi)
 //   const AttitudeEstimate est = att.update(in);              // est.theta_b_rad,
-//   est.dtheta_b_radps
+//   est.dtheta_b_radps, est.roll_rad
+//
+// Angles: yaw psi, pitch theta_b, roll phi in that order (Z-Y-X), body axes of
+// hal/types/sensor_frame.hpp (x forward, y left along the axle, z up the body); roll > 0 is
+// a positive rotation about x, the left side up. Body rate from the Euler rates:
+//   w_x = dphi - dpsi sin th,  w_y = dth cos phi + dpsi cos th sin phi,
+//   w_z = -dth sin phi + dpsi cos th cos phi,
+// so the pitch rate is dth = w_y cos phi - w_z sin phi (a rolled body that yaws reads
+// dpsi sin phi on w_y: 0.05 rad/s turning at 0.3 rad/s on a 10 deg cross slope), and
+// dphi = w_x + (w_y sin phi + w_z cos phi) tan th, dpsi = (w_y sin phi + w_z cos phi) / cos th.
+// Gravity alone reads g (-sin th, cos th sin phi, cos th cos phi), so the accelerometer's
+// roll is atan2(f_y, f_z) and its pitch atan2(-f_x, f_y sin phi + f_z cos phi).
+// theta_b is the pitch gravity's torque about the axle follows (m g l sin th) and the one a
+// 3D plant reports; on flat ground without a turn roll stays 0 and this is the planar filter.
 //
 // Why a complementary filter with an integral (bias) term rather than a Kalman filter: for a
 // single axis the Kalman filter on [angle, gyro bias] with constant noise settles in seconds to
@@ -14,20 +28,29 @@
 // accelerometer's error here is not white noise but the body's own acceleration (a 2 m/s^2
 // push reads as 11.5 deg of tilt), so the optimality a Kalman filter would claim does not hold;
 // what matters is the crossover frequency kp (below it the accelerometer is believed, above it
-// the gyro), which this form exposes directly, and it costs a dozen flops.
+// the gyro), which this form exposes directly, and it costs a few dozen flops per axis.
+// Roll has the same structure (its own bias on w_x) and a higher crossover, kp_roll 3 rad/s:
+// balancing accelerates the sensor along x and z, not across the axle, where only a turn's
+// v dpsi (compensated) and the ground act. And a yaw rate couples the two: the Euler rates
+// turn a pitch error e into a roll rate dpsi e and a roll error back into pitch rate, a
+// rotation at dpsi that the crossovers damp; with kp_roll well above the turn rates (0.5
+// rad/s on turn-sine) a pitch error's share in roll is dpsi / kp_roll. On the planar plant
+// (true roll 0) turn-sine's rms position error moved by +1.1 % (lqr-epe, seed 1) at kp_roll
+// = kp = 0.3 rad/s, by +0.6 % at 1 rad/s and by 0.0 % at 3 rad/s.
 //
 // Defences against the body's own acceleration, in order:
 //  1. known acceleration subtracted: the axle's path acceleration (r ddtheta_w along the slope)
-//     and the sensor's rotation about the axle (imu_height_m * ddtheta_b, -imu_height_m dth_b^2);
+//     and the sensor's rotation about the axle (imu_height_m * ddtheta_b, -imu_height_m dth_b^2)
+//     in the pitch plane, and a turn's centripetal acceleration v dpsi across it, rolled by phi;
 //  2. the correction is de-weighted linearly to zero as | |f| - g | grows to accel_norm_tol_mps2;
 //  3. a low crossover kp (0.3 rad/s): a residual tilt error e_a moves the estimate at most
 //     kp * e_a per second, and the accelerometer's angle error is clipped to max_error_rad.
 // Gyro bias: estimated by the integral term; at standstill with the motors off (STANDBY) the
 // gains switch to kp_rest/ki_rest so a bias of 1 deg/s is calibrated in a few seconds. With the
 // motors on, a bias step b peaks at 2 b / (kp e) of pitch error (0.25 deg for 0.1 deg/s).
-// The estimate starts at the first sample's accelerometer pitch and uses kp_rest for startup_s,
-// so one noisy first sample does not linger. The gyro is integrated by the trapezoid rule, so
-// the estimate refers to the sample's own time.
+// The estimate starts at the first sample's accelerometer pitch and roll and uses kp_rest for
+// startup_s, so one noisy first sample does not linger. The gyro is integrated by the trapezoid
+// rule, so the estimate refers to the sample's own time.
 // Non-finite or missing samples never reach the state: they are counted and reported.
 
 #include <array>
@@ -39,10 +62,13 @@ namespace twip {
 
 struct AttitudeEstimate {
   float theta_b_rad = 0.0f;      // pitch, forward positive
-  float dtheta_b_radps = 0.0f;   // pitch rate, bias corrected
-  float gyro_bias_radps = 0.0f;  // estimated pitch-gyro bias
+  float dtheta_b_radps = 0.0f;   // pitch rate dth (Euler, w_y cos phi - w_z sin phi), bias corrected
+  float roll_rad = 0.0f;         // roll phi, left side up positive
+  float gyro_bias_radps = 0.0f;  // estimated pitch-gyro (w_y) bias
+  float roll_gyro_bias_radps = 0.0f;  // estimated roll-gyro (w_x) bias
   float accel_weight = 0.0f;     // 0..1, how much the accelerometer was trusted this tick
   float accel_theta_rad = 0.0f;  // the accelerometer's pitch, known acceleration removed (valid ticks)
+  float accel_roll_rad = 0.0f;   // the accelerometer's roll, known acceleration removed (valid ticks)
   bool at_rest = false;          // standstill calibration gains were in use
   bool valid = false;            // false: this tick's sample was rejected or absent (held)
 };
@@ -54,6 +80,8 @@ class AttitudeEstimator {
     float g_mps2 = 9.8f;          // m/s^2, gravity the accelerometer reads at rest
     float kp_radps = 0.3f;        // rad/s, accel correction gain = crossover frequency
     float ki_radps2 = 0.0225f;    // rad/s^2, bias gain; kp^2/4 makes the loop critically damped
+    float kp_roll_radps = 3.0f;   // rad/s, roll's accel correction gain (crossover), motors on
+    float ki_roll_radps2 = 2.25f; // rad/s^2, roll-gyro bias gain; kp_roll^2/4, critically damped
     float kp_rest_radps = 2.0f;   // rad/s, crossover at standstill (motors off)
     float ki_rest_radps2 = 1.0f;  // rad/s^2, bias gain at standstill (critically damped)
     float accel_norm_tol_mps2 = 0.3f;  // m/s^2, | |f| - g | at which the accel weight reaches 0
@@ -74,25 +102,35 @@ class AttitudeEstimator {
     float path_accel_mps2 = 0.0f;     // optional: axle acceleration along the path, r ddtheta_w
     float pitch_accel_radps2 = 0.0f;  // optional: ddtheta_b (for the sensor's lever arm)
     float slope_rad = 0.0f;           // optional: ground slope, the path direction
+    float path_speed_mps = 0.0f;      // optional: axle speed along the path, r dtheta_w (v dpsi in a turn)
   };
 
   explicit AttitudeEstimator(const Params& params);
   void reset();
   AttitudeEstimate update(const Input& in);
-  // A standstill calibration's gyro bias (pitch axis) replaces the integral term's estimate,
-  // clamped like it, and ends bias learning at rest until reset(): the window average is the
-  // better estimate there, and the rest loop's integral would fold the pitch error left at
-  // this instant into the bias (1 rad/s^2 x 7.6 mrad x 0.5 s = 3.8 mrad/s at 0.02 rad/s).
-  void set_gyro_bias(float bias_radps);
+  // A standstill calibration's gyro bias (body axes; x and y are used) replaces the integral
+  // terms' estimates, clamped like them, and ends bias learning at rest until reset(): the
+  // window average is the better estimate there, and the rest loop's integral would fold the
+  // pitch error left at this instant into the bias (1 rad/s^2 x 7.6 mrad x 0.5 s = 3.8 mrad/s
+  // at 0.02 rad/s).
+  void set_gyro_bias(const std::array<float, 3>& bias_radps);
   uint32_t rejected_count() const { return rejected_; }  // non-finite samples since reset
 
  private:
   struct AccelReading {
     float theta_rad;         // pitch the compensated specific force points to
+    float roll_rad;          // roll it points to
     float norm_excess_mps2;  // | |f| - g | after compensation
-    float weight;            // 0..1 trust in theta_rad
+    float weight;            // 0..1 trust in theta_rad and roll_rad
   };
-  AccelReading accel_pitch(const Input& in) const;
+  // Bias-corrected body rate (x, y, z) and the Euler rates it means at the estimated attitude.
+  struct Rates {
+    float pitch_radps;  // dth
+    float roll_radps;   // dphi
+    float yaw_radps;    // dpsi, about the vertical
+  };
+  Rates euler_rates(const ImuSample& imu) const;
+  AccelReading accel_attitude(const Input& in, const Rates& rates) const;
 
   Params params_;
   AttitudeEstimate est_;
@@ -100,7 +138,8 @@ class AttitudeEstimator {
   float rest_rate_lp_ = 0.0f;    // low-passed bias-corrected rate, rad/s
   float rest_excess_lp_ = 0.0f;  // low-passed | |f| - g |, m/s^2
   float startup_left_s_ = 0.0f;
-  float last_rate_radps_ = 0.0f;
+  float last_rate_radps_ = 0.0f;       // last valid pitch rate dth, rad/s
+  float last_roll_rate_radps_ = 0.0f;  // last valid roll rate dphi, rad/s
   bool initialised_ = false;
   bool bias_calibrated_ = false;  // set_gyro_bias() was called since reset()
   uint32_t rejected_ = 0;

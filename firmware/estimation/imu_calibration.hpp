@@ -7,7 +7,7 @@
 //
 //   ImuCalibration cal(ImuCalibration::Params{});              // params.validate() == nullptr
 //   const ImuCalibrationResult& r = cal.update(frame.imu, mode != Mode::kBalance);
-//   if (r.window_done && r.valid()) attitude.set_gyro_bias(r.gyro_bias_radps[1]);
+//   if (r.window_done && r.valid()) attitude.set_gyro_bias(r.gyro_bias_radps);
 //
 // Why a window average and not only the attitude estimator's integral term: the average of N
 // still samples has the white-noise error sigma / sqrt(N) (5.5 mrad/s / sqrt(1000) = 0.17 mrad/s

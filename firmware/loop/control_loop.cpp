@@ -168,7 +168,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   // The first passed standstill window's gyro bias replaces the attitude estimator's before this
   // tick's sample is integrated.
   const ImuCalibrationResult& cal = calibration_.update(frame.imu, before != Mode::kBalance);
-  if (cal.window_done && cal.passed_windows == 1u) attitude_.set_gyro_bias(cal.gyro_bias_radps[1]);
+  if (cal.window_done && cal.passed_windows == 1u) attitude_.set_gyro_bias(cal.gyro_bias_radps);
 
   // Estimation. The accelerations come from the previous tick: the attitude estimator
   // runs first because every other estimate needs this tick's pitch.
@@ -178,6 +178,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   att_in.path_accel_mps2 = wheel_radius_m_ * ddtheta_w_radps2_;
   att_in.pitch_accel_radps2 = ddtheta_b_radps2_;
   att_in.slope_rad = slope_.alpha_rad;
+  att_in.path_speed_mps = wheel_radius_m_ * wheel_.dtheta_w_radps;
   const AttitudeEstimate att = attitude_.update(att_in);
 
   hold_valid_wheels(frame);

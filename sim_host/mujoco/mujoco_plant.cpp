@@ -168,6 +168,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   d->qvel[mj.v_left] = d->qvel[mj.v_right] = initial.dtheta_w - initial.dtheta_b;
   mj_forward(m, d);
   kin_ = k0;
+  last_chassis_ = chassis();  // no change over the (absent) previous tick
   read_state(velocities());
   kin_.ddtheta_w_radps2 = kin_.ddtheta_b_radps2 = kin_.axle_accel_x_mps2 = kin_.axle_accel_z_mps2 = 0.0;
 }
@@ -261,8 +262,17 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
     kin_.alpha_rad = std::atan2(-(nx * hx + ny * hy), nz);
     kin_.contact_x_m = cx / n;
   }
-  const std::array<double, 4> v1 = velocities();
   const double dt = config_.tick_s;
+  // IMU truth: f = R^T (a - g_vec), g_vec = (0, 0, -g); R's column j is body axis j.
+  const double a[3] = {(cm.vel[0] - last_chassis_.vel[0]) / dt, (cm.vel[1] - last_chassis_.vel[1]) / dt,
+                       (cm.vel[2] - last_chassis_.vel[2]) / dt + config_.robot.g};
+  for (std::size_t j = 0; j < 3; ++j) {
+    body_.rate_radps[j] = cm.omega[j];
+    body_.rate_accel_radps2[j] = (cm.omega[j] - last_chassis_.omega[j]) / dt;
+    body_.axle_specific_force_mps2[j] = R[j] * a[0] + R[3 + j] * a[1] + R[6 + j] * a[2];
+  }
+  last_chassis_ = cm;
+  const std::array<double, 4> v1 = velocities();
   kin_.axle_accel_x_mps2 = (v1[0] - v0[0]) / dt;
   kin_.axle_accel_z_mps2 = (v1[1] - v0[1]) / dt;
   kin_.ddtheta_b_radps2 = (v1[2] - v0[2]) / dt;

@@ -14,6 +14,8 @@
 //              last-substep average at N = 1)
 // Motors: saturation and first-order lag as the planar plant, then MuJoCo's motor actuator
 // on each hinge (the body gets the reaction). Coulomb friction is the hinge's frictionloss.
+// IMU truth (body_motion()): the chassis's 3-axis body rate and the axle's specific force,
+// so the sensor model sees roll, yaw x roll on the pitch axis and lateral acceleration.
 
 #include <memory>
 
@@ -45,6 +47,10 @@ class MujocoPlant final : public SimPlant {
   double energy_j() const override;
   std::vector<ContactEvent> events() const override { return {}; }
   std::optional<Pose3d> pose3d() const override { return pose_; }
+  // The chassis's body-frame rate (the current state's, what MuJoCo's gyro reads there), its
+  // change and the axle's specific force (velocity change over the tick, as the planar
+  // plant's accelerations), for the IMU model.
+  std::optional<BodyMotion> body_motion() const override { return body_; }
 
   // Compiled model facts for tests: total mass of bodies (kg), and a body's mass, CoM in
   // its frame and diagonal inertia.
@@ -74,6 +80,8 @@ class MujocoPlant final : public SimPlant {
   PlantState state_{};
   PlantKinematics kin_{};
   Pose3d pose_{};
+  BodyMotion body_{};
+  ChassisMotion last_chassis_{};  // at the previous read_state, for the tick's changes
 };
 
 }  // namespace twip::sim

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim_host/plant/body_motion.hpp"
 #include "sim_host/plant/plant_config.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/twip_plant.hpp"
@@ -37,6 +38,8 @@ class SimPlant {
   virtual double energy_j() const = 0;
   virtual std::vector<ContactEvent> events() const = 0;
   virtual std::optional<Pose3d> pose3d() const { return std::nullopt; }
+  // A 3D plant's chassis motion, the IMU's truth (the planar plant's follows from state()).
+  virtual std::optional<BodyMotion> body_motion() const { return std::nullopt; }
 };
 
 // True when this build has the MuJoCo plant (libmujoco found at configure time).

@@ -25,6 +25,7 @@ struct PlantKinematics {
   double ddtheta_b_radps2 = 0.0;   // body angular acceleration over the last substep
   double axle_accel_x_mps2 = 0.0;  // world acceleration of the axle (wheel centre)
   double axle_accel_z_mps2 = 0.0;
+  double axle_lateral_accel_mps2 = 0.0;  // the turn's centripetal acceleration v dpsi, left positive
   double wheel_yaw_angle_rad = 0.0;  // k psi: the right wheel's lead on theta_w (the left's lag)
   double wheel_yaw_rate_radps = 0.0; // k dpsi
   double plane_x_m = 0.0;            // horizontal track of the axle centre: integral of the

@@ -409,6 +409,7 @@ void TwipPlant::update_kinematics(const Y& last_start, const std::array<double, 
   kin_.ddtheta_b_radps2 = (y_.dtb - last_start.dtb) * inv_h;
   kin_.axle_accel_x_mps2 = (r * y_.dtw * ca - v0[0]) * inv_h;
   kin_.axle_accel_z_mps2 = (r * y_.dtw * sa - v0[1]) * inv_h;
+  kin_.axle_lateral_accel_mps2 = r * y_.dtw * y_.dps;
 }
 
 std::array<double, 2> TwipPlant::accelerations(const PlantState& s, double tau_planar_nm) const {

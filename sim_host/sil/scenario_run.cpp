@@ -95,7 +95,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       break;
     }
     const double t = plant.time_s();
-    const TickDecision d = controller(sensors.update(x, kin), t, x, kin);
+    const TickDecision d = controller(sensors.update(x, kin, plant.body_motion()), t, x, kin);
     if (d.hold) {
       if (++result.held_ticks > max_hold_ticks)
         throw ScenarioError(s.path + ": the controller never released the robot (still held after " +

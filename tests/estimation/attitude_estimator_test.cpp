@@ -36,6 +36,30 @@ struct ImuSim {
   }
 };
 
+// The IMU on the axle of a body at fixed pitch theta and roll phi (Z-Y-X, attitude_estimator.hpp)
+// that yaws at dpsi about the vertical while its axle moves at v on a horizontal circle:
+// body rate (-dpsi sin th, dpsi cos th sin phi, dpsi cos th cos phi); specific force gravity's
+// g (-sin th, cos th sin phi, cos th cos phi) plus the centripetal v dpsi to the left,
+// (0, cos phi, -sin phi) on the body axes; the same white noise as ImuSim on every axis.
+struct RolledImuSim {
+  twip::test::Noise noise{12};
+  double roll_gyro_bias = 0.0;
+
+  twip::ImuSample sample(double th, double phi, double dpsi, double v) {
+    const double st = std::sin(th), ct = std::cos(th), sp = std::sin(phi), cp = std::cos(phi);
+    const double lateral = v * dpsi;
+    const double rate[3] = {-dpsi * st + roll_gyro_bias, dpsi * ct * sp, dpsi * ct * cp};
+    const double force[3] = {-kG * st, kG * ct * sp + lateral * cp, kG * ct * cp - lateral * sp};
+    twip::ImuSample s;
+    for (std::size_t i = 0; i < 3; ++i) {
+      s.gyro_radps[i] = static_cast<float>(rate[i] + noise(0.0055));
+      s.accel_mps2[i] = static_cast<float>(force[i] + noise(0.038));
+    }
+    s.fresh = true;
+    return s;
+  }
+};
+
 AttitudeEstimator::Params axle_imu() {
   AttitudeEstimator::Params p;
   p.imu_height_m = 0.0f;  // the simulated sensor sits on the axle
@@ -132,6 +156,90 @@ TEST_CASE("a 2 m/s^2 push for 1 s moves the pitch estimate by less than the cros
     const double kp = AttitudeEstimator::Params{}.kp_radps;
     CHECK(max_err < (compensated ? 0.1 * kDeg : 0.4 * kp * 1.0 * std::atan(2.0 / kG)));
   }
+}
+
+TEST_CASE("a rolled body yawing at a constant rate keeps its estimated pitch") {
+  // GIVEN a balancing robot (motors on) at 0.05 rad of pitch, rolled 10 deg (a 10 deg cross
+  // slope), turning on the spot at 0.3 rad/s: its pitch gyro w_y reads dpsi cos th sin phi =
+  // 0.052 rad/s with no pitch motion at all (a planar filter integrates that as pitch rate)
+  AttitudeEstimator att(axle_imu());
+  RolledImuSim imu;
+  const double th = 0.05, phi = 10.0 * kDeg, dpsi = 0.3;
+  double max_pitch_err = 0.0, max_roll_err = 0.0, max_rate = 0.0;
+  twip::AttitudeEstimate e;
+  // WHEN 30 s pass (1.4 turns)
+  for (int i = 0; i < 30000; ++i) {
+    e = att.update(AttitudeEstimator::Input{imu.sample(th, phi, dpsi, 0.0)});
+    if (i < 1000) continue;  // startup (kp_rest) is over after 1 s
+    max_pitch_err = std::fmax(max_pitch_err, std::fabs(e.theta_b_rad - th));
+    max_roll_err = std::fmax(max_roll_err, std::fabs(e.roll_rad - phi));
+    max_rate = std::fmax(max_rate, std::fabs(e.dtheta_b_radps));
+  }
+  std::printf("rolled 10 deg, yawing 0.3 rad/s: max pitch error %.4f deg, roll error %.4f deg, |dth| %.4f rad/s\n",
+              max_pitch_err / kDeg, max_roll_err / kDeg, max_rate);
+  // THEN the pitch stays put within 0.1 deg (gyro noise only; the planar filter before roll,
+  // fed these samples without noise, drifted to 37 deg), the roll is found within 0.1 deg, the
+  // pitch rate reads no motion beyond the gyro's per-sample noise (5.5 mrad/s std, < 0.03),
+  // and no bias is learnt from the turn
+  CHECK(max_pitch_err < 0.1 * kDeg);
+  CHECK(max_roll_err < 0.1 * kDeg);
+  CHECK(max_rate < 0.03);
+  CHECK(std::fabs(e.gyro_bias_radps) < 0.02 * kDeg);
+}
+
+TEST_CASE("a turn's centripetal acceleration is not read as roll when the path speed is given") {
+  for (const bool compensated : {false, true}) {
+    // GIVEN an upright robot (0.02 rad of pitch, no roll) driving at 0.5 m/s in a 0.5 rad/s
+    // left turn: 0.25 m/s^2 to the left, which the accelerometer alone reads as
+    // atan(0.25 / 9.8) = 1.46 deg of roll
+    AttitudeEstimator att(axle_imu());
+    RolledImuSim imu;
+    double max_pitch_err = 0.0;
+    twip::AttitudeEstimate e;
+    // WHEN the loop either passes the path speed or does not, for 20 s
+    for (int i = 0; i < 20000; ++i) {
+      AttitudeEstimator::Input in{imu.sample(0.02, 0.0, 0.5, 0.5)};
+      if (compensated) in.path_speed_mps = 0.5f;
+      e = att.update(in);
+      if (i >= 1000) max_pitch_err = std::fmax(max_pitch_err, std::fabs(e.theta_b_rad - 0.02));
+    }
+    std::printf("0.25 m/s^2 turn, %s: final roll %.3f deg, max pitch error %.3f deg\n",
+                compensated ? "compensated" : "uncompensated", e.roll_rad / kDeg, max_pitch_err / kDeg);
+    if (compensated) {
+      // THEN compensated: roll and pitch within 0.1 deg
+      CHECK(std::fabs(e.roll_rad) < 0.1 * kDeg);
+      CHECK(max_pitch_err < 0.1 * kDeg);
+    } else {
+      // THEN uncompensated a good part of the 1.46 deg shows as roll, and the roll error
+      // (w_z sin of it on the pitch rate) as pitch error: the check that the term matters
+      CHECK(e.roll_rad > 0.5 * kDeg);
+      CHECK(max_pitch_err > 0.5 * kDeg);
+    }
+  }
+}
+
+TEST_CASE("a roll-gyro bias is learnt with the motors on") {
+  // GIVEN a balancing robot, upright and not turning, with an uncalibrated 1 deg/s bias on w_x
+  // (the BMI088's zero-rate offset; at 0.1 deg/s the peak would hide in the roll's noise)
+  AttitudeEstimator att(axle_imu());
+  RolledImuSim imu;
+  imu.roll_gyro_bias = 1.0 * kDeg;
+  twip::AttitudeEstimate e;
+  double peak = 0.0;
+  // WHEN 60 s pass
+  for (int i = 0; i < 60000; ++i) {
+    e = att.update(AttitudeEstimator::Input{imu.sample(0.0, 0.0, 0.0, 0.0)});
+    if (i >= 1000) peak = std::fmax(peak, std::fabs(e.roll_rad));  // startup (kp_rest) is over
+  }
+  std::printf("1 deg/s roll-gyro bias, motors on: peak roll error %.4f deg, final %.4f deg\n", peak / kDeg,
+              e.roll_rad / kDeg);
+  // THEN the error peaks where the startup (kp_rest 2 rad/s, no bias learning, 1 s) leaves
+  // it, below b / kp_rest = 0.5 deg, since the motors-on loop (kp_roll 3 rad/s: a bias alone
+  // would peak at 2 b / (kp_roll e) = 0.25 deg) only shrinks it; the bias is learnt
+  const AttitudeEstimator::Params p;
+  CHECK(peak < imu.roll_gyro_bias / p.kp_rest_radps);
+  CHECK(std::fabs(e.roll_rad) < 0.05 * kDeg);
+  CHECK(std::fabs(e.roll_gyro_bias_radps - imu.roll_gyro_bias) < 0.02 * kDeg);
 }
 
 TEST_CASE("non-finite or missing IMU samples do not poison the state") {

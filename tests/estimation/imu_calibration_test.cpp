@@ -189,7 +189,7 @@ TEST_CASE("GIVEN a robot held still at 0.2 rad with a 0.02 rad/s gyro offset WHE
     const bool held = k < 2000;
     const twip::ImuSample s = imu.sample();
     const ImuCalibrationResult& r = cal.update(s, held);
-    if (r.window_done && r.passed_windows == 1u) seeded.set_gyro_bias(r.gyro_bias_radps[1]);
+    if (r.window_done && r.passed_windows == 1u) seeded.set_gyro_bias(r.gyro_bias_radps);
     AttitudeEstimator::Input in{s};
     in.motors_off = held;
     const double ep = std::fabs(plain.update(in).theta_b_rad - 0.2);

@@ -3,7 +3,7 @@
 twip_add_test(mujoco_ground_tests LABEL unit SOURCES ground_grid_test.cpp LIBS twip_sim)
 if(TWIP_MUJOCO_ENABLED)
   twip_add_test(mujoco_plant_tests LABEL integration
-    SOURCES mujoco_model_test.cpp mujoco_crosscheck_test.cpp mujoco_closed_loop_test.cpp
+    SOURCES mujoco_model_test.cpp mujoco_crosscheck_test.cpp mujoco_closed_loop_test.cpp mujoco_imu_test.cpp
     LIBS twip_sim)
   target_compile_definitions(mujoco_plant_tests PRIVATE TWIP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios")
 else()

@@ -68,7 +68,7 @@ Drift cross_slope_run(double cross_slope_rad, double seconds) {
   while (plant->time_s() < seconds - 1e-9) {
     const PlantState x = plant->state();
     const PlantKinematics kin = plant->kinematics();
-    const TickDecision t = ctl(sensors.update(x, kin), plant->time_s(), x, kin);
+    const TickDecision t = ctl(sensors.update(x, kin, plant->body_motion()), plant->time_s(), x, kin);
     if (t.hold) continue;
     plant->step(t.tau_nm);
     const Pose3d q = *plant->pose3d();
@@ -91,4 +91,34 @@ TEST_CASE("GIVEN a 10 deg cross slope on the free-body MuJoCo plant WHEN driving
   CHECK_FALSE(d.fell);
   CHECK(d.max_yaw_rad < 0.05);  // 0.012 rad measured; blind to yaw it turned round (3.14)
   CHECK(d.max_y_m < 0.05);      // 6 mm measured; 2.5-3.3 m when it turned downhill
+}
+
+namespace {
+
+Errors turn_on_slope(twip::ControllerKind kind) {
+  Scenario s = load_scenario(TWIP_SCENARIO_DIR "/3d/turn-on-slope.toml");
+  s.controller = kind;
+  double sum = 0.0;
+  int n = 0;
+  const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
+    if (row.t_s < 2.0) return;
+    sum += (row.pos_m - row.pos_ref_m) * (row.pos_m - row.pos_ref_m);
+    ++n;
+  });
+  return {r.fell, std::sqrt(sum / n)};
+}
+
+}  // namespace
+
+// Turning on a ramp the body rolls and its pitch gyro reads dpsi sin(roll) on top of the pitch
+// rate; the attitude estimator's roll and Euler pitch rate keep that out of the pitch.
+TEST_CASE("GIVEN the 10 deg ramp and a 0.3 rad/s turn (3d/turn-on-slope.toml) WHEN lqr-epe and smc-epe drive THEN they track as on flat ground") {
+  for (const auto kind : {twip::ControllerKind::kLqrEpe, twip::ControllerKind::kSmcEpe}) {
+    const Errors e = turn_on_slope(kind);
+    MESSAGE("rms position error after 2 s: " << e.rms_pos_m << " m");
+    CHECK_FALSE(e.fell);  // smc-epe fell at 10.2 s with the planar estimator
+    // 0.026 / 0.025 m measured (flat-ground turn 0.032); the planar estimator's 0.627 m
+    // (lqr-epe, 1.2 m ahead at 12 s) fails it
+    CHECK(e.rms_pos_m < 0.06);
+  }
 }

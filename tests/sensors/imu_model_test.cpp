@@ -175,3 +175,65 @@ TEST_CASE("validate names the bad IMU field") {
   p.accel_noise_density = NAN;
   CHECK(std::string(p.validate()) == "accel_noise_density");
 }
+
+TEST_CASE("a 3D plant's body motion at roll 0 reads as the same planar motion does") {
+  // GIVEN the planar motion above (sensor 0.30 m up and 0.04 m ahead, body at 0.2 rad turning
+  // at 2 rad/s and 5 rad/s^2, axle accelerating (1.5, -0.7) m/s^2), and the same motion as a
+  // 3D plant reports it: body rate (0, 2, 0), its change (0, 5, 0) and the axle's specific
+  // force R^T (a + g z) on the pitched axes (x = (cos th, -sin th), z = (sin th, cos th))
+  ImuModel::Params p = ideal();
+  p.mount_along_m = 0.30;
+  p.mount_forward_m = 0.04;
+  ImuModel planar(p, 1), spatial(p, 1);
+  PlantState st;
+  st.theta_b = 0.2;
+  st.dtheta_b = 2.0;
+  PlantKinematics k;
+  k.ddtheta_b_radps2 = 5.0;
+  k.axle_accel_x_mps2 = 1.5;
+  k.axle_accel_z_mps2 = -0.7;
+  twip::sim::BodyMotion b;
+  b.rate_radps = {0.0, 2.0, 0.0};
+  b.rate_accel_radps2 = {0.0, 5.0, 0.0};
+  const double c = std::cos(0.2), s = std::sin(0.2), fz = -0.7 + 9.8;
+  b.axle_specific_force_mps2 = {1.5 * c - fz * s, 0.0, 1.5 * s + fz * c};
+  // WHEN both are sampled
+  const auto a = planar.update(st, k);
+  const auto q = spatial.update(st, k, b);
+  // THEN the readings agree to an LSB (the planar model's lever arm, derived in the pitch
+  // plane, and the 3D one, dw x r + w x (w x r), are the same physics)
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(std::fabs(a.accel_mps2[i] - q.accel_mps2[i]) <= 2.0 * kHalfAccelLsb);
+    CHECK(std::fabs(a.gyro_radps[i] - q.gyro_radps[i]) <= 2.0 * kHalfGyroLsb);
+  }
+}
+
+TEST_CASE("a 3D plant's roll and yaw reach the gyro and the accelerometer's y axis") {
+  // GIVEN a body rolled 10 deg (left side up) at rest, yawing at 0.3 rad/s: gravity reads
+  // g sin(phi) on y, and the body rate is what the plant says (a sensor on the axle)
+  ImuModel::Params p = ideal();
+  p.mount_along_m = 0.0;
+  ImuModel imu(p, 1);
+  const double phi = 10.0 * 3.14159265358979 / 180.0;
+  twip::sim::BodyMotion b;
+  b.rate_radps = {0.0, 0.3 * std::sin(phi), 0.3 * std::cos(phi)};
+  b.axle_specific_force_mps2 = {0.0, 9.8 * std::sin(phi), 9.8 * std::cos(phi)};
+  // WHEN sampled (the planar state says nothing of the roll)
+  const auto s = imu.update(PlantState{}, PlantKinematics{}, b);
+  // THEN y carries the roll's gravity and the yaw rate's share, z the rest
+  CHECK(std::fabs(s.accel_mps2[1] - 9.8 * std::sin(phi)) <= kHalfAccelLsb);
+  CHECK(std::fabs(s.accel_mps2[2] - 9.8 * std::cos(phi)) <= kHalfAccelLsb);
+  CHECK(std::fabs(s.gyro_radps[1] - 0.3 * std::sin(phi)) <= kHalfGyroLsb);
+  CHECK(std::fabs(s.gyro_radps[2] - 0.3 * std::cos(phi)) <= kHalfGyroLsb);
+}
+
+TEST_CASE("the planar plant's turn reads its centripetal acceleration on y") {
+  // GIVEN the planar plant in a left turn with v dpsi = 0.15 m/s^2
+  ImuModel imu(ideal(), 1);
+  PlantKinematics k;
+  k.axle_lateral_accel_mps2 = 0.15;
+  // WHEN sampled
+  const auto s = imu.update(PlantState{}, k);
+  // THEN y reads it (to the left, positive)
+  CHECK(std::fabs(s.accel_mps2[1] - 0.15) <= kHalfAccelLsb);
+}

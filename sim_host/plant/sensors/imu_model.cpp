@@ -59,18 +59,34 @@ std::array<double, 3> ImuModel::true_specific_force(const PlantState& s,
   // Specific force = a - g_vec with g_vec = (0, -g), projected on the body axes.
   const double fx = ax;
   const double fz = az + params_.gravity_mps2;
-  return {fx * ef_x + fz * ef_z, 0.0, fx * eb_x + fz * eb_z};
+  return {fx * ef_x + fz * ef_z, k.axle_lateral_accel_mps2, fx * eb_x + fz * eb_z};
 }
 
-ImuSample ImuModel::update(const PlantState& state, const PlantKinematics& kinematics) {
+std::array<double, 3> ImuModel::true_specific_force(const BodyMotion& b) const {
+  // Rigid body, body frame: a_p = a_axle + dw x r_p + w x (w x r_p), r_p = (forward, 0, along).
+  const std::array<double, 3> r{params_.mount_forward_m, 0.0, params_.mount_along_m};
+  const auto cross = [](const std::array<double, 3>& u, const std::array<double, 3>& v) {
+    return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  };
+  const std::array<double, 3> tangential = cross(b.rate_accel_radps2, r);
+  const std::array<double, 3> centripetal = cross(b.rate_radps, cross(b.rate_radps, r));
+  std::array<double, 3> f{};
+  for (std::size_t i = 0; i < 3; ++i) f[i] = b.axle_specific_force_mps2[i] + tangential[i] + centripetal[i];
+  return f;
+}
+
+ImuSample ImuModel::update(const PlantState& state, const PlantKinematics& kinematics,
+                           const std::optional<BodyMotion>& body) {
   const double bandwidth_scale = std::sqrt(0.5 / params_.sample_period_s);
   const double gyro_sigma = params_.gyro_noise_density * bandwidth_scale;
   const double accel_sigma = params_.accel_noise_density * bandwidth_scale;
-  // The yaw rate about the world vertical seen on the pitched body axes (x forward, z up
-  // the body): x reads -dpsi sin th_b, z reads dpsi cos th_b.
-  const std::array<double, 3> rate{-state.dpsi * std::sin(state.theta_b), state.dtheta_b,
+  // Planar: the yaw rate about the world vertical seen on the pitched body axes (x forward,
+  // z up the body): x reads -dpsi sin th_b, z reads dpsi cos th_b.
+  const std::array<double, 3> rate =
+      body ? body->rate_radps
+           : std::array<double, 3>{-state.dpsi * std::sin(state.theta_b), state.dtheta_b,
                                    state.dpsi * std::cos(state.theta_b)};
-  std::array<double, 3> force = true_specific_force(state, kinematics);
+  std::array<double, 3> force = body ? true_specific_force(*body) : true_specific_force(state, kinematics);
   if (params_.misalignment_rad != 0.0) {
     // The chip's x axis is the body's x pitched forward (towards -z) by the misalignment.
     const double c = std::cos(params_.misalignment_rad), s = std::sin(params_.misalignment_rad);

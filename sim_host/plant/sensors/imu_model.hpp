@@ -1,17 +1,22 @@
 #pragma once
 // The body IMU (BMI088-like 3-axis gyro + accelerometer) as the plant's sensor model. Body
 // frame of hal/types/sensor_frame.hpp: x forward, y left, z up the body axis, so the
-// pitch rate is gyro[1], the yaw rate shows on gyro[2] (and gyro[0] when pitched) and the
-// accelerometer reads specific force in the (x, z) plane. The turn's lateral and centripetal
-// accelerations are not modelled (v dpsi = 0.15 m/s^2 at 0.3 m/s and 0.5 rad/s, on the
-// unused y axis). Values are quantised to the LSBs of firmware/loop/sensor_scaling.hpp.
+// pitch rate is gyro[1], the yaw rate shows on gyro[2] (and gyro[0] when pitched).
+// The truth it reads: from a 3D plant (BodyMotion), the chassis's own 3-axis rate and the
+// specific force at the mount; from the planar plant (roll 0), the rate (-dpsi sin th_b,
+// dtheta_b, dpsi cos th_b) and the (x, z) specific force of the pitch plane, with the turn's
+// centripetal acceleration v dpsi on y (PlantKinematics::axle_lateral_accel_mps2). Noise,
+// bias, misalignment and latency are the same for both. Values are quantised to the LSBs of
+// firmware/loop/sensor_scaling.hpp.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "firmware/estimation/attitude_estimator.hpp"
 #include "hal/types/sensor_frame.hpp"
+#include "sim_host/plant/body_motion.hpp"
 #include "sim_host/plant/plant_state.hpp"
 #include "sim_host/plant/sensors/gaussian_noise.hpp"
 
@@ -42,12 +47,16 @@ class ImuModel {
   ImuModel(const Params& params, uint64_t seed);
 
   void reset(uint64_t seed);
-  // The sample delivered this tick, from the plant's state and kinematics at the tick start.
-  ImuSample update(const PlantState& state, const PlantKinematics& kinematics);
+  // The sample delivered this tick, from the plant's state and kinematics at the tick start;
+  // a 3D plant's body motion, when given, is the truth instead of the planar state.
+  ImuSample update(const PlantState& state, const PlantKinematics& kinematics,
+                   const std::optional<BodyMotion>& body = std::nullopt);
 
-  // The noise-free, unquantised specific force at the mount point, body frame (x, y, z).
+  // The noise-free, unquantised specific force at the mount point, body frame (x, y, z):
+  // of the planar plant, and of a 3D plant's chassis.
   std::array<double, 3> true_specific_force(const PlantState& state,
                                             const PlantKinematics& kinematics) const;
+  std::array<double, 3> true_specific_force(const BodyMotion& body) const;
   const Params& params() const { return params_; }
 
  private:

@@ -23,9 +23,10 @@ void SensorSuite::reset(uint64_t seed) {
   wheels_[kRightWheel].reset(derive_seed(seed, kRightWheelStream));
 }
 
-SensorFrame SensorSuite::update(const PlantState& state, const PlantKinematics& kinematics) {
+SensorFrame SensorSuite::update(const PlantState& state, const PlantKinematics& kinematics,
+                                const std::optional<BodyMotion>& body) {
   SensorFrame frame;
-  frame.imu = imu_.update(state, kinematics);
+  frame.imu = imu_.update(state, kinematics, body);
   frame.wheel[kLeftWheel] = wheels_[kLeftWheel].update(state, -kinematics.wheel_yaw_angle_rad,
                                                       -kinematics.wheel_yaw_rate_radps);
   frame.wheel[kRightWheel] = wheels_[kRightWheel].update(state, kinematics.wheel_yaw_angle_rad,

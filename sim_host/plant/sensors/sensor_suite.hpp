@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "hal/types/sensor_frame.hpp"
 #include "sim_host/plant/plant_state.hpp"
@@ -26,8 +27,10 @@ class SensorSuite {
   SensorSuite(const Params& params, uint64_t seed);
 
   void reset(uint64_t seed);
-  // The frame for the tick that starts in `state` (fresh flags set, no faults).
-  SensorFrame update(const PlantState& state, const PlantKinematics& kinematics);
+  // The frame for the tick that starts in `state` (fresh flags set, no faults); a 3D plant's
+  // body motion, when given, is the IMU's truth (ImuModel::update).
+  SensorFrame update(const PlantState& state, const PlantKinematics& kinematics,
+                     const std::optional<BodyMotion>& body = std::nullopt);
 
   const Params& params() const { return params_; }
 

@@ -58,7 +58,7 @@ void row3d(const char* name, const Scenario& base, const MujocoParams& p) {
   while (plant->time_s() < s.run.duration_s - 1e-9) {
     const PlantState x = plant->state();
     const PlantKinematics kin = plant->kinematics();
-    const TickDecision d = ctl(sensors.update(x, kin), plant->time_s(), x, kin);
+    const TickDecision d = ctl(sensors.update(x, kin, plant->body_motion()), plant->time_s(), x, kin);
     if (d.hold) continue;
     plant->step(d.tau_nm);
     const Pose3d q = *plant->pose3d();
