@@ -55,13 +55,14 @@ void AttitudeEstimator::reset() {
   last_roll_rate_radps_ = 0.0f;
   initialised_ = false;
   bias_calibrated_ = false;
+  yaw_gyro_bias_radps_ = 0.0f;
   rejected_ = 0;
 }
 
 AttitudeEstimator::Rates AttitudeEstimator::euler_rates(const ImuSample& imu) const {
   const float wx = imu.gyro_radps[0] - est_.roll_gyro_bias_radps;
   const float wy = imu.gyro_radps[1] - est_.gyro_bias_radps;
-  const float wz = imu.gyro_radps[2];
+  const float wz = imu.gyro_radps[2] - yaw_gyro_bias_radps_;
   const float sp = std::sin(est_.roll_rad), cp = std::cos(est_.roll_rad);
   const float ct = std::cos(est_.theta_b_rad);
   // The rate about the vertical, seen as (w_y sin phi + w_z cos phi) = dpsi cos th on the
@@ -100,9 +101,11 @@ AttitudeEstimator::AccelReading AttitudeEstimator::accel_attitude(const Input& i
 }
 
 void AttitudeEstimator::set_gyro_bias(const std::array<float, 3>& bias_radps) {
-  if (!std::isfinite(bias_radps[0]) || !std::isfinite(bias_radps[1])) return;
+  for (float b : bias_radps)
+    if (!std::isfinite(b)) return;
   est_.roll_gyro_bias_radps = std::clamp(bias_radps[0], -params_.max_bias_radps, params_.max_bias_radps);
   est_.gyro_bias_radps = std::clamp(bias_radps[1], -params_.max_bias_radps, params_.max_bias_radps);
+  yaw_gyro_bias_radps_ = std::clamp(bias_radps[2], -params_.max_bias_radps, params_.max_bias_radps);
   bias_calibrated_ = true;
 }
 

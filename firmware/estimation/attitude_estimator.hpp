@@ -108,11 +108,13 @@ class AttitudeEstimator {
   explicit AttitudeEstimator(const Params& params);
   void reset();
   AttitudeEstimate update(const Input& in);
-  // A standstill calibration's gyro bias (body axes; x and y are used) replaces the integral
-  // terms' estimates, clamped like them, and ends bias learning at rest until reset(): the
-  // window average is the better estimate there, and the rest loop's integral would fold the
-  // pitch error left at this instant into the bias (1 rad/s^2 x 7.6 mrad x 0.5 s = 3.8 mrad/s
-  // at 0.02 rad/s).
+  // A standstill calibration's gyro bias (body axes) replaces the integral terms' estimates
+  // on x and y and is taken off w_z, clamped like them, and ends bias learning at rest until
+  // reset(): the window average is the better estimate there, and the rest loop's integral
+  // would fold the pitch error left at this instant into the bias (1 rad/s^2 x 7.6 mrad x
+  // 0.5 s = 3.8 mrad/s at 0.02 rad/s). w_z enters the pitch rate as -w_z sin(phi): with the
+  // false roll of an accelerometer y offset (0.3 m/s^2: 31 mrad) a 0.02 rad/s w_z offset
+  // would drift the pitch by 0.6 mrad/s.
   void set_gyro_bias(const std::array<float, 3>& bias_radps);
   uint32_t rejected_count() const { return rejected_; }  // non-finite samples since reset
 
@@ -123,7 +125,7 @@ class AttitudeEstimator {
     float norm_excess_mps2;  // | |f| - g | after compensation
     float weight;            // 0..1 trust in theta_rad and roll_rad
   };
-  // Bias-corrected body rate (x, y, z) and the Euler rates it means at the estimated attitude.
+  // The Euler rates the bias-corrected body rate means at the estimated pitch and roll.
   struct Rates {
     float pitch_radps;  // dth
     float roll_radps;   // dphi
@@ -142,6 +144,7 @@ class AttitudeEstimator {
   float last_roll_rate_radps_ = 0.0f;  // last valid roll rate dphi, rad/s
   bool initialised_ = false;
   bool bias_calibrated_ = false;  // set_gyro_bias() was called since reset()
+  float yaw_gyro_bias_radps_ = 0.0f;  // w_z bias from the standstill calibration (not learnt here)
   uint32_t rejected_ = 0;
 };
 

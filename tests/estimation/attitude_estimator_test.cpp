@@ -44,11 +44,12 @@ struct ImuSim {
 struct RolledImuSim {
   twip::test::Noise noise{12};
   double roll_gyro_bias = 0.0;
+  double yaw_gyro_bias = 0.0;
 
   twip::ImuSample sample(double th, double phi, double dpsi, double v) {
     const double st = std::sin(th), ct = std::cos(th), sp = std::sin(phi), cp = std::cos(phi);
     const double lateral = v * dpsi;
-    const double rate[3] = {-dpsi * st + roll_gyro_bias, dpsi * ct * sp, dpsi * ct * cp};
+    const double rate[3] = {-dpsi * st + roll_gyro_bias, dpsi * ct * sp, dpsi * ct * cp + yaw_gyro_bias};
     const double force[3] = {-kG * st, kG * ct * sp + lateral * cp, kG * ct * cp - lateral * sp};
     twip::ImuSample s;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -240,6 +241,34 @@ TEST_CASE("a roll-gyro bias is learnt with the motors on") {
   CHECK(peak < imu.roll_gyro_bias / p.kp_rest_radps);
   CHECK(std::fabs(e.roll_rad) < 0.05 * kDeg);
   CHECK(std::fabs(e.roll_gyro_bias_radps - imu.roll_gyro_bias) < 0.02 * kDeg);
+}
+
+TEST_CASE("a calibrated yaw-gyro offset does not reach a rolled body's pitch rate") {
+  for (const bool calibrated : {false, true}) {
+    // GIVEN a balancing robot standing rolled 10 deg, its w_z reading a 0.02 rad/s offset,
+    // which the pitch rate w_y cos phi - w_z sin phi would see as -3.5 mrad/s
+    AttitudeEstimator att(axle_imu());
+    RolledImuSim imu;
+    imu.yaw_gyro_bias = 0.02;
+    // WHEN the standstill calibration's mean (the offset itself) is set, or not
+    if (calibrated) att.set_gyro_bias({0.0f, 0.0f, 0.02f});
+    double sum = 0.0;
+    int n = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const auto e = att.update(AttitudeEstimator::Input{imu.sample(0.0, 10.0 * kDeg, 0.0, 0.0)});
+      if (i >= 1000) {
+        sum += e.dtheta_b_radps;
+        ++n;
+      }
+    }
+    const double mean = sum / n;
+    std::printf("w_z offset 0.02 rad/s, rolled 10 deg, %s: mean pitch rate %.5f rad/s\n",
+                calibrated ? "calibrated" : "uncalibrated", mean);
+    // THEN calibrated the pitch rate's mean is the gyro noise's (5.5 mrad/s / sqrt(2000) =
+    // 0.12 mrad/s std); uncalibrated the offset shows (the check that the term matters)
+    if (calibrated) CHECK(std::fabs(mean) < 5e-4);
+    if (!calibrated) CHECK(mean < -2e-3);
+  }
 }
 
 TEST_CASE("non-finite or missing IMU samples do not poison the state") {
