@@ -170,8 +170,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   const ImuCalibrationResult& cal = calibration_.update(frame.imu, before != Mode::kBalance);
   if (cal.window_done && cal.passed_windows == 1u) attitude_.set_gyro_bias(cal.gyro_bias_radps);
 
-  // Estimation. The accelerations come from the previous tick: the attitude estimator
-  // runs first because every other estimate needs this tick's pitch.
+  // Estimation. The accelerations and the path speed come from the previous tick: the
+  // attitude estimator runs first because every other estimate needs this tick's pitch.
   AttitudeEstimator::Input att_in;
   att_in.imu = frame.imu;
   att_in.motors_off = before != Mode::kBalance;
