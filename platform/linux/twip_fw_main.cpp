@@ -28,6 +28,26 @@
 
 namespace {
 
+// The field a rejection names, one level further where the failing part says which: "loop"
+// becomes "loop.slope.window_s", "telemetry" "telemetry.period_s".
+std::string rejected_field(const twip::app::FirmwareAppParams& p, const char* bad) {
+  std::string what = bad;
+  const char* inner = nullptr;
+  if (what == "loop") {
+    const char* part = p.loop.validate();
+    if (part == nullptr) return what;
+    what += std::string(".") + part;
+    if (std::string(part) == "slope") inner = p.loop.slope.validate(p.loop.robot);
+    if (std::string(part) == "supervisor") inner = p.loop.supervisor.validate();
+  } else if (what == "motors") {
+    inner = p.motors.validate();
+  } else if (what == "telemetry") {
+    inner = p.telemetry.validate();
+  }
+  if (inner != nullptr) what += std::string(".") + inner;
+  return what;
+}
+
 using namespace twip;
 using namespace twip::platform;
 
@@ -86,7 +106,9 @@ Config configure(const FwArgs& a) {
     c.app.motors.generation = *a.odrive;
   }
   c.app.telemetry.trace = a.trace;
-  if (const char* bad = c.app.validate()) throw FwUsageError(std::string("firmware configuration rejected: ") + bad);
+  if (const char* bad = c.app.validate())
+    throw FwUsageError("firmware configuration rejected at --rate " + std::to_string(a.rate_hz) +
+                       " Hz: " + rejected_field(c.app, bad));
   return c;
 }
 

@@ -33,3 +33,8 @@ twip_add_test(platform_linux_file_flags_test LABEL unit
               LIBS ${twip_linux_libs} twip_sim)
 target_include_directories(platform_linux_file_flags_test PRIVATE ${PROJECT_SOURCE_DIR})
 twip_add_test(platform_linux_file_flash_test LABEL unit SOURCES file_flash_sectors_test.cpp LIBS ${twip_linux_libs})
+# A loop rate the configuration cannot be held at is one line naming the field (333 Hz: the
+# slope EKF's 20 ms window is not a whole number of ticks).
+add_test(NAME twip_fw_rejects_rate COMMAND twip-fw --rate 333 --bus loop:)
+set_tests_properties(twip_fw_rejects_rate PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "^twip-fw: firmware configuration rejected at --rate 333 Hz: loop\\.slope\\.window_s\n$")
