@@ -21,7 +21,6 @@ float wrap_pi(float a) {
 
 const char* AttitudeEstimator::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";
-  if (!positive_finite(g_mps2)) return "g_mps2";
   if (!positive_finite(kp_radps)) return "kp_radps";
   if (!(ki_radps2 >= 0.0f) || !std::isfinite(ki_radps2)) return "ki_radps2";
   if (!positive_finite(kp_roll_radps)) return "kp_roll_radps";
@@ -43,7 +42,7 @@ const char* AttitudeEstimator::Params::validate() const {
   return nullptr;
 }
 
-AttitudeEstimator::AttitudeEstimator(const Params& params) : params_(params) {}
+AttitudeEstimator::AttitudeEstimator(const Params& params, float g_mps2) : params_(params), g_mps2_(g_mps2) {}
 
 void AttitudeEstimator::reset() {
   est_ = AttitudeEstimate{};
@@ -95,7 +94,7 @@ AttitudeEstimator::AccelReading AttitudeEstimator::accel_attitude(const Input& i
   const float gx = in.imu.accel_mps2[0] - ax;
   const float gy = in.imu.accel_mps2[1] - (ay * cp + az * sp);
   const float gz = in.imu.accel_mps2[2] - (-ay * sp + az * cp);
-  const float excess = std::fabs(std::sqrt(gx * gx + gy * gy + gz * gz) - params_.g_mps2);
+  const float excess = std::fabs(std::sqrt(gx * gx + gy * gy + gz * gz) - g_mps2_);
   return {std::atan2(-gx, gy * sp + gz * cp), std::atan2(gy, gz), excess,
           std::clamp(1.0f - excess / params_.accel_norm_tol_mps2, 0.0f, 1.0f)};
 }

@@ -1,7 +1,7 @@
 #pragma once
 // AttitudeEstimator: body pitch theta_b, its rate, and roll from the IMU (gyro + accelerometer).
 //
-//   AttitudeEstimator att(AttitudeEstimator::Params{});      // params.validate() == nullptr
+//   AttitudeEstimator att(AttitudeEstimator::Params{}, robot.g);  // params.validate() == nullptr
 //   AttitudeEstimator::Input in{frame.imu};
 //   in.motors_off = (mode != Mode::kBalance);                 // allows standstill calibration
 //   in.path_accel_mps2 = r * ddtheta_w;  in.pitch_accel_radps2 = ddtheta_b;  // optional
@@ -77,7 +77,6 @@ class AttitudeEstimator {
  public:
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    float g_mps2 = 9.8f;          // m/s^2, gravity the accelerometer reads at rest
     float kp_radps = 0.3f;        // rad/s, accel correction gain = crossover frequency
     float ki_radps2 = 0.0225f;    // rad/s^2, bias gain; kp^2/4 makes the loop critically damped
     float kp_roll_radps = 3.0f;   // rad/s, roll's accel correction gain (crossover), motors on
@@ -105,7 +104,8 @@ class AttitudeEstimator {
     float path_speed_mps = 0.0f;      // optional: axle speed along the path, r dtheta_w (v dpsi in a turn)
   };
 
-  explicit AttitudeEstimator(const Params& params);
+  // g_mps2: the robot's gravity (RobotParams::g), what the accelerometer reads at rest.
+  AttitudeEstimator(const Params& params, float g_mps2);
   void reset();
   AttitudeEstimate update(const Input& in);
   // A standstill calibration's gyro bias (body axes) replaces the integral terms' estimates
@@ -135,6 +135,7 @@ class AttitudeEstimator {
   AccelReading accel_attitude(const Input& in, const Rates& rates) const;
 
   Params params_;
+  float g_mps2_;  // m/s^2, the robot's gravity
   AttitudeEstimate est_;
   float rest_time_s_ = 0.0f;
   float rest_rate_lp_ = 0.0f;    // low-passed bias-corrected rate, rad/s

@@ -13,7 +13,6 @@ bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 const char* ImuCalibration::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";
-  if (!positive_finite(g_mps2)) return "g_mps2";
   // Ten samples is the least that makes a spread worth judging.
   if (!positive_finite(window_s) || window_s < 10.0f * dt_s) return "window_s";
   if (min_windows < 1u) return "min_windows";
@@ -24,8 +23,8 @@ const char* ImuCalibration::Params::validate() const {
   return nullptr;
 }
 
-ImuCalibration::ImuCalibration(const Params& params)
-    : params_(params), window_samples_(static_cast<uint32_t>(std::lround(params.window_s / params.dt_s))) {}
+ImuCalibration::ImuCalibration(const Params& params, float g_mps2)
+    : params_(params), g_mps2_(g_mps2), window_samples_(static_cast<uint32_t>(std::lround(params.window_s / params.dt_s))) {}
 
 void ImuCalibration::reset() {
   result_ = ImuCalibrationResult{};
@@ -49,7 +48,7 @@ void ImuCalibration::finish_window() {
     gyro_plausible = gyro_plausible && std::fabs(mean_[i]) <= params_.max_gyro_bias_radps;
   }
   const float norm = std::sqrt(mean_[3] * mean_[3] + mean_[4] * mean_[4] + mean_[5] * mean_[5]);
-  result_.gravity_error_mps2 = norm - params_.g_mps2;
+  result_.gravity_error_mps2 = norm - g_mps2_;
   result_.gyro_spread_radps = gyro_spread;
   result_.accel_spread_mps2 = accel_spread;
   result_.window_done = true;

@@ -5,7 +5,7 @@
 // limits) and plausible for a BMI088 (gyro offset, and gravity's magnitude as read). The last
 // finished window decides: the robot may be armed only while it passed (ImuCalibration::valid).
 //
-//   ImuCalibration cal(ImuCalibration::Params{});              // params.validate() == nullptr
+//   ImuCalibration cal(ImuCalibration::Params{}, robot.g);     // params.validate() == nullptr
 //   const ImuCalibrationResult& r = cal.update(frame.imu, mode != Mode::kBalance);
 //   if (r.window_done && r.valid()) attitude.set_gyro_bias(r.gyro_bias_radps);
 //
@@ -49,7 +49,6 @@ class ImuCalibration {
  public:
   struct Params {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
-    float g_mps2 = 9.8f;                  // m/s^2, gravity the accelerometer reads at rest
     float window_s = 1.0f;                // s, still samples averaged per window
     // Passed windows before arming. Two: the pitch settles for one window on the seeded bias
     // (the rest crossover of 2 rad/s takes an error to e^-2 of itself in 1 s).
@@ -61,7 +60,8 @@ class ImuCalibration {
     const char* validate() const;
   };
 
-  explicit ImuCalibration(const Params& params);
+  // g_mps2: the robot's gravity (RobotParams::g), what the accelerometer reads at rest.
+  ImuCalibration(const Params& params, float g_mps2);
   void reset();
   // motors_off: the robot stands still on its own or on a stand; otherwise the result is held.
   const ImuCalibrationResult& update(const ImuSample& imu, bool motors_off);
@@ -73,6 +73,7 @@ class ImuCalibration {
   void restart_window();
 
   Params params_;
+  float g_mps2_;  // m/s^2, the robot's gravity
   uint32_t window_samples_ = 0;
   ImuCalibrationResult result_{};
   uint32_t n_ = 0;                 // samples in the current window

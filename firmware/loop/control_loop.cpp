@@ -21,9 +21,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.dt_s = dt_s;
   p.robot = robot;
   p.calibration.dt_s = dt_s;
-  p.calibration.g_mps2 = robot.g;
   p.attitude.dt_s = dt_s;
-  p.attitude.g_mps2 = robot.g;
   p.odometry.dt_s = dt_s;
   p.heading.dt_s = dt_s;
   p.rate.dt_s = dt_s;
@@ -44,11 +42,8 @@ const char* ControlLoop::Params::validate() const {
   if (robot.validate() != nullptr) return "robot";
   if (calibration.validate() != nullptr) return "calibration";
   if (calibration.dt_s != dt_s) return "calibration.dt_s";
-  // The IMU's two users hold gravity themselves; it is the robot's.
-  if (calibration.g_mps2 != robot.g) return "calibration.g_mps2";
   if (attitude.validate() != nullptr) return "attitude";
   if (attitude.dt_s != dt_s) return "attitude.dt_s";
-  if (attitude.g_mps2 != robot.g) return "attitude.g_mps2";
   if (odometry.validate() != nullptr) return "odometry";
   if (odometry.dt_s != dt_s) return "odometry.dt_s";
   if (heading.validate(robot) != nullptr) return "heading";
@@ -77,8 +72,8 @@ const char* ControlLoop::Params::validate() const {
 ControlLoop::ControlLoop(const Params& params)
     : params_(params),
       wheel_radius_m_(params.robot.r),
-      calibration_(params.calibration),
-      attitude_(params.attitude),
+      calibration_(params.calibration, params.robot.g),
+      attitude_(params.attitude, params.robot.g),
       odometry_(params.odometry),
       heading_(params.robot, params.heading),
       pitch_rate_(params.rate),

@@ -65,12 +65,11 @@ class ControlLoop {
     RunawayMonitor::Params runaway{};  // trips FAULT (kRunaway) on a robot that no longer tracks
 
     // `robot`, every component's tick dt_s, the sliding surfaces designed for the robot
-    // (Controllers::Params::for_robot) and the gravity the IMU's users expect (robot.g).
+    // (Controllers::Params::for_robot).
     static Params for_robot(const RobotParams& robot, float dt_s = kDefaultDt);
     // nullptr, or "robot" (its bad field: RobotParams::validate), or the component whose
     // params are bad on `robot` ("slope"), or "<component>.dt_s" when its tick differs from
-    // dt_s, or "calibration.g_mps2" / "attitude.g_mps2" when the gravity those two hold
-    // differs from robot.g.
+    // dt_s.
     const char* validate() const;
   };
 

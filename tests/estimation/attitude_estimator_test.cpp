@@ -16,6 +16,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979 / 180.0;
 constexpr double kDt = 0.001;
 constexpr double kG = 9.8;
+constexpr float kGf = 9.8f;  // the robot's g the estimator is given
 
 // The IMU on the body axle: body-frame specific force of a body pitched by theta whose axle
 // accelerates by a_path along level ground, plus the BMI088 model's per-sample white noise
@@ -71,7 +72,7 @@ AttitudeEstimator::Params axle_imu() {
 
 TEST_CASE("a static tilt is found from the accelerometer, and the gyro bias calibrated at rest") {
   // GIVEN the robot resting on its stand at 0.3 rad, motors off, with a 1 deg/s gyro bias
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   ImuSim imu;
   imu.gyro_bias = 1.0 * kDeg;
   twip::AttitudeEstimate e;
@@ -93,7 +94,7 @@ TEST_CASE("a static tilt is found from the accelerometer, and the gyro bias cali
 
 TEST_CASE("a sinusoidal pitch is tracked through the gyro") {
   // GIVEN a balancing robot (motors on) swaying 0.1 rad at 2 Hz
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   ImuSim imu;
   const double w = 2.0 * 3.14159265358979 * 2.0;
   double max_err = 0.0;
@@ -113,7 +114,7 @@ TEST_CASE("a sinusoidal pitch is tracked through the gyro") {
 
 TEST_CASE("with a gyro bias and the motors on, the bias is estimated and the pitch converges") {
   // GIVEN a balancing robot held upright with a 0.1 deg/s gyro bias left after calibration
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   ImuSim imu;
   imu.gyro_bias = 0.1 * kDeg;
   twip::AttitudeEstimate e;
@@ -137,7 +138,7 @@ TEST_CASE("a 2 m/s^2 push for 1 s moves the pitch estimate by less than the cros
   for (const bool compensated : {false, true}) {
     // GIVEN an upright body whose axle accelerates at 2 m/s^2 for 1 s (the accelerometer alone
     // would read atan(2 / 9.8) = 11.5 deg of tilt)
-    AttitudeEstimator att(axle_imu());
+    AttitudeEstimator att(axle_imu(), kGf);
     ImuSim imu;
     double max_err = 0.0;
     for (int i = 0; i < 4000; ++i) {
@@ -163,7 +164,7 @@ TEST_CASE("a rolled body yawing at a constant rate keeps its estimated pitch") {
   // GIVEN a balancing robot (motors on) at 0.05 rad of pitch, rolled 10 deg (a 10 deg cross
   // slope), turning on the spot at 0.3 rad/s: its pitch gyro w_y reads dpsi cos th sin phi =
   // 0.052 rad/s with no pitch motion at all (a planar filter integrates that as pitch rate)
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   RolledImuSim imu;
   const double th = 0.05, phi = 10.0 * kDeg, dpsi = 0.3;
   double max_pitch_err = 0.0, max_roll_err = 0.0, max_rate = 0.0;
@@ -193,7 +194,7 @@ TEST_CASE("a turn's centripetal acceleration is not read as roll when the path s
     // GIVEN an upright robot (0.02 rad of pitch, no roll) driving at 0.5 m/s in a 0.5 rad/s
     // left turn: 0.25 m/s^2 to the left, which the accelerometer alone reads as
     // atan(0.25 / 9.8) = 1.46 deg of roll
-    AttitudeEstimator att(axle_imu());
+    AttitudeEstimator att(axle_imu(), kGf);
     RolledImuSim imu;
     double max_pitch_err = 0.0;
     twip::AttitudeEstimate e;
@@ -222,7 +223,7 @@ TEST_CASE("a turn's centripetal acceleration is not read as roll when the path s
 TEST_CASE("a roll-gyro bias is learnt with the motors on") {
   // GIVEN a balancing robot, upright and not turning, with an uncalibrated 1 deg/s bias on w_x
   // (the BMI088's zero-rate offset; at 0.1 deg/s the peak would hide in the roll's noise)
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   RolledImuSim imu;
   imu.roll_gyro_bias = 1.0 * kDeg;
   twip::AttitudeEstimate e;
@@ -247,7 +248,7 @@ TEST_CASE("a calibrated yaw-gyro offset does not reach a rolled body's pitch rat
   for (const bool calibrated : {false, true}) {
     // GIVEN a balancing robot standing rolled 10 deg, its w_z reading a 0.02 rad/s offset,
     // which the pitch rate w_y cos phi - w_z sin phi would see as -3.5 mrad/s
-    AttitudeEstimator att(axle_imu());
+    AttitudeEstimator att(axle_imu(), kGf);
     RolledImuSim imu;
     imu.yaw_gyro_bias = 0.02;
     // WHEN the standstill calibration's mean (the offset itself) is set, or not
@@ -273,7 +274,7 @@ TEST_CASE("a calibrated yaw-gyro offset does not reach a rolled body's pitch rat
 
 TEST_CASE("non-finite or missing IMU samples do not poison the state") {
   // GIVEN a settled estimate at 0.2 rad
-  AttitudeEstimator att(axle_imu());
+  AttitudeEstimator att(axle_imu(), kGf);
   ImuSim imu;
   for (int i = 0; i < 2000; ++i) att.update(AttitudeEstimator::Input{imu.sample(0.2, 0.0, 0.0)});
   // WHEN a sample with NaN gyro, then one with infinite accel, then a stale one arrive

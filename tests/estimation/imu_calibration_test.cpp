@@ -17,6 +17,7 @@ using twip::ImuCalibrationStatus;
 namespace {
 
 constexpr double kG = 9.8;
+constexpr float kGf = 9.8f;  // the robot's g the calibration is given
 
 // A BMI088-like sensor on a robot held at pitch theta (gyro 5.5 mrad/s, accel 0.038 m/s^2 per
 // sample, as the plant's sensor model), with constant offsets, and an optional sway of the
@@ -27,6 +28,7 @@ struct StandImu {
   double gyro_bias[3] = {0.0, 0.0, 0.0};
   double accel_bias[3] = {0.0, 0.0, 0.0};
   double sway_rad = 0.0;
+  double g = kG;  // m/s^2, the gravity the sensor reads
   int k = 0;
 
   twip::ImuSample sample() {
@@ -37,9 +39,9 @@ struct StandImu {
     twip::ImuSample s;
     for (int i = 0; i < 3; ++i) s.gyro_radps[i] = static_cast<float>(gyro_bias[i] + noise(0.0055));
     s.gyro_radps[1] += static_cast<float>(rate);
-    s.accel_mps2[0] = static_cast<float>(-kG * std::sin(th) + accel_bias[0] + noise(0.038));
+    s.accel_mps2[0] = static_cast<float>(-g * std::sin(th) + accel_bias[0] + noise(0.038));
     s.accel_mps2[1] = static_cast<float>(accel_bias[1] + noise(0.038));
-    s.accel_mps2[2] = static_cast<float>(kG * std::cos(th) + accel_bias[2] + noise(0.038));
+    s.accel_mps2[2] = static_cast<float>(g * std::cos(th) + accel_bias[2] + noise(0.038));
     s.fresh = true;
     return s;
   }
@@ -55,7 +57,7 @@ ImuCalibrationResult run(ImuCalibration& cal, StandImu& imu, int ticks, bool mot
 
 TEST_CASE("GIVEN a still robot with a 1 deg/s gyro offset WHEN two 1 s windows pass THEN the offset is found to "
           "the noise's 1/sqrt(N) and the robot may arm") {
-  ImuCalibration cal{ImuCalibration::Params{}};
+  ImuCalibration cal{ImuCalibration::Params{}, kGf};
   cal.reset();
   StandImu imu;
   imu.gyro_bias[0] = -0.01;
@@ -83,7 +85,7 @@ TEST_CASE("GIVEN a still robot with a 1 deg/s gyro offset WHEN two 1 s windows p
 
 TEST_CASE("GIVEN a robot rocked on its stand WHEN a window ends THEN the calibration reports motion and refuses to "
           "arm") {
-  ImuCalibration cal{ImuCalibration::Params{}};
+  ImuCalibration cal{ImuCalibration::Params{}, kGf};
   cal.reset();
   StandImu imu;
   imu.sway_rad = 0.01;  // 0.6 deg at 1.5 Hz: a peak rate of 94 mrad/s, a std of 67 mrad/s
@@ -99,7 +101,7 @@ TEST_CASE("GIVEN a robot rocked on its stand WHEN a window ends THEN the calibra
 TEST_CASE("GIVEN offsets beyond the BMI088's plausible range WHEN a window ends THEN the status names the sensor "
           "at fault") {
   SUBCASE("gyro") {
-    ImuCalibration cal{ImuCalibration::Params{}};
+    ImuCalibration cal{ImuCalibration::Params{}, kGf};
     cal.reset();
     StandImu imu;
     imu.gyro_bias[2] = 0.15;  // 8.6 deg/s: beyond 5x the datasheet
@@ -108,7 +110,7 @@ TEST_CASE("GIVEN offsets beyond the BMI088's plausible range WHEN a window ends 
     CHECK_FALSE(r.armable);
   }
   SUBCASE("accelerometer: gravity reads 1 m/s^2 too strong") {
-    ImuCalibration cal{ImuCalibration::Params{}};
+    ImuCalibration cal{ImuCalibration::Params{}, kGf};
     cal.reset();
     StandImu imu;
     imu.theta = 0.0;
@@ -121,7 +123,7 @@ TEST_CASE("GIVEN offsets beyond the BMI088's plausible range WHEN a window ends 
 }
 
 TEST_CASE("the motors running freeze the result and a later arming needs a fresh calibration") {
-  ImuCalibration cal{ImuCalibration::Params{}};
+  ImuCalibration cal{ImuCalibration::Params{}, kGf};
   cal.reset();
   StandImu imu;
   imu.gyro_bias[1] = 0.01;
@@ -140,7 +142,7 @@ TEST_CASE("the motors running freeze the result and a later arming needs a fresh
 }
 
 TEST_CASE("missing and non-finite samples are not averaged") {
-  ImuCalibration cal{ImuCalibration::Params{}};
+  ImuCalibration cal{ImuCalibration::Params{}, kGf};
   cal.reset();
   StandImu imu;
   twip::ImuSample stale = imu.sample();
@@ -177,10 +179,10 @@ TEST_CASE("GIVEN a robot held still at 0.2 rad with a 0.02 rad/s gyro offset WHE
   // the calibration; then 5 s balancing still (motors on: kp 0.3 rad/s, ki 0.0225 rad/s^2).
   AttitudeEstimator::Params ap;
   ap.imu_height_m = 0.0f;
-  AttitudeEstimator plain(ap), seeded(ap);
+  AttitudeEstimator plain(ap, kGf), seeded(ap, kGf);
   plain.reset();
   seeded.reset();
-  ImuCalibration cal{ImuCalibration::Params{}};
+  ImuCalibration cal{ImuCalibration::Params{}, kGf};
   cal.reset();
   StandImu imu;
   imu.gyro_bias[1] = 0.02;
@@ -202,4 +204,19 @@ TEST_CASE("GIVEN a robot held still at 0.2 rad with a 0.02 rad/s gyro offset WHE
   CHECK(worst_seeded < 0.002);  // 0.11 deg: noise only
   CHECK(worst_plain > 0.003);   // the residual bias of the 1 s rest learning shows as tilt
   CHECK(worst_plain > 2.0 * worst_seeded);
+}
+
+TEST_CASE("GIVEN a robot configured for the Moon's gravity (1.62 m/s^2) WHEN its still IMU reads 1.62 THEN the window passes; given the Earth's g the same samples are refused as implausible gravity") {
+  StandImu moon;
+  moon.g = 1.62;
+  ImuCalibration on_moon{ImuCalibration::Params{}, 1.62f};
+  on_moon.reset();
+  const ImuCalibrationResult r = run(on_moon, moon, 1000);
+  CHECK(r.valid());
+  CHECK(std::fabs(r.gravity_error_mps2) < 0.01f);
+  StandImu moon_again;
+  moon_again.g = 1.62;
+  ImuCalibration told_earth{ImuCalibration::Params{}, kGf};
+  told_earth.reset();
+  CHECK(run(told_earth, moon_again, 1000).status == ImuCalibrationStatus::kGravityImplausible);
 }

@@ -281,16 +281,13 @@ TEST_CASE("validate accepts the defaults and for_robot, and names a component wh
   CHECK(std::string(p.validate()) == "dt_s");
 }
 
-TEST_CASE("GIVEN a loop whose one robot is bad, or whose IMU users expect another gravity WHEN validated THEN that is named") {
+TEST_CASE("GIVEN a loop whose one robot is bad WHEN validated THEN the robot is named") {
   ControlLoop::Params p;
   p.robot.m_b = -1.0f;
   CHECK(std::string(p.validate()) == "robot");
   p = ControlLoop::Params{};
-  p.attitude.g_mps2 = 9.81f;  // the attitude estimator holds its own g (robot.g: 9.8)
-  CHECK(std::string(p.validate()) == "attitude.g_mps2");
-  p = ControlLoop::Params{};
-  p.calibration.g_mps2 = 9.81f;
-  CHECK(std::string(p.validate()) == "calibration.g_mps2");
+  p.robot.g = 0.0f;  // the IMU calibration and the attitude estimator take their g from it
+  CHECK(std::string(p.validate()) == "robot");
 }
 
 TEST_CASE("GIVEN a loop built on a robot with 12 cm wheels and a 0.6 m track THEN its estimates and its lean use that robot") {
