@@ -11,4 +11,5 @@ target_sources(twip_firmware PRIVATE
   lqr_epe.cpp
   lean_trim.cpp
   wheel_disturbance_observer.cpp
+  wheel_slip_detector.cpp
   yaw_rate_controller.cpp)

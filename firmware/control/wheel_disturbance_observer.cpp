@@ -31,6 +31,10 @@ WheelDisturbance WheelDisturbanceObserver::update(const Input& in) {
   const float phi_dot = in.dtheta_w_radps - in.dtheta_b_radps;
   const float next = p_hat_ + p_.dt_s * (in.tau_applied_nm - c_w_ * phi_dot - est_.torque_nm);
   if (!std::isfinite(p) || !std::isfinite(next) || !std::isfinite(in.tau_applied_nm)) return est_;
+  if (in.wheels_slipping) {
+    p_hat_ = p + est_.torque_nm / p_.gain_per_s;
+    return est_;
+  }
   p_hat_ = next;
   est_.torque_nm = p_.gain_per_s * (p_hat_ - p);
   const float s_max = std::sin(p_.alpha_max_rad);

@@ -16,6 +16,14 @@
 // makes d_hat a first-order lag of d with time constant 1/K (55 ms at K = 18 1/s): several
 // times faster than the SlopeEkf's re-acquisition after a corner of the ground (five gated
 // 20 ms windows, then convergence), at the price of rate noise times K in d_hat.
+//
+// The wheel equation is the loaded wheels' (the whole robot's mass on them): a wheel that
+// lifts off or slips spins at its motor torque over its own inertia, and d_hat would read
+// that as a ground torque (K m22 = 7 N m per rad/s of the wheels' mean rate). lqr-epe leans
+// for d with d - k1 asin(d / n12), about -1.05 d: more braking, a faster spin-down of the
+// light wheel, a larger d; on a 3 cm bump that loop ran to the motors' limit within 30 ms.
+// While Input::wheels_slipping (WheelSlipDetector) d_hat is held and the momentum
+// prediction realigned to it (p_hat = p + d_hat / K), so it resumes from the held value.
 
 #include "firmware/model/robot_params.hpp"
 
@@ -41,13 +49,14 @@ class WheelDisturbanceObserver {
     float dtheta_b_radps = 0.0f;
     float dtheta_w_radps = 0.0f;
     float tau_applied_nm = 0.0f;  // planar torque applied over the tick just ended
+    bool wheels_slipping = false;  // the wheels do not roll with the body: d_hat is held
   };
 
   // `robot`: the wheel equation's m12, m22, n22 and c_w.
   WheelDisturbanceObserver(const RobotParams& robot, const Params& params);
   // Starts from zero disturbance at the momentum `in` describes.
   void reset(const Input& in);
-  // A non-finite input leaves the estimate as it was.
+  // A non-finite input leaves the estimate as it was; so does Input::wheels_slipping.
   WheelDisturbance update(const Input& in);
 
  private:

@@ -30,6 +30,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.slope.dt_s = dt_s;
   p.reference.dt_s = dt_s;
   p.disturbance.dt_s = dt_s;
+  p.slip.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
   p.controllers.lqr_epe.trim.dt_s = dt_s;
   p.yaw.dt_s = dt_s;
@@ -61,6 +62,8 @@ const char* ControlLoop::Params::validate() const {
   if (reference.dt_s != dt_s) return "reference.dt_s";
   if (disturbance.validate(robot) != nullptr) return "disturbance";
   if (disturbance.dt_s != dt_s) return "disturbance.dt_s";
+  if (slip.validate() != nullptr) return "slip";
+  if (slip.dt_s != dt_s) return "slip.dt_s";
   if (controllers.validate(robot) != nullptr) return "controllers";
   if (controllers.lqr_epe.trim.dt_s != dt_s) return "controllers.lqr_epe.trim.dt_s";
   if (yaw.validate(robot) != nullptr) return "yaw";
@@ -89,6 +92,7 @@ ControlLoop::ControlLoop(const Params& params)
       epe_(params.robot),
       reference_(params.reference),
       disturbance_observer_(params.robot, params.disturbance),
+      slip_(params.slip),
       controllers_(params.robot, params.controllers),
       yaw_(params.robot, params.yaw),
       allocator_(params.allocator) {
@@ -107,6 +111,7 @@ void ControlLoop::reset() {
   slope_ekf_.reset();
   epe_.reset();
   reference_.reset(0.0f);
+  slip_.reset();
   controllers_.reset();
   yaw_.reset();
   allocator_.reset();
@@ -183,30 +188,40 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     // A run starts where the robot stands: no position step for the controller.
     reference_.reset(pos_m);
     runaway_.reset();
+    slip_.reset();
     controllers_.reset();
     yaw_.reset();
     allocator_.reset();
   }
 
+  // The wheels' yaw rate parting from the gyro's means a wheel lifted off or slips: the wheel
+  // equation (the loaded wheels') does not hold, and the EKF and the wheel disturbance
+  // observer below are held.
+  const bool rates_valid = head_in.imu_valid && head_in.wheels_valid;
+  const bool slipping = slip_.update(head.wheel_yaw_rate_radps, head.yaw_rate_radps, rates_valid);
+
   // The EKF sees the torque that acted over the tick just ended; it freezes itself while
-  // not balancing or clipped at the motors' limit. A slew-limited torque is exactly the one
-  // sent and applied, so it is no reason to discard a window: SMC's chattering meets the slew
-  // limit on 11-16 % of ticks on paper-sine, which froze the estimate for seconds.
+  // not balancing or clipped at the motors' limit, and is told a slip as a clipped window
+  // (smc-epe's alpha_hat ran to 19 deg rms on the 3 cm bump before). A slew-limited torque is
+  // exactly the one sent and applied, so it is no reason to discard a window: SMC's
+  // chattering meets the slew limit on 11-16 % of ticks on paper-sine, which froze the
+  // estimate for seconds.
   SlopeEkf::Input ekf_in;
   ekf_in.theta_b_rad = att.theta_b_rad;
   ekf_in.dtheta_b_radps = att.dtheta_b_radps;
   ekf_in.dtheta_w_radps = wheel_.dtheta_w_radps;
   ekf_in.tau_applied_nm = tau_applied_nm_;
   ekf_in.balancing = balancing;
-  ekf_in.saturated = planar_clipped_;
+  ekf_in.saturated = planar_clipped_ || slipping;
   slope_ = slope_ekf_.update(ekf_in);
   if (command.slope_override) slope_.alpha_rad = command.slope_override_rad;  // Command: sim only
   const EquilibriumPoint eq = epe_.update(slope_.alpha_rad);
 
   // Like the EKF, the observer sees the torque of the tick just ended; it starts afresh at
-  // each release (a held robot's support force is no ground torque).
+  // each release (a held robot's support force is no ground torque). It is held while the
+  // wheels slip: a wheel off the ground is no ground torque either.
   const WheelDisturbanceObserver::Input dob_in{att.theta_b_rad, att.dtheta_b_radps, wheel_.dtheta_w_radps,
-                                               tau_applied_nm_};
+                                               tau_applied_nm_, slipping};
   if (balancing && before != Mode::kBalance) disturbance_observer_.reset(dob_in);
   if (balancing) disturbance_ = disturbance_observer_.update(dob_in);
 

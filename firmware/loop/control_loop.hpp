@@ -2,7 +2,8 @@
 // ControlLoop: one control tick, SensorFrame + Command -> ControlOutput (DESIGN.md section 1).
 // Owns the whole chain by value, so its owner allocates it statically:
 //   IMU standstill calibration (arming waits for it) -> attitude -> wheel odometry -> heading ->
-//   rate differentiators -> supervisor -> slope EKF -> EPE -> wheel disturbance observer ->
+//   rate differentiators -> supervisor -> slope EKF -> EPE -> wheel slip detector -> wheel
+//   disturbance observer ->
 //   reference -> controller (LQR | SMC | SMC+EPE | SMC+EPE+, Command::controller) + yaw-rate
 //   controller -> torque allocation (balance first) -> runaway monitor -> supervisor gate.
 //
@@ -20,6 +21,7 @@
 #include "firmware/control/reference_generator.hpp"
 #include "firmware/control/torque_allocator.hpp"
 #include "firmware/control/wheel_disturbance_observer.hpp"
+#include "firmware/control/wheel_slip_detector.hpp"
 #include "firmware/control/yaw_rate_controller.hpp"
 #include "firmware/estimation/attitude_estimator.hpp"
 #include "firmware/estimation/equilibrium_point_estimator.hpp"
@@ -58,6 +60,9 @@ class ControlLoop {
     ReferenceGenerator::Params reference{};
     // The ground's torque on the wheel, for lqr-epe (runs while balancing).
     WheelDisturbanceObserver::Params disturbance{};
+    // Holds the slope EKF and the disturbance observer while the wheels' yaw rate parts from
+    // the gyro's (a wheel lifted off or slipping).
+    WheelSlipDetector::Params slip{};
     Controllers::Params controllers = Controllers::Params::for_robot(RobotParams{});
     YawRateController::Params yaw{};
     TorqueAllocator::Params allocator{};
@@ -100,6 +105,7 @@ class ControlLoop {
   EquilibriumPointEstimator epe_;
   ReferenceGenerator reference_;
   WheelDisturbanceObserver disturbance_observer_;
+  WheelSlipDetector slip_;
   Controllers controllers_;
   YawRateController yaw_;
   TorqueAllocator allocator_;

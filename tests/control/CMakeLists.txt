@@ -9,5 +9,5 @@ twip_add_test(control_tests LABEL unit
           closed_loop_test.cpp yaw_rate_controller_test.cpp
   LIBS twip_firmware)
 twip_add_test(control_lqr_epe_tests LABEL unit
-  SOURCES lqr_epe_test.cpp wheel_disturbance_observer_test.cpp lean_trim_test.cpp
+  SOURCES lqr_epe_test.cpp wheel_disturbance_observer_test.cpp wheel_slip_detector_test.cpp lean_trim_test.cpp
   LIBS twip_firmware)

@@ -91,3 +91,34 @@ TEST_CASE("observer params name the bad field") {
   no_wheels.m_w = 0.0f;
   CHECK(std::string(WheelDisturbanceObserver::Params{}.validate(no_wheels)) == "robot");
 }
+
+TEST_CASE("GIVEN the observer at a slope's torque WHEN a lifted wheel spins down under braking THEN d_hat is held while slipping and resumes from it") {
+  // GIVEN standing on a 10 deg slope, d_hat converged to the holding torque
+  const RobotParams robot{};
+  const float hold = InertiaTerms::from(robot).n22 * std::sin(10.0f * 3.14159265f / 180.0f);
+  WheelDisturbanceObserver slipping{robot, WheelDisturbanceObserver::Params{}};
+  slipping.reset(standing(hold));
+  for (int k = 0; k < 1000; ++k) slipping.update(standing(hold));
+  WheelDisturbanceObserver blind = slipping;
+  // WHEN the wheels' mean rate falls at 300 rad/s^2 for 20 ms under -5 N m (an unloaded wheel
+  // on its own inertia; the loaded robot would decelerate at 13 rad/s^2)
+  WheelDisturbanceObserver::Input in = standing(-5.0f);
+  twip::WheelDisturbance held{};
+  twip::WheelDisturbance read{};
+  for (int k = 1; k <= 20; ++k) {
+    in.dtheta_w_radps = -0.3f * static_cast<float>(k);
+    in.wheels_slipping = true;
+    held = slipping.update(in);
+    in.wheels_slipping = false;
+    read = blind.update(in);
+  }
+  // THEN the observer told of the slip holds the slope's torque
+  CHECK(held.torque_nm == doctest::Approx(hold).epsilon(1e-4));
+  // AND the one not told reads the spin-down as a ground torque of more than 3x the slope's
+  CHECK(read.torque_nm > 3.0f * hold);
+  // WHEN the wheel rolls again at its new rate, the torque holding the slope
+  in.tau_applied_nm = hold + robot.c_w * (in.dtheta_w_radps - in.dtheta_b_radps);
+  in.wheels_slipping = false;
+  // THEN d_hat resumes from the held value, without a step
+  CHECK(slipping.update(in).torque_nm == doctest::Approx(hold).epsilon(1e-3));
+}

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <string>
 
 #include "sim_host/mujoco/sim_plant.hpp"
 #include "sim_host/plant/sensors/sensor_suite.hpp"
@@ -95,9 +97,11 @@ TEST_CASE("GIVEN a 10 deg cross slope on the free-body MuJoCo plant WHEN driving
 
 namespace {
 
-Errors turn_on_slope(twip::ControllerKind kind) {
-  Scenario s = load_scenario(TWIP_SCENARIO_DIR "/3d/turn-on-slope.toml");
+// RMS position error after 2 s of a 3D scenario file, with `kind` at noise seed `seed`.
+Errors run_3d(const char* file, twip::ControllerKind kind, uint64_t seed = 1) {
+  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/") + file);
   s.controller = kind;
+  s.run.seed = seed;
   double sum = 0.0;
   int n = 0;
   const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
@@ -114,11 +118,26 @@ Errors turn_on_slope(twip::ControllerKind kind) {
 // rate; the attitude estimator's roll and Euler pitch rate keep that out of the pitch.
 TEST_CASE("GIVEN the 10 deg ramp and a 0.3 rad/s turn (3d/turn-on-slope.toml) WHEN lqr-epe and smc-epe drive THEN they track as on flat ground") {
   for (const auto kind : {twip::ControllerKind::kLqrEpe, twip::ControllerKind::kSmcEpe}) {
-    const Errors e = turn_on_slope(kind);
+    const Errors e = run_3d("turn-on-slope.toml", kind);
     MESSAGE("rms position error after 2 s: " << e.rms_pos_m << " m");
     CHECK_FALSE(e.fell);  // smc-epe fell at 10.2 s with the planar estimator
     // 0.026 / 0.025 m measured (flat-ground turn 0.032); the planar estimator's 0.627 m
     // (lqr-epe, 1.2 m ahead at 12 s) fails it
     CHECK(e.rms_pos_m < 0.06);
+  }
+}
+
+// Coming down the bump's far side the left wheel is unloaded and spins at its motor torque
+// over its own inertia; the wheel disturbance observer read that as a ground torque of up to
+// 43 N m and lqr-epe's lean for it braked harder, and smc-epe's slope EKF ran off (README,
+// "The bump"). The slip detector holds both while the wheels' yaw rate parts from the gyro's.
+TEST_CASE("GIVEN a 3 cm bump under the left wheel (3d/bump.toml) WHEN lqr-epe and smc-epe drive over it THEN they do not fall") {
+  for (const auto kind : {twip::ControllerKind::kLqrEpe, twip::ControllerKind::kSmcEpe}) {
+    for (const uint64_t seed : {1u, 2u}) {
+      const Errors e = run_3d("bump.toml", kind, seed);
+      MESSAGE("seed " << seed << ": rms position error after 2 s: " << e.rms_pos_m << " m");
+      CHECK_FALSE(e.fell);        // both fell at 4.1-5.0 s without the slip hold
+      CHECK(e.rms_pos_m < 0.06);  // 0.038-0.046 m measured; lqr 0.021 / 0.022 m
+    }
   }
 }

@@ -1,0 +1,24 @@
+#include "firmware/control/wheel_slip_detector.hpp"
+
+#include <cmath>
+
+namespace twip {
+
+const char* WheelSlipDetector::Params::validate() const {
+  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!(threshold_radps > 0.0f) || !std::isfinite(threshold_radps)) return "threshold_radps";
+  if (!(hold_s >= 0.0f) || !std::isfinite(hold_s)) return "hold_s";
+  return nullptr;
+}
+
+bool WheelSlipDetector::update(float wheel_yaw_rate_radps, float gyro_yaw_rate_radps, bool valid) {
+  const float disagreement = std::fabs(wheel_yaw_rate_radps - gyro_yaw_rate_radps);
+  if (valid && disagreement > p_.threshold_radps) {
+    hold_left_s_ = p_.hold_s + p_.dt_s;
+  } else if (hold_left_s_ > 0.0f) {
+    hold_left_s_ -= p_.dt_s;
+  }
+  return hold_left_s_ > 0.5f * p_.dt_s;
+}
+
+}  // namespace twip
