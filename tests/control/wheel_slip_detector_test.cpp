@@ -16,14 +16,14 @@ TEST_CASE("GIVEN wheels rolling with the body in a turn WHEN their yaw rate agre
 }
 
 TEST_CASE("GIVEN one tick where the wheels' yaw rate parts from the gyro's WHEN it passes THEN slip is reported for hold_s more") {
-  const WheelSlipDetector::Params p;  // 0.15 rad/s, 50 ms
+  const WheelSlipDetector::Params p;  // 0.15 rad/s, 0.1 s
   WheelSlipDetector slip{p};
   // WHEN an unloaded left wheel spins down: the wheels read 0.5 rad/s of yaw, the gyro 0
   CHECK(slip.update(0.5f, 0.0f, true));
-  // THEN the 50 following ticks still report it, the 51st no longer
+  // THEN the 100 following ticks still report it, the 101st no longer
   int held = 0;
   while (slip.update(0.0f, 0.0f, true) && held < 1000) ++held;
-  CHECK(held == 50);
+  CHECK(held == 100);
   // AND a disagreement just under the threshold is no slip
   CHECK_FALSE(slip.update(0.14f, 0.0f, true));
 }
@@ -33,7 +33,7 @@ TEST_CASE("GIVEN invalid rates WHEN they disagree THEN they start no slip; a hol
   CHECK_FALSE(slip.update(5.0f, 0.0f, false));
   CHECK_FALSE(slip.update(std::numeric_limits<float>::quiet_NaN(), 0.0f, true));
   CHECK(slip.update(5.0f, 0.0f, true));
-  CHECK(slip.update(0.0f, 0.0f, false));  // held, 49 ticks to go
+  CHECK(slip.update(0.0f, 0.0f, false));  // held, 99 ticks to go
   slip.reset();
   CHECK_FALSE(slip.update(0.0f, 0.0f, true));
 }
