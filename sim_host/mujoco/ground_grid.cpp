@@ -30,9 +30,9 @@ double profile_height(const TerrainSpec& t, double x) {
   return 0.0;
 }
 
-double bump(const MujocoParams& p, double x, double y) {
+double bump(const MujocoParams& p, double track_m, double x, double y) {
   // Under the left wheel only: the left half of the ground beyond a quarter track.
-  if (p.bump_height_m <= 0.0 || y < 0.25 * p.track_width_m) return 0.0;
+  if (p.bump_height_m <= 0.0 || y < 0.25 * track_m) return 0.0;
   const double u = (x - p.bump_x_m) / p.bump_length_m;
   if (std::fabs(u) >= 0.5) return 0.0;
   return 0.5 * p.bump_height_m * (1.0 + std::cos(2.0 * kPi * u));
@@ -40,11 +40,11 @@ double bump(const MujocoParams& p, double x, double y) {
 
 }  // namespace
 
-double ground_height(const TerrainSpec& terrain, const MujocoParams& p, double x_m, double y_m) {
-  return profile_height(terrain, x_m) + y_m * std::tan(p.cross_slope_rad) + bump(p, x_m, y_m);
+double ground_height(const TerrainSpec& terrain, const MujocoParams& p, double track_m, double x_m, double y_m) {
+  return profile_height(terrain, x_m) + y_m * std::tan(p.cross_slope_rad) + bump(p, track_m, x_m, y_m);
 }
 
-GroundGrid ground_grid(const TerrainSpec& terrain, const MujocoParams& p, double start_x_m) {
+GroundGrid ground_grid(const TerrainSpec& terrain, const MujocoParams& p, double track_m, double start_x_m) {
   GroundGrid g;
   if (terrain.kind == TerrainKind::kFlat && p.bump_height_m <= 0.0) {
     g.slope_rad = terrain.flat_slope_rad;
@@ -62,19 +62,19 @@ GroundGrid ground_grid(const TerrainSpec& terrain, const MujocoParams& p, double
   g.x0_m = lo;
   g.dx_m = p.grid_dx_m;
   // Each strip is most of a half track wide: the wheel can wander sideways that far.
-  g.half_width_m = 0.45 * p.track_width_m;
+  g.half_width_m = 0.45 * track_m;
   // Across a strip the profile is extruded: 2 rows hold it; a bump needs grid_dy_m.
   g.nrow = p.bump_height_m > 0.0 ? static_cast<int>(std::ceil(2.0 * g.half_width_m / p.grid_dy_m)) + 1 : 2;
   const std::size_t ncol = static_cast<std::size_t>(g.ncol);
   for (std::size_t w = 0; w < 2; ++w) {
     GroundStrip& strip = g.strips[w];
-    strip.y_m = (w == 0 ? 0.5 : -0.5) * p.track_width_m;
+    strip.y_m = (w == 0 ? 0.5 : -0.5) * track_m;
     strip.z_m.resize(static_cast<std::size_t>(g.nrow) * ncol);
     for (int r = 0; r < g.nrow; ++r) {
       const double y = strip.y_m - g.half_width_m + 2.0 * g.half_width_m * r / (g.nrow - 1);
       for (std::size_t c = 0; c < ncol; ++c)
         strip.z_m[static_cast<std::size_t>(r) * ncol + c] =
-            ground_height(terrain, p, lo + static_cast<double>(c) * g.dx_m, y);
+            ground_height(terrain, p, track_m, lo + static_cast<double>(c) * g.dx_m, y);
     }
   }
   return g;

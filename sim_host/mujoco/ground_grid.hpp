@@ -36,10 +36,10 @@ struct GroundGrid {
 };
 
 // Height of the ground at (x, y) as the spec and the 3D features describe it.
-double ground_height(const TerrainSpec& terrain, const MujocoParams& p, double x_m, double y_m);
+double ground_height(const TerrainSpec& terrain, const MujocoParams& p, double track_m, double x_m, double y_m);
 
 // The ground for a run from start_x_m: a plane when nothing varies but constant slopes,
 // else strips over x in [start - margin, start + reach + margin] and the terrain's points.
-GroundGrid ground_grid(const TerrainSpec& terrain, const MujocoParams& p, double start_x_m);
+GroundGrid ground_grid(const TerrainSpec& terrain, const MujocoParams& p, double track_m, double start_x_m);
 
 }  // namespace twip::sim

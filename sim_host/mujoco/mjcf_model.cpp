@@ -112,12 +112,12 @@ std::string mjcf_model(const PlantConfig& c, const GroundGrid& g) {
     x += "      <joint name=\"root_pitch\" type=\"hinge\" axis=\"0 1 0\"/>\n";
   }
   x += "      <inertial pos=\"" + vec({0.0, 0.0, r.l_c}) + "\" mass=\"" + num(r.m_b) +
-       "\" diaginertia=\"" + vec({p.body_roll_inertia, r.I_b, p.body_yaw_inertia}) + "\"/>\n";
-  x += "      <geom type=\"box\" size=\"" + vec({0.08, 0.5 * p.track_width_m - p.wheel_width_m, r.l_c}) +
+       "\" diaginertia=\"" + vec({p.body_roll_inertia, r.I_b, r.I_bz}) + "\"/>\n";
+  x += "      <geom type=\"box\" size=\"" + vec({0.08, 0.5 * r.track_m - p.wheel_width_m, r.l_c}) +
        "\" pos=\"" + vec({0.0, 0.0, r.l_c}) + "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.4 0.8 1\"/>\n";
   x += "      <site name=\"" + std::string(kMjImuSite) + "\" pos=\"0 0 0.05\"/>\n";
-  x += wheel(c, "wheel_left", kMjHingeLeft, 0.5 * p.track_width_m);
-  x += wheel(c, "wheel_right", kMjHingeRight, -0.5 * p.track_width_m);
+  x += wheel(c, "wheel_left", kMjHingeLeft, 0.5 * r.track_m);
+  x += wheel(c, "wheel_right", kMjHingeRight, -0.5 * r.track_m);
   x += "    </body>\n  </worldbody>\n";
   const std::string range = vec({-c.motor.torque_limit_nm, c.motor.torque_limit_nm});
   x += "  <actuator>\n";

@@ -15,11 +15,10 @@ struct MujocoParams {
   // heading against gravity's turning moment on a cross slope (README.md, 3D grounds).
   bool free_body = false;
 
-  // Robot geometry the planar parameters do not have.
-  double track_width_m = 0.46;      // m, between the wheels' mid-planes (a 33 kg TWIP's order)
+  // Robot geometry the planar parameters do not have (the wheels sit at the robot's track_m,
+  // the body's yaw inertia is its I_bz).
   double wheel_width_m = 0.05;      // m, tyre width (contact line length across the wheel)
   double body_roll_inertia = 3.004; // kg m^2, body about its CoM, forward axis (~ I_b: tall box)
-  double body_yaw_inertia = 0.44;   // kg m^2, body about its CoM, vertical axis (0.4 x 0.2 m box)
 
   // Engine.
   double timestep_s = 0.0005;       // s, MuJoCo step: 2 per 1 ms control tick
@@ -49,10 +48,8 @@ struct MujocoParams {
   // nullptr, or the name of the first bad field.
   const char* validate() const {
     auto pos = [](double v) { return v > 0.0 && std::isfinite(v); };
-    if (!pos(track_width_m)) return "track_width_m";
-    if (!pos(wheel_width_m) || wheel_width_m >= track_width_m) return "wheel_width_m";
+    if (!pos(wheel_width_m)) return "wheel_width_m";
     if (!pos(body_roll_inertia)) return "body_roll_inertia";
-    if (!pos(body_yaw_inertia)) return "body_yaw_inertia";
     if (!pos(timestep_s) || timestep_s > 0.01) return "timestep_s";
     if (!pos(solref_timeconst_s) || solref_timeconst_s < 2.0 * timestep_s) return "solref_timeconst_s";
     if (!pos(solref_dampratio)) return "solref_dampratio";

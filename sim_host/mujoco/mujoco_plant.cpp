@@ -81,6 +81,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   install_handlers();
   const MujocoParams& p = config.mujoco;
   if (const char* bad = p.validate()) require(false, std::string("mujoco parameter ") + bad + " is invalid");
+  require(p.wheel_width_m < config.robot.track_m, "mujoco parameter wheel_width_m must be below the robot's track");
   const double ratio = config.tick_s / p.timestep_s;
   steps_per_tick_ = static_cast<int>(std::llround(ratio));
   require(steps_per_tick_ >= 1 && std::fabs(ratio - steps_per_tick_) < 1e-9,
@@ -93,7 +94,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   const MotorParams& mot = config.motor;
   lag_factor_ = mot.lag_tau_s > 0.0 ? -std::expm1(-config.tick_s / mot.lag_tau_s) : 1.0;
 
-  const GroundGrid ground = ground_grid(config.terrain, p, initial_contact_x_m);
+  const GroundGrid ground = ground_grid(config.terrain, p, config.robot.track_m, initial_contact_x_m);
   Mj& mj = *mj_;
   mj.m = compile(mjcf_model(config, ground));
   mjModel* m = mj.m;
@@ -237,7 +238,7 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
   pose_.roll_rad = std::atan2(-ez_l, ez_up);
   pose_.droll_radps = w[0];
   pose_.dyaw_radps = w[2];
-  const double half = 0.5 * config_.mujoco.track_width_m;
+  const double half = 0.5 * config_.robot.track_m;
   pose_.wheel_z_m = {q[2] + R[7] * half, q[2] - R[7] * half};
 
   kin_.x_m = q[0];
@@ -311,6 +312,7 @@ MujocoPlant::BodyInertia MujocoPlant::body(const char* name) const {
   for (int i = 0; i < 3; ++i) {
     out.com_m[static_cast<std::size_t>(i)] = m->body_ipos[3 * b + i];
     out.inertia[static_cast<std::size_t>(i)] = m->body_inertia[3 * b + i];
+    out.pos_m[static_cast<std::size_t>(i)] = m->body_pos[3 * b + i];
   }
   return out;
 }

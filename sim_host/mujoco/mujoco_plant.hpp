@@ -58,6 +58,7 @@ class MujocoPlant final : public SimPlant {
     double mass_kg;
     std::array<double, 3> com_m;
     std::array<double, 3> inertia;
+    std::array<double, 3> pos_m;  // the body's frame in its parent's
   };
   BodyInertia body(const char* name) const;
   // MuJoCo's own IMU sensors at the site (gyro rad/s, accelerometer m/s^2, body axes), as

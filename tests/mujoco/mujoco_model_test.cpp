@@ -8,6 +8,8 @@ TEST_CASE("GIVEN the paper's robot WHEN compiled to MuJoCo THEN masses, centre o
   PlantConfig c;
   c.model = DynamicsModel::kMujoco;
   c.robot.m_b = 27.5;  // not the default, so a hard-coded model would fail
+  c.robot.I_bz = 0.71;
+  c.robot.track_m = 0.55;
   const MujocoPlant plant(c, 0.0, PlantState{});
   const auto body = plant.body("chassis");
   CHECK(body.mass_kg == doctest::Approx(27.5).epsilon(1e-12));
@@ -15,7 +17,10 @@ TEST_CASE("GIVEN the paper's robot WHEN compiled to MuJoCo THEN masses, centre o
   CHECK(body.com_m[2] == doctest::Approx(c.robot.l_c).epsilon(1e-12));
   CHECK(body.inertia[1] == doctest::Approx(c.robot.I_b).epsilon(1e-12));
   CHECK(body.inertia[0] == doctest::Approx(c.mujoco.body_roll_inertia).epsilon(1e-12));
-  CHECK(body.inertia[2] == doctest::Approx(c.mujoco.body_yaw_inertia).epsilon(1e-12));
+  CHECK(body.inertia[2] == doctest::Approx(c.robot.I_bz).epsilon(1e-12));
+  // the wheels on hinges at the robot's track
+  CHECK(plant.body("wheel_left").pos_m[1] == doctest::Approx(0.5 * c.robot.track_m).epsilon(1e-12));
+  CHECK(plant.body("wheel_right").pos_m[1] == doctest::Approx(-0.5 * c.robot.track_m).epsilon(1e-12));
   for (const char* w : {"wheel_left", "wheel_right"}) {
     const auto wheel = plant.body(w);
     CHECK(wheel.mass_kg == doctest::Approx(0.5 * c.robot.m_w).epsilon(1e-12));
