@@ -10,10 +10,10 @@
 // Slipping while |wheel yaw rate - gyro yaw rate| > threshold_radps, and for hold_s after the
 // last such tick: an unloaded wheel touches down and lifts again within a few ticks, and its
 // speed swings back through agreement on the way. 0.15 rad/s is a 0.7 rad/s difference of
-// the wheel rates (0.075 m/s at the rims); in a turn the wheel and gyro rates agree to about
-// 8 % of the rate (the MuJoCo model's track is 0.46 m, the firmware's 0.5 m: 0.024 rad/s at
-// 0.3 rad/s). The ControlLoop holds the slope EKF and the WheelDisturbanceObserver while
-// slipping: both read the loaded wheels' equation.
+// the wheel rates (0.075 m/s at the rims); in a turn the wheel and gyro rates agree to the
+// accuracy of the robot's track (a track 8 % off reads 8 % of the turn rate: 0.024 rad/s at
+// 0.3 rad/s, so a turn beyond ~2 rad/s would read as slip). The ControlLoop holds the slope
+// EKF and the WheelDisturbanceObserver while slipping: both read the loaded wheels' equation.
 
 namespace twip {
 
