@@ -103,15 +103,7 @@ OperatorTimeline load_operator_script(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  toml::table doc;
-  try {
-    doc = toml::parse(text.str(), path);
-  } catch (const toml::parse_error& e) {
-    std::string what(e.description());
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    throw ScenarioError(path + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " + what);
-  }
+  const toml::table doc = parse_toml(text.str(), path);
   TomlFields root(path, "", doc);
   if (root.node("command") == nullptr) throw ScenarioError(path + ":1: key 'command': missing (a script is [[command]] entries)");
   OperatorTimeline t = read_operator_timeline(root);

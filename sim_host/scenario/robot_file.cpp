@@ -146,13 +146,7 @@ std::string config_rejection(const config::FirmwareConfig& c) {
 }
 
 RobotFile parse_robot_file(std::string_view text, const std::string& file) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.source().begin.line) +
-                        ": malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table doc = parse_toml(text, file);
   RobotFile out;
   out.path = file;
   config::FirmwareConfig& c = out.config;

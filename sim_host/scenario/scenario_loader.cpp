@@ -96,13 +96,7 @@ void use_robot_file(Scenario& s, const RobotFile& file) {
 }
 
 Scenario parse_scenario(std::string_view text, const std::string& file) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.source().begin.line) +
-                        ": malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table doc = parse_toml(text, file);
 
   Scenario s;
   s.path = file;

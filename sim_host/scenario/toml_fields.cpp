@@ -30,6 +30,15 @@ std::string expected(const char* what, const toml::node& got) {
 
 }  // namespace
 
+toml::table parse_toml(std::string_view text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.source().begin.line) +
+                        ": malformed TOML: " + std::string(e.description()));
+  }
+}
+
 void fail_at(const std::string& file, const toml::node* at, std::string_view key, std::string_view reason) {
   const uint32_t line = at ? at->source().begin.line : 0;
   throw ScenarioError(file + ":" + std::to_string(line == 0 ? 1 : line) + ": key '" + std::string(key) +

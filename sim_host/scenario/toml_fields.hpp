@@ -19,6 +19,9 @@ enum class Bound { kFinite, kPositive, kNonNegative };
 [[noreturn]] void fail_at(const std::string& file, const toml::node* at, std::string_view key,
                           std::string_view reason);
 
+// The document `text` of `file`, or a ScenarioError "FILE:LINE: malformed TOML: ...".
+toml::table parse_toml(std::string_view text, const std::string& file);
+
 // The value of a number node (integer or float), or a ScenarioError naming `key`.
 double number_value(const std::string& file, const toml::node& node, std::string_view key, Bound bound);
 

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "sim_host/scenario/scenario_error.hpp"
-#include "sim_host/scenario/one_line.hpp"
 #include "sim_host/scenario/toml_fields.hpp"
 
 namespace twip::sim {
@@ -138,13 +137,7 @@ void read_faults(TomlFields& f, SweepSpec& s) {
 }  // namespace
 
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& file) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.source().begin.line) +
-                        ": malformed TOML: " + one_line(std::string(e.description())));
-  }
+  const toml::table doc = parse_toml(text, file);
   SweepSpec s;
   s.path = file;
   TomlFields root(file, "", doc);
