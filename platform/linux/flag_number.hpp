@@ -1,13 +1,32 @@
 #pragma once
-// A flag's numeric value, for the Linux programs' flag parsers: the whole text must be a
-// finite number, else the program's own usage error names the flag and the text.
+// A flag's value, for the Linux programs' flag parsers: the word after the flag, a file name
+// (never empty), or a number (the whole text must be a finite number); otherwise the
+// program's own usage error names the flag and the text.
 
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace twip::platform {
+
+// args[i] is a flag: its value is args[i + 1], and i moves onto it; else "FLAG: needs a value".
+template <typename UsageError>
+const std::string& flag_value(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 1 >= args.size()) throw UsageError(args[i] + ": needs a value");
+  return args[++i];
+}
+
+// flag_value naming a file: an empty name is a mistake (an unset shell variable), not "no file".
+template <typename UsageError>
+const std::string& flag_file(const std::vector<std::string>& args, std::size_t& i) {
+  const std::string& flag = args[i];
+  const std::string& v = flag_value<UsageError>(args, i);
+  if (v.empty()) throw UsageError(flag + ": needs a file name, got an empty one");
+  return v;
+}
 
 template <typename UsageError>
 double flag_number(const std::string& flag, const std::string& text) {

@@ -42,16 +42,8 @@ PlantArgs parse_plant_args(const std::vector<std::string>& args) {
   PlantArgs a;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& f = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw PlantUsageError(f + ": needs a value");
-      return args[++i];
-    };
-    // A file flag given an empty name is a mistake (an unset shell variable), not "no file".
-    const auto file_value = [&]() -> const std::string& {
-      const std::string& v = value();
-      if (v.empty()) throw PlantUsageError(f + ": needs a file name, got an empty one");
-      return v;
-    };
+    const auto value = [&]() -> const std::string& { return platform::flag_value<PlantUsageError>(args, i); };
+    const auto file_value = [&]() -> const std::string& { return platform::flag_file<PlantUsageError>(args, i); };
     if (f == "--help" || f == "-h") {
       a.help = true;
     } else if (f == "--scenario") {

@@ -24,10 +24,7 @@ ParamArgs parse_param_args(const std::vector<std::string>& args) {
   std::vector<std::string> words;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& f = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw ParamUsageError(f + ": needs a value");
-      return args[++i];
-    };
+    const auto value = [&]() -> const std::string& { return flag_value<ParamUsageError>(args, i); };
     if (f == "--help" || f == "-h") {
       a.help = true;
     } else if (f == "--bus") {

@@ -26,10 +26,7 @@ TeleopArgs parse_teleop_args(const std::vector<std::string>& args) {
   bool script = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& f = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw TeleopUsageError(f + ": needs a value");
-      return args[++i];
-    };
+    const auto value = [&]() -> const std::string& { return flag_value<TeleopUsageError>(args, i); };
     const auto positive = [&](double hi) {
       const double v = flag_number<TeleopUsageError>(f, value());
       if (!(v > 0.0 && v <= hi)) throw TeleopUsageError(f + ": expected a value in (0, " + std::to_string(hi) + "]");
