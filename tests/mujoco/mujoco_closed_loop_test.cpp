@@ -20,10 +20,8 @@ struct Errors {
   double rms_pos_m;
 };
 
-Errors run(DynamicsModel model) {
-  Scenario s = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
-  s.controller = twip::ControllerKind::kLqrEpe;
-  s.plant.model = model;
+// Whether `s` fell, and its RMS position error after 2 s.
+Errors errors_of(const Scenario& s) {
   double sum = 0.0;
   int n = 0;
   const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
@@ -32,6 +30,13 @@ Errors run(DynamicsModel model) {
     ++n;
   });
   return {r.fell, std::sqrt(sum / n)};
+}
+
+Errors run(DynamicsModel model) {
+  Scenario s = load_scenario(TWIP_SCENARIO_DIR "/slope-updown.toml");
+  s.controller = twip::ControllerKind::kLqrEpe;
+  s.plant.model = model;
+  return errors_of(s);
 }
 
 }  // namespace
@@ -102,14 +107,7 @@ Errors run_3d(const char* file, twip::ControllerKind kind, uint64_t seed = 1) {
   Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/") + file);
   s.controller = kind;
   s.run.seed = seed;
-  double sum = 0.0;
-  int n = 0;
-  const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
-    if (row.t_s < 2.0) return;
-    sum += (row.pos_m - row.pos_ref_m) * (row.pos_m - row.pos_ref_m);
-    ++n;
-  });
-  return {r.fell, std::sqrt(sum / n)};
+  return errors_of(s);
 }
 
 }  // namespace
