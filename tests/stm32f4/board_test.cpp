@@ -149,12 +149,11 @@ TEST_CASE("GIVEN the board's composition on fake registers WHEN powered up, arme
   CHECK(regs.watchdog.KR == iwdg::kKeyReload);
 }
 
-TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed over CAN THEN it never balances and reports the bad part") {
-  FakeRegs regs;
-  app::FirmwareAppParams bad = board_app_params();
-  bad.loop.supervisor.disarm_hold_s = -1.0f;
-  Board board(regs.board(), bad);
-  CHECK(std::string(board.app.config_error()) == "loop");
+namespace {
+
+// 200 ticks of drivers reporting and arm presses: the motors never enable, the fault is a
+// refused configuration on every tick.
+void never_balances_when_armed(FakeRegs& regs, Board& board) {
   uint32_t updates = 0;
   for (uint8_t n = 0; n < 200; ++n) {
     drivers_report(regs, board, updates);
@@ -165,6 +164,17 @@ TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed
     REQUIRE_FALSE(out.actuator.enable);
     REQUIRE(out.telemetry.fault == FaultCode::kConfigInvalid);
   }
+}
+
+}  // namespace
+
+TEST_CASE("GIVEN the board built with parameters that fail validation WHEN armed over CAN THEN it never balances and reports the bad part") {
+  FakeRegs regs;
+  app::FirmwareAppParams bad = board_app_params();
+  bad.loop.supervisor.disarm_hold_s = -1.0f;
+  Board board(regs.board(), bad);
+  CHECK(std::string(board.app.config_error()) == "loop");
+  never_balances_when_armed(regs, board);
 }
 
 TEST_CASE("GIVEN the board's default parameters WHEN built THEN they are the compiled-in robot header's, accepted whole") {
@@ -180,16 +190,7 @@ TEST_CASE("GIVEN a robot header the firmware refuses WHEN the board is armed ove
   bad.build_config_error = "gains.c2";  // what config::compiled_config reports for a refused header
   Board board(regs.board(), bad);
   CHECK(std::string(board.app.config_error()) == "build_config");
-  uint32_t updates = 0;
-  for (uint8_t n = 0; n < 200; ++n) {
-    drivers_report(regs, board, updates);
-    const hal::CanFrame f = drive_frame(static_cast<uint8_t>(n % 16),
-                                        n % 2 ? protocol::OperatorRequest::kArm : protocol::OperatorRequest::kNone);
-    deliver(regs, board, f);
-    const ControlOutput out = board.tick(++updates);
-    REQUIRE_FALSE(out.actuator.enable);
-    REQUIRE(out.telemetry.fault == FaultCode::kConfigInvalid);
-  }
+  never_balances_when_armed(regs, board);
 }
 
 TEST_CASE("GIVEN the board's own BMI088 driver on a SPI block that reads zeros WHEN powered up and armed THEN the "
