@@ -27,6 +27,26 @@ ImuModel::Params ideal() {
 constexpr double kHalfAccelLsb = 0.5 * static_cast<double>(kAccelLsbMps2);
 constexpr double kHalfGyroLsb = 0.5 * static_cast<double>(kGyroLsbRadps);
 
+// A sensor 0.30 m up and 0.04 m ahead of the body axis, the body at 0.2 rad turning at 2 rad/s
+// and accelerating at 5 rad/s^2, the axle accelerating (1.5, -0.7) m/s^2.
+struct LeverArmCase {
+  ImuModel::Params params;
+  PlantState state;
+  PlantKinematics kin;
+};
+
+LeverArmCase lever_arm_case() {
+  LeverArmCase c{ideal(), PlantState{}, PlantKinematics{}};
+  c.params.mount_along_m = 0.30;
+  c.params.mount_forward_m = 0.04;
+  c.state.theta_b = 0.2;
+  c.state.dtheta_b = 2.0;
+  c.kin.ddtheta_b_radps2 = 5.0;
+  c.kin.axle_accel_x_mps2 = 1.5;
+  c.kin.axle_accel_z_mps2 = -0.7;
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("accelerometer reads +g on z when upright at rest") {
@@ -59,17 +79,10 @@ TEST_CASE("accelerometer reads -g sin(theta_b) on x and g cos(theta_b) on z when
 TEST_CASE("accelerometer feels its mount point's own acceleration, not only gravity") {
   // GIVEN a sensor 0.30 m up and 0.04 m ahead of the body axis, body at 0.2 rad turning at
   // 2 rad/s and accelerating at 5 rad/s^2, axle accelerating (1.5, -0.7) m/s^2
-  ImuModel::Params p = ideal();
-  p.mount_along_m = 0.30;
-  p.mount_forward_m = 0.04;
-  ImuModel imu(p, 1);
-  PlantState st;
-  st.theta_b = 0.2;
-  st.dtheta_b = 2.0;
-  PlantKinematics k;
-  k.ddtheta_b_radps2 = 5.0;
-  k.axle_accel_x_mps2 = 1.5;
-  k.axle_accel_z_mps2 = -0.7;
+  const LeverArmCase lc = lever_arm_case();
+  const PlantState& st = lc.state;
+  const PlantKinematics& k = lc.kin;
+  ImuModel imu(lc.params, 1);
   // WHEN it is sampled
   const auto s = imu.update(st, k);
   // THEN it reads the rigid-body acceleration of that point minus gravity, in body axes,
@@ -181,17 +194,10 @@ TEST_CASE("a 3D plant's body motion at roll 0 reads as the same planar motion do
   // at 2 rad/s and 5 rad/s^2, axle accelerating (1.5, -0.7) m/s^2), and the same motion as a
   // 3D plant reports it: body rate (0, 2, 0), its change (0, 5, 0) and the axle's specific
   // force R^T (a + g z) on the pitched axes (x = (cos th, -sin th), z = (sin th, cos th))
-  ImuModel::Params p = ideal();
-  p.mount_along_m = 0.30;
-  p.mount_forward_m = 0.04;
-  ImuModel planar(p, 1), spatial(p, 1);
-  PlantState st;
-  st.theta_b = 0.2;
-  st.dtheta_b = 2.0;
-  PlantKinematics k;
-  k.ddtheta_b_radps2 = 5.0;
-  k.axle_accel_x_mps2 = 1.5;
-  k.axle_accel_z_mps2 = -0.7;
+  const LeverArmCase lc = lever_arm_case();
+  const PlantState& st = lc.state;
+  const PlantKinematics& k = lc.kin;
+  ImuModel planar(lc.params, 1), spatial(lc.params, 1);
   twip::sim::BodyMotion b;
   b.rate_radps = {0.0, 2.0, 0.0};
   b.rate_accel_radps2 = {0.0, 5.0, 0.0};
