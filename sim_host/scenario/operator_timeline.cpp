@@ -1,11 +1,9 @@
 #include "sim_host/scenario/operator_timeline.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "sim_host/scenario/scenario_error.hpp"
+#include "sim_host/scenario/toml_fields.hpp"
 
 namespace twip::sim {
 
@@ -98,12 +96,7 @@ OperatorTimeline read_operator_timeline(TomlFields& root) {
 }
 
 OperatorTimeline load_operator_script(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ScenarioError(path + ": cannot open script file (no such file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const toml::table doc = parse_toml(text.str(), path);
+  const toml::table doc = parse_toml(read_input_file(path, "script"), path);
   TomlFields root(path, "", doc);
   if (root.node("command") == nullptr) throw ScenarioError(path + ":1: key 'command': missing (a script is [[command]] entries)");
   OperatorTimeline t = read_operator_timeline(root);

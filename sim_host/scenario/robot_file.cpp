@@ -2,9 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -14,6 +11,7 @@
 #include "sim_host/scenario/controller_choice.hpp"
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
+#include "sim_host/scenario/toml_fields.hpp"
 #include "sim_host/tools/lqr_design/lqr_design.hpp"
 
 namespace twip::sim {
@@ -205,13 +203,7 @@ RobotFile parse_robot_file(std::string_view text, const std::string& file) {
 }
 
 RobotFile load_robot_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ScenarioError(path + ": cannot open robot file (no such file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in.is_open()) throw ScenarioError(path + ": cannot read robot file");
-  return parse_robot_file(text.str(), path);
+  return parse_robot_file(read_input_file(path, "robot"), path);
 }
 
 }  // namespace twip::sim

@@ -2,15 +2,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 #include "firmware/control/reference_generator.hpp"
 #include "sim_host/plant/terrain.hpp"
 #include "sim_host/scenario/physical_envelope.hpp"
 #include "sim_host/scenario/scenario_sections.hpp"
+#include "sim_host/scenario/toml_fields.hpp"
 
 namespace twip::sim {
 
@@ -174,14 +173,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw ScenarioError(path + ": cannot open scenario file (no such file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in.is_open()) throw ScenarioError(path + ": cannot read scenario file");
-  return parse_scenario(text.str(), path);
+  return parse_scenario(read_input_file(path, "scenario"), path);
 }
 
 }  // namespace twip::sim

@@ -1,6 +1,9 @@
 #include "sim_host/scenario/toml_fields.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim_host/scenario/scenario_error.hpp"
 
@@ -29,6 +32,17 @@ std::string expected(const char* what, const toml::node& got) {
 }
 
 }  // namespace
+
+std::string read_input_file(const std::string& path, std::string_view what) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ScenarioError(path + ": cannot open " + std::string(what) + " file (no such file)");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.is_open()) throw ScenarioError(path + ": cannot read " + std::string(what) + " file");
+  return text.str();
+}
 
 toml::table parse_toml(std::string_view text, const std::string& file) {
   try {

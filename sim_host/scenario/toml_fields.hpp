@@ -19,6 +19,10 @@ enum class Bound { kFinite, kPositive, kNonNegative };
 [[noreturn]] void fail_at(const std::string& file, const toml::node* at, std::string_view key,
                           std::string_view reason);
 
+// The whole text of the input file `path`, or a ScenarioError "PATH: cannot open WHAT file (no
+// such file)" / "PATH: cannot read WHAT file" (`what`: "scenario", "robot", ...).
+std::string read_input_file(const std::string& path, std::string_view what);
+
 // The document `text` of `file`, or a ScenarioError "FILE:LINE: malformed TOML: ...".
 toml::table parse_toml(std::string_view text, const std::string& file);
 

@@ -1,10 +1,7 @@
 #include "sim_host/sweep/sweep_spec.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "sim_host/scenario/scenario_error.hpp"
 #include "sim_host/scenario/toml_fields.hpp"
@@ -158,13 +155,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file) {
 }
 
 SweepSpec load_sweep_spec(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ScenarioError(path + ": cannot open sweep file (no such file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in.is_open()) throw ScenarioError(path + ": cannot read sweep file");
-  return parse_sweep_spec(text.str(), path);
+  return parse_sweep_spec(read_input_file(path, "sweep"), path);
 }
 
 }  // namespace twip::sim
