@@ -31,7 +31,7 @@ struct ControllerInput {
 
 enum class ControllerStatus : uint8_t {
   kOk = 0,
-  kModelGuarded = 1,  // SMC: |c g-hat| fell below its floor, the floor was used (eq 18)
+  kModelGuarded = 1,  // SMC: c2 would leave |c g-hat| below its floor: c2 raised (eq 18)
   kUnknownKind = 2,   // no controller of the requested kind: torque is zero
 };
 

@@ -122,8 +122,8 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
       if (m->model_guard_fraction > 0.0)
         out += "- `" + m->controller + "`: its model inversion (eq 18) was guarded on " +
                fmt("%.2f", 100.0 * m->model_guard_fraction) +
-               " % of the ticks: with c2 = 6, c g-hat crosses zero at |theta_b + alpha| = 45.3 deg, and there the "
-               "law runs on the floor value of c g-hat instead of the model.\n";
+               " % of the ticks: with c2 = 6, c g-hat crosses zero at |theta_b + alpha| = 45.3 deg, so past "
+               "39.2 deg (20 % of its upright value) the law raises c2 to hold it there.\n";
     out += "- RMS slope-estimate error (the EKF runs under every controller): " +
            ranking(here, &RunMetrics::rms_slope_err_rad, kDegPerRad, "deg") + ".\n\n";
   }

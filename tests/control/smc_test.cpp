@@ -145,6 +145,79 @@ TEST_CASE("near the c g-hat singularity (|theta_b + alpha| ~ 45 deg) the divisio
   CHECK(SmcEpe{kRobot, SmcEpe::Params{}}.update(in).status == ControllerStatus::kOk);
 }
 
+namespace {
+
+// paper-sine's steepest descent and the lean it needs: |theta_b + alpha| = 48.1 deg, past
+// the 45.3 deg where c2 = 6 makes c g-hat change sign.
+constexpr double kDescent = -33.6 * M_PI / 180.0;
+
+ControllerInput on_descent(double th_b, float dth_b, float dth_w) {
+  ControllerInput in = state(static_cast<float>(th_b), dth_b, 4.0f, dth_w);
+  in.pos_ref_m = 4.0f * kR;
+  in.alpha_hat_rad = static_cast<float>(kDescent);
+  return in;
+}
+
+double equilibrium_lean(double alpha) {
+  const auto m = twip::InertiaTerms::from(kRobot);
+  return std::asin(m.n22 * std::sin(alpha) / m.n12);  // eq (10)/(27): -14.5 deg
+}
+
+}  // namespace
+
+TEST_CASE("past the fixed surface's c g-hat singularity the law still steers s (c2 raised)") {
+  const SmcEpe epe{kRobot, SmcEpe::Params{}};
+  const double th_eq = equilibrium_lean(kDescent);
+  const double rho = 5.0;
+  const double phi = 0.5;
+  // GIVEN SmcEpe on the 33.6 deg descent at tilt 48 deg, moving, inside and outside the layer
+  const ControllerInput cases[] = {on_descent(th_eq + 0.01, 0.05f, -0.3f), on_descent(th_eq - 0.02, -0.4f, 1.5f),
+                                   on_descent(th_eq + 0.05, 0.2f, -1.0f)};
+  for (ControllerInput in : cases) {
+    in.theta_b_eq_rad = static_cast<float>(th_eq);
+    // WHEN the law runs and its torque drives eq (1)-(2) for +-h
+    const auto out = epe.update(in);
+    const Eigen::Vector4d x(in.theta_b_rad, in.dtheta_b_radps, in.theta_w_rad, in.dtheta_w_radps);
+    const Eigen::Vector4d xdot = twip::test::direct_xdot(kRobot.as<double>(), x, kDescent, out.tau_nm);
+    const double h = 1e-3;
+    auto surface_at = [&](const Eigen::Vector4d& y) {
+      ControllerInput moved = in;
+      moved.theta_b_rad = static_cast<float>(y(0));
+      moved.dtheta_b_radps = static_cast<float>(y(1));
+      moved.theta_w_rad = static_cast<float>(y(2));
+      moved.dtheta_w_radps = static_cast<float>(y(3));
+      return static_cast<double>(epe.update(moved).surface);
+    };
+    const double s_dot = (surface_at(x + h * xdot) - surface_at(x - h * xdot)) / (2.0 * h);
+    // THEN the surface the law reports moves at the commanded -rho sat(s/phi) (with c2 = 6 and
+    // c g-hat floored it moved the wrong way), and the status says the surface was changed
+    const double sat = std::fmax(-1.0, std::fmin(1.0, out.surface / phi));
+    CHECK(s_dot == doctest::Approx(-rho * sat).scale(1.0).epsilon(1e-3));
+    CHECK(out.status == ControllerStatus::kModelGuarded);
+  }
+}
+
+TEST_CASE("at the equilibrium lean of a 33.6 deg descent SmcEpe holds the robot and is stable there") {
+  const SmcEpe epe{kRobot, SmcEpe::Params{}};
+  const double th_eq = equilibrium_lean(kDescent);
+  auto closed_loop = [&](const Eigen::Vector4d& dx) {
+    ControllerInput in = on_descent(th_eq + dx(0), static_cast<float>(dx(1)), static_cast<float>(dx(3)));
+    in.theta_w_rad = static_cast<float>(4.0 + dx(2));
+    in.theta_b_eq_rad = static_cast<float>(th_eq);
+    const Eigen::Vector4d x(th_eq + dx(0), dx(1), 4.0 + dx(2), dx(3));
+    return twip::test::direct_xdot(kRobot.as<double>(), x, kDescent, epe.update(in).tau_nm);
+  };
+  // GIVEN the robot at rest at its equilibrium lean, tilt 48.1 deg from the ground normal
+  // WHEN SmcEpe runs there THEN its torque leaves the true system at rest (c2 = 6 with c g-hat
+  // floored left 92 rad/s^2)
+  const Eigen::Vector4d rest = closed_loop(Eigen::Vector4d::Zero());
+  CHECK(rest(1) == doctest::Approx(0.0).scale(1.0).epsilon(1e-3));
+  CHECK(rest(3) == doctest::Approx(0.0).scale(1.0).epsilon(1e-3));
+  // AND the closed loop linearised there is stable: -27.9, -10 (rho / phi), -7.7, -0.54 1/s
+  const Eigen::Vector4cd eig = twip::test::jacobian_at_rest(closed_loop, 1e-4).eigenvalues();
+  for (int i = 0; i < 4; ++i) CHECK(eig(i).real() < -0.4);
+}
+
 TEST_CASE("bad Smc parameters are named by validate()") {
   CHECK(Smc::Params{}.validate(kRobot) == nullptr);
   CHECK(SmcEpe::Params{}.validate(kRobot) == nullptr);
