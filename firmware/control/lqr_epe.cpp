@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/control/state_feedback_check.hpp"
+#include "firmware/loop/ticks.hpp"
 
 namespace twip {
 
@@ -22,11 +23,18 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   // Around the lean the feedback is gain with the position term scaled by k_p.
   if (!check_state_feedback(robot, {gain[0], gain[1], position_gain_scale * gain[2], gain[3]}).stable) return "gain";
   if (trim.validate() != nullptr) return "trim";
+  if (lead.validate() != nullptr || lead.dt_s != trim.dt_s) return "lead";
+  if (!(adapt_after_s >= 0.0f && adapt_after_s <= 60.0f)) return "adapt_after_s";
   return nullptr;
 }
 
 LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
-    : p_(params), r_m_(robot.r), n12_(InertiaTerms::from(robot).n12), trim_(params.trim) {}
+    : p_(params),
+      r_m_(robot.r),
+      n12_(InertiaTerms::from(robot).n12),
+      trim_(params.trim),
+      lead_(params.lead),
+      adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)) {}
 
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
@@ -35,7 +43,13 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
   // plus the attitude estimate's offset, which the trim learns
   const float theta_eq = std::asin(clamp(d / n12_, s_max));
-  const float theta_ref = theta_eq + trim_.update(in.theta_b_rad - theta_eq, in.saturated);
+  // The lead is held for the first adapt_ticks_ ticks after the release; the scale learns from
+  // the last of them on.
+  if (ticks_ <= adapt_ticks_) ++ticks_;
+  const float theta_scaled = theta_eq * (1.0f + trim_.scale());
+  const float lead = lead_.update(theta_scaled, ticks_ <= adapt_ticks_);
+  const float offset = trim_.update(in.theta_b_rad, theta_eq, in.saturated, ticks_ >= adapt_ticks_);
+  const float theta_ref = theta_scaled + lead + offset;
   const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;
   out.tau_nm = d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -

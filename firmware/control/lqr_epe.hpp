@@ -10,8 +10,10 @@
 //                                                        // the WheelDisturbanceObserver
 //
 // Law, with d = input.wheel_disturbance_nm (n22 sin(alpha) on steady ground):
-//   theta_b_ref = asin(d / n12) + trim                     equilibrium lean, eq (10) with d,
-//                                                          plus LeanTrim (lean_trim.hpp)
+//   theta_eq = asin(d / n12)                               equilibrium lean, eq (10) with d
+//   theta_b_ref = (1 + scale) theta_eq + lead + trim       LeanTrim's scale and offset
+//                                                          (lean_trim.hpp), LeanLead's lead of
+//                                                          the scaled lean (lean_lead.hpp)
 //   e_p = clamp(pos_ref - r theta_w, +-position_error_limit_m)
 //   tau = d + k1 (th_b - th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
 // i.e. the slope torque fed forward, the body leaned for it, and the LQR gains (lqr_gains.hpp)
@@ -27,10 +29,18 @@
 //   spends by never recovering it (LQR keeps the deficit as its slope offset).
 // - the lean trim: with the position term bounded, a false vertical (an accelerometer x
 //   offset of 0.3 m/s^2) drove the robot away at every seed; the trim learns that lean.
+// - the lean lead and the lean scale (from 2026-12-22): RMS position error, seeds 1-8, paper-sine
+//   / piecewise / updown 0.145 / 0.066 / 0.049 -> 0.088 / 0.054 / 0.039 m; the 1000-case sweep's
+//   p95 0.172 -> 0.103 m. Both act only adapt_after_s after a release: with the lead from
+//   0.3 s, two heavier-than-model bodies released beside a steep valley fell at 2.8 and 3.9 s
+//   (sweep seed 1, cases 239 and 351), and a lead on the observer's first 55 ms (d_hat rising
+//   from 0 to the slope's torque) kicked a robot released on a 30 deg slope over.
 
 #include <array>
+#include <cstdint>
 
 #include "firmware/control/controller_io.hpp"
+#include "firmware/control/lean_lead.hpp"
 #include "firmware/control/lean_trim.hpp"
 #include "firmware/control/lqr_gains.hpp"
 #include "firmware/model/robot_params.hpp"
@@ -45,23 +55,34 @@ class LqrEpe {
     float position_gain_scale = 0.8f;     // -, k_p: the position gain is k_p * gain[2]
     float position_error_limit_m = 0.045f;  // m, |e_p| clip: bounds the catch-up speed
     float lean_max_rad = 0.6f;            // rad, |theta_b_ref| clamp (34 deg)
-    LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass)
+    LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass) and scale
+    LeanLead::Params lead{};              // the lean ahead of a changing equilibrium (its dt_s = trim's)
+    float adapt_after_s = 2.0f;           // s after a release before the lead acts and the scale learns
 
     // nullptr, or "robot", or the first bad field ("gain": the feedback with k_p does not
-    // stabilise `robot`).
+    // stabilise `robot`; "lead" also when its dt_s is not the trim's).
     const char* validate(const RobotParams& robot) const;
   };
 
   LqrEpe(const RobotParams& robot, const Params& params);
-  void reset() { trim_.reset(); }  // at each release; the observer belongs to the ControlLoop
+  // At each release; the observer belongs to the ControlLoop.
+  void reset() {
+    trim_.reset();
+    lead_.reset();
+    ticks_ = 0;
+  }
   ControllerOutput update(const ControllerInput& in);
   float trim_rad() const { return trim_.trim_rad(); }
+  float lean_scale() const { return trim_.scale(); }
 
  private:
   Params p_;
   float r_m_;  // m, wheel radius
   float n12_;
   LeanTrim trim_;
+  LeanLead lead_;
+  uint32_t adapt_ticks_;  // adapt_after_s in ticks
+  uint32_t ticks_ = 0;    // since the release, counted up to adapt_ticks_ + 1
 };
 
 }  // namespace twip

@@ -87,3 +87,49 @@ TEST_CASE("GIVEN the pitch estimate reads 31 mrad more than the ground's equilib
   lqr_epe.reset();
   CHECK(lqr_epe.trim_rad() == 0.0f);
 }
+
+TEST_CASE("GIVEN a robot at the equilibrium of a steepening slope WHEN released THEN its lean reference is the "
+          "equilibrium for adapt_after_s, and after that leans ahead of it by lead_s times its rate") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  LqrEpe lqr_epe{robot, p};
+  const float rate_radps = 0.05f;  // the equilibrium lean rises at 0.05 rad/s (2.9 deg/s)
+  float worst_held = 0.0f;
+  twip::ControllerOutput out;
+  float theta_eq = 0.0f;
+  const int ticks = static_cast<int>(3.0f / p.trim.dt_s);
+  for (int k = 1; k <= ticks; ++k) {
+    theta_eq = rate_radps * static_cast<float>(k) * p.trim.dt_s;
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+    in.theta_b_rad = theta_eq;  // the body sits on it: no trim, no scale to learn
+    out = lqr_epe.update(in);
+    if (static_cast<float>(k) * p.trim.dt_s < p.adapt_after_s)
+      worst_held = std::fmax(worst_held, std::fabs(out.theta_b_ref_rad - theta_eq));
+  }
+  CHECK(worst_held < 1e-5f);
+  CHECK(out.theta_b_ref_rad - theta_eq == doctest::Approx(p.lead.lead_s * rate_radps).epsilon(0.03));
+  CHECK(lqr_epe.lean_scale() == doctest::Approx(0.0f).epsilon(1e-4));
+  // AND a release holds the lead again
+  lqr_epe.reset();
+  ControllerInput in;
+  in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+  in.theta_b_rad = theta_eq;
+  CHECK(lqr_epe.update(in).theta_b_ref_rad == doctest::Approx(theta_eq).epsilon(1e-5));
+}
+
+TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
+  const RobotParams robot;
+  LqrEpe::Params p;
+  p.lead.dt_s = 0.002f;  // not the trim's tick
+  CHECK(std::string(p.validate(robot)) == "lead");
+  p = LqrEpe::Params{};
+  p.lead.max_lead_rad = 1.0f;
+  CHECK(std::string(p.validate(robot)) == "lead");
+  p = LqrEpe::Params{};
+  p.adapt_after_s = -1.0f;
+  CHECK(std::string(p.validate(robot)) == "adapt_after_s");
+  p.adapt_after_s = NAN;
+  CHECK(std::string(p.validate(robot)) == "adapt_after_s");
+}

@@ -171,12 +171,14 @@ TEST_CASE("the paper's law, smc-epe, beats lqr and smc on RMS position error on 
   }
 }
 
-TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and the up-down ramps, lqr-epe on the "
-          "piecewise ground; lqr-epe with less torque variation than smc-epe everywhere") {
-  // Seeds 1-8 (README): with the slope EKF's curvature state the paper's law leads where the
-  // slope estimate is good (paper-sine 0.103-0.105 m against lqr-epe's 0.145); on the
-  // piecewise ground, where no causal estimator follows the corners, lqr-epe's own
-  // wheel-torque observer leads (0.066-0.067 against 0.074-0.077 m).
+TEST_CASE("the best mode on every study is lqr-epe, with less torque variation than smc-epe; on the sines it also "
+          "has the lowest velocity error, on the ramps and corners it pays for its lean lead in velocity") {
+  // Seed 1 (README): with the lean lead and the lean scale (2026-12-22) lqr-epe's RMS position
+  // error is 0.090 / 0.056 / 0.040 / 0.086 m on paper-sine / piecewise / updown / turn-sine,
+  // against smc-epe's 0.095 / 0.075 / 0.044 / 0.095 (before the lead lqr-epe had 0.145 on
+  // paper-sine and smc-epe led there and on the ramps). Its RMS velocity error on the sines is
+  // 0.049 against smc-epe's 0.073; on the piecewise ground and the ramps it is 1.07x and 1.25x
+  // LQR's (0.095 / 0.096 against 0.089 / 0.077 m/s), where it used to tie LQR's.
   for (const std::string& sc : kScenarios) {
     INFO(sc);
     const RunMetrics& plus = run_of(sc, "lqr-epe");
@@ -186,20 +188,15 @@ TEST_CASE("the best mode per study: smc-epe (the paper's law) on the sines and t
     CHECK(plus.torque_tv_nmps < epe.torque_tv_nmps);
     CHECK(plus.rms_pos_err_m < lqr.rms_pos_err_m);
     CHECK(plus.rms_pos_err_m < run_of(sc, "smc").rms_pos_err_m);
-    if (sc == "paper-piecewise") {
-      CHECK(plus.rms_pos_err_m < epe.rms_pos_err_m);
-      CHECK(plus.rms_vel_err_mps < 1.02 * lqr.rms_vel_err_mps);  // a tie: 0.0888-0.0896 vs 0.0889-0.0890 at seeds 1-8
-    } else {
-      CHECK(epe.rms_pos_err_m < plus.rms_pos_err_m);
-    }
+    CHECK(plus.rms_pos_err_m < epe.rms_pos_err_m);
     if (sc == "paper-sine" || sc == "turn-sine") {
-      for (const char* other : {"lqr", "smc", "lqr-epe"}) CHECK(epe.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
+      for (const char* other : {"lqr", "smc", "smc-epe"}) CHECK(plus.rms_vel_err_mps < run_of(sc, other).rms_vel_err_mps);
+    } else {
+      // LQR keeps the lowest velocity error on the corners and ramps
+      CHECK(lqr.rms_vel_err_mps < plus.rms_vel_err_mps);
+      CHECK(plus.rms_vel_err_mps < 1.3 * lqr.rms_vel_err_mps);
     }
-    if (sc == "slope-updown") {
-      // LQR keeps the lowest velocity error on the ramps; both EPE modes within 10 % of it
-      CHECK(epe.rms_vel_err_mps < 1.10 * lqr.rms_vel_err_mps);
-      CHECK(plus.rms_vel_err_mps < 1.10 * lqr.rms_vel_err_mps);
-    }
+    if (sc == "slope-updown") CHECK(epe.rms_vel_err_mps < 1.10 * lqr.rms_vel_err_mps);
   }
 }
 
