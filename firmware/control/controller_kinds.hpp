@@ -38,7 +38,7 @@ inline constexpr auto kControllerKinds = std::to_array<ControllerKindRow>({
     {ControllerKind::kSmcEpe, "smc-epe",
      "the paper's proposed law: SMC leaning to the EPE equilibrium pitch (eq 27), the slope EKF's estimate in its model"},
     {ControllerKind::kLqrEpe, "lqr-epe",
-     "LQR feedback around the EPE equilibrium, the slope torque from a wheel disturbance observer, a lean trim"},
+     "LQR feedback around the EPE equilibrium, the slope torque from a wheel disturbance observer, a learnt lean scale and offset and a lean lead"},
 });
 
 // A name a kind had before: still accepted where a name is parsed, with `note` on the host's
