@@ -1,20 +1,22 @@
 #pragma once
-// LeanLead: asks the body to lean ahead of a lean that keeps changing, by the lag with which
-// the balance loop follows its lean reference. On continuous uneven ground the equilibrium lean
-// asin(d / n12) (eq 10) moves with the slope under the wheel; lqr-epe's body reached it about
-// 0.15 s late and the robot paid for the lag in position (a lean short of the equilibrium is
-// answered by a speed error, k1 / k4 = 32 rad/s of wheel rate per rad). The lead is the
-// equilibrium's rate times lead_s, taken through two filter_s lags so the observer's rate noise
-// is not differentiated, and clamped: a corner of the ground steps the equilibrium, which no
-// lead can anticipate, and an unclamped lead turned that step into a kick.
+// LeanLead: asks the body to lean ahead of a lean that keeps changing. On continuous uneven
+// ground the equilibrium lean asin(d / n12) (eq 10) moves with the slope under the wheel, and
+// lqr-epe's body follows its lean reference with a lag; every lean short of the equilibrium is
+// answered by a speed error (k1 / k4 = 32 rad/s of wheel rate per rad), which the robot pays in
+// position. The lead is the equilibrium's rate times lead_s, taken through two filter_s lags so
+// the observer's rate noise is not differentiated, and clamped: a corner of the ground steps the
+// equilibrium, which no lead can anticipate, and an unclamped lead turned that step into a kick.
 //
 //   lead = clamp(lead_s s / (1 + filter_s s)^2 theta_eq, +-max_lead_rad)
 //
 // lqr-epe's RMS position error (m, paper-sine / paper-piecewise / slope-updown, seed 1, before the
-// lean scale and the 2 s start hold) against lead_s, filter_s 0.05 s, clamp 0.03 rad:
-//   no lead 0.145 / 0.066 / 0.049;  0.15 s 0.053 / 0.052 / 0.039;  0.2 s 0.047 / 0.055 / 0.040
-// and the torque's total variation rose 1-3 % (442 -> 451 N m/s on paper-sine); a one-lag
-// filter (lead_s 0.2, gain 1 / 0.2 s) gave 0.046 / 0.039 / 0.037 but +66 % total variation.
+// lean scale; filter_s 0.05 s):
+//   no lead                                          0.145 / 0.066 / 0.049
+//   lead_s 0.15 s, clamp 0.03 rad, from 0.3 s        0.053 / 0.052 / 0.039  (torque TV 442 -> 451 N m/s)
+//   lead_s 0.2 s, clamp 0.04 rad, from the release   0.045 / 0.048 / 0.037  (one fall in 200 sweep cases)
+//   lead_s 0.2 s, unclamped                          0.044 / 0.038 / 0.034  (fell at a piecewise corner
+//                                                                            with plant l_c x1.2 or a payload)
+// and a one-lag lead (gain 1 over a 0.2 s lag) gave 0.046 / 0.039 / 0.037 at +66 % torque TV.
 //
 //   LeanLead lead(LeanLead::Params{});              // params.validate() == nullptr
 //   const float lead_rad = lead.update(theta_eq, hold);  // hold: 0, the filter follows

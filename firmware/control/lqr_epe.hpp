@@ -30,8 +30,8 @@
 // - the lean trim: with the position term bounded, a false vertical (an accelerometer x
 //   offset of 0.3 m/s^2) drove the robot away at every seed; the trim learns that lean.
 // - the lean lead and the lean scale (from 2026-12-22): RMS position error, seeds 1-8, paper-sine
-//   / piecewise / updown 0.145 / 0.066 / 0.049 -> 0.088 / 0.054 / 0.039 m; the 1000-case sweep's
-//   p95 0.172 -> 0.103 m. Both act only adapt_after_s after a release: with the lead from
+//   / piecewise / updown 0.145 / 0.066 / 0.049 -> 0.090 / 0.056 / 0.040 m; the 1000-case sweep's
+//   p95 0.172 -> 0.095 m (seed 1). Both act only adapt_after_s after a release: with the lead from
 //   0.3 s, two heavier-than-model bodies released beside a steep valley fell at 2.8 and 3.9 s
 //   (sweep seed 1, cases 239 and 351), and a lead on the observer's first 55 ms (d_hat rising
 //   from 0 to the slope's torque) kicked a robot released on a 30 deg slope over.
