@@ -10,6 +10,7 @@ target_sources(twip_firmware PRIVATE
   torque_allocator.cpp
   lqr_epe.cpp
   lean_trim.cpp
+  lean_scale_fit.cpp
   lean_lead.cpp
   wheel_disturbance_observer.cpp
   wheel_slip_detector.cpp

@@ -25,24 +25,32 @@
 // The scale. A body whose n12 = m_b g l_c differs from the model's needs asin(d / n12_true),
 // not asin(d / n12): a lean error proportional to the lean, which the offset alone followed one
 // time constant late, as a lag (lighter or shorter body) or a lead (heavier, taller) on every
-// slope change. So the equilibrium is modelled as (1 + scale) theta_eq + trim and the scale
-// learnt by a normalised LMS on what the offset leaves:
+// slope change. So the equilibrium is modelled as (1 + scale) theta_eq + trim, the scale taken
+// from a two-state fit of offset and scale (LeanScaleFit, weighted to near-static ticks) and the
+// trim low-passing what the scale leaves:
 //
-//   e = theta_b - theta_eq - trim - scale theta_eq
-//   scale += e theta_eq / (theta_eq^2 + scale_norm_rad^2) dt / scale_tau_s
+//   trim += (clamp(theta_b - (1 + scale) theta_eq, +-max_trim_rad) - trim) * dt / tau_s
 //
-// (slow on level ground, where the lean carries no information on the scale). Measured with the
-// lean lead (lean_lead.hpp), lqr-epe RMS position error on paper-sine / piecewise / updown,
-// seed 1, plant m_b x0.8: 0.167 / 0.116 / 0.064 m without the scale, 0.113 / 0.083 / 0.057 with
-// scale_tau_s = 3 s (m_b x1.2 on paper-sine 0.086 -> 0.048); learning from the release on, a
-// 1 s scale_tau_s fell in 8 of the 1000 sweep cases (each in its first 4 s), 3 s in 1. With
-// lqr-epe's 2 s start hold (lqr_epe.hpp): 3 s gives m_b x0.8 0.146 / 0.090 / 0.055, 1.5 s
-// 0.130 / 0.079 / 0.053 and no fall in the 1000 cases; the offset slowed on slopes (so the
-// scale sees more of the error) was worse (m_b x0.6 fell on paper-sine).
+// The fit's own offset is a nuisance state that keeps its scale unbiased; the trim, faster, also
+// carries what no static fit explains (a lag, a release). lqr-epe RMS position error (m,
+// paper-sine / piecewise / updown, seed 1; plant m_b x0.8, l_c x0.8, accelerometer x +0.3 m/s^2):
+//   no scale                                      0.167 / 0.116 / 0.064 (m_b x0.8)
+//   normalised LMS on what the 1 s trim leaves,
+//   1.5 s (until 2026-12-22)                      nominal 0.090 / 0.056 / 0.040, m_b x0.8 0.130 /
+//                                                 0.079 / 0.053, l_c x0.8 0.165 / 0.088 / 0.060,
+//                                                 accel 0.131 / 0.059 / 0.045
+//   LeanScaleFit                                  nominal 0.081 / 0.052 / 0.041, m_b x0.8 0.103 /
+//                                                 0.068 / 0.049, l_c x0.8 0.127 / 0.077 / 0.055,
+//                                                 accel 0.122 / 0.056 / 0.046
+// The LMS took the 1 s offset's share of each slope change (the trim, lagging an earlier slope,
+// drove the scale negative while the lean returned to level: -0.11 at 5 s on paper-sine for a
+// body wanting +0.3) and settled short of the body's scale.
 //
 //   LeanTrim trim(LeanTrim::Params{});                  // params.validate() == nullptr
 //   const float scale = trim.scale();                   // this tick's lean is (1 + scale) theta_eq
-//   const float offset_rad = trim.update(theta_b, theta_eq, saturated, learn_scale);
+//   const float offset_rad = trim.update(theta_b, theta_eq, dtheta_b, speed_error, saturated, learn_scale);
+
+#include "firmware/control/lean_scale_fit.hpp"
 
 namespace twip {
 
@@ -52,26 +60,28 @@ class LeanTrim {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
     float tau_s = 1.0f;         // s, low-pass time constant of the learnt offset (0.5 / 1 / 2 / 5 s measured above)
     float max_trim_rad = 0.1f;  // rad, |offset| it learns (0.1 rad: a 1 m/s^2 accelerometer offset)
-    float scale_tau_s = 1.5f;   // s, time constant of the scale's learning at leans above scale_norm_rad
-    float scale_norm_rad = 0.05f;  // rad, lean below which the scale learns slower (level ground)
-    float min_scale = -0.5f;    // -, the body's n12 up to 2x the model's
-    float max_scale = 0.5f;     // -, down to 1 / 1.5 of it
+    LeanScaleFit::Params fit;   // the scale's fit; its dt_s must be dt_s
     const char* validate() const;
   };
 
-  explicit LeanTrim(const Params& params) : p_(params) {}
-  void reset() { trim_rad_ = scale_ = 0.0f; }
-  // The offset for this tick after filtering this tick's measured pitch `theta_b_rad` against
-  // the model's equilibrium `theta_eq_rad` (with the scale of the tick before); the scale then
-  // learns if `learn_scale`. Saturated torque or a non-finite input holds both.
-  float update(float theta_b_rad, float theta_eq_rad, bool saturated, bool learn_scale);
+  explicit LeanTrim(const Params& params) : p_(params), fit_(params.fit) {}
+  void reset() {
+    trim_rad_ = 0.0f;
+    fit_.reset();
+  }
+  // The offset for this tick: the scale's fit takes this tick's measured pitch `theta_b_rad`,
+  // the model's equilibrium `theta_eq_rad`, the pitch rate and the speed error (m/s, measured -
+  // reference; learning the scale only if `learn_scale`), then the trim filters what the new
+  // scale leaves. Saturated torque or a non-finite input holds both.
+  float update(float theta_b_rad, float theta_eq_rad, float dtheta_b_radps, float speed_error_mps, bool saturated,
+               bool learn_scale);
   float trim_rad() const { return trim_rad_; }
-  float scale() const { return scale_; }
+  float scale() const { return fit_.scale(); }  // -, the equilibrium is (1 + scale) theta_eq + trim
 
  private:
   Params p_;
+  LeanScaleFit fit_;
   float trim_rad_ = 0.0f;
-  float scale_ = 0.0f;  // -, the equilibrium is (1 + scale) theta_eq + trim
 };
 
 }  // namespace twip

@@ -48,7 +48,9 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   if (ticks_ <= adapt_ticks_) ++ticks_;
   const float theta_scaled = theta_eq * (1.0f + trim_.scale());
   const float lead = lead_.update(theta_scaled, ticks_ <= adapt_ticks_);
-  const float offset = trim_.update(in.theta_b_rad, theta_eq, in.saturated, ticks_ >= adapt_ticks_);
+  const float speed_error_mps = in.dtheta_w_radps * r_m_ - in.vel_ref_mps;
+  const float offset =
+      trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= adapt_ticks_);
   const float theta_ref = theta_scaled + lead + offset;
   const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;

@@ -11,24 +11,28 @@ TEST_CASE("GIVEN a pitch estimate 31 mrad off the equilibrium (0.3 m/s^2 acceler
           "THEN the trim learns it with the 1 s time constant") {
   LeanTrim::Params p;
   p.dt_s = 0.001f;
+  p.fit.dt_s = p.dt_s;
   LeanTrim trim(p);
   const float offset = 0.3f / 9.8f;
   float t = 0.0f;
-  for (int k = 0; k < 1000; ++k) t = trim.update(offset, 0.0f, false, false);
+  for (int k = 0; k < 1000; ++k) t = trim.update(offset, 0.0f, 0.0f, 0.0f, false, false);
   CHECK(t == doctest::Approx(offset * (1.0f - std::exp(-1.0f))).epsilon(0.01));
-  for (int k = 0; k < 4000; ++k) t = trim.update(offset, 0.0f, false, false);
+  for (int k = 0; k < 4000; ++k) t = trim.update(offset, 0.0f, 0.0f, 0.0f, false, false);
   CHECK(t == doctest::Approx(offset).epsilon(0.01));
 }
 
 TEST_CASE("GIVEN a learnt trim WHEN the torque saturates or the input is not finite THEN it holds; reset clears it") {
   LeanTrim::Params p;
   p.dt_s = 0.001f;
+  p.fit.dt_s = p.dt_s;
   LeanTrim trim(p);
-  for (int k = 0; k < 3000; ++k) trim.update(0.02f, 0.0f, false, false);
+  for (int k = 0; k < 3000; ++k) trim.update(0.02f, 0.0f, 0.0f, 0.0f, false, false);
   const float held = trim.trim_rad();
-  CHECK(trim.update(-0.5f, 0.0f, true, true) == held);
-  CHECK(trim.update(NAN, 0.0f, false, true) == held);
-  CHECK(trim.update(0.0f, INFINITY, false, true) == held);
+  CHECK(trim.update(-0.5f, 0.0f, 0.0f, 0.0f, true, true) == held);
+  CHECK(trim.update(NAN, 0.0f, 0.0f, 0.0f, false, true) == held);
+  CHECK(trim.update(0.0f, INFINITY, 0.0f, 0.0f, false, true) == held);
+  CHECK(trim.update(0.0f, 0.1f, NAN, 0.0f, false, true) == held);
+  CHECK(trim.update(0.0f, 0.1f, 0.0f, -INFINITY, false, true) == held);
   CHECK(trim.scale() == 0.0f);
   trim.reset();
   CHECK(trim.trim_rad() == 0.0f);
@@ -42,12 +46,13 @@ namespace {
 LeanTrim rocked(float n12_ratio, float offset_rad, float seconds, bool learn_scale) {
   LeanTrim::Params p;
   p.dt_s = 0.001f;
+  p.fit.dt_s = p.dt_s;
   LeanTrim trim(p);
   const int n = static_cast<int>(seconds / p.dt_s);
   for (int k = 0; k < n; ++k) {
     const float theta_eq = 0.2f * std::sin(0.5236f * static_cast<float>(k) * p.dt_s);
     const float theta_b = std::asin(std::sin(theta_eq) / n12_ratio) + offset_rad;
-    trim.update(theta_b, theta_eq, false, learn_scale);
+    trim.update(theta_b, theta_eq, 0.0f, 0.0f, false, learn_scale);
   }
   return trim;
 }
@@ -73,14 +78,15 @@ TEST_CASE("GIVEN a body 40 % lighter than the model (it wants a scale of 0.7) TH
           "never passes it") {
   LeanTrim::Params p;
   p.dt_s = 0.001f;
+  p.fit.dt_s = p.dt_s;
   LeanTrim trim(p);
   float highest = 0.0f;
   for (int k = 0; k < 60000; ++k) {
     const float theta_eq = 0.2f * std::sin(0.5236f * static_cast<float>(k) * p.dt_s);
-    trim.update(std::asin(std::sin(theta_eq) / 0.6f), theta_eq, false, true);
+    trim.update(std::asin(std::sin(theta_eq) / 0.6f), theta_eq, 0.0f, 0.0f, false, true);
     highest = std::fmax(highest, trim.scale());
   }
-  CHECK(highest == p.max_scale);
+  CHECK(highest == p.fit.max_scale);
 }
 
 TEST_CASE("LeanTrim::Params::validate names the bad field") {
@@ -95,15 +101,9 @@ TEST_CASE("LeanTrim::Params::validate names the bad field") {
   p.dt_s = NAN;
   CHECK(std::string(p.validate()) == "dt_s");
   p = LeanTrim::Params{};
-  p.scale_tau_s = 0.0f;
-  CHECK(std::string(p.validate()) == "scale_tau_s");
+  p.fit.dt_s = 0.002f;  // not the trim's tick
+  CHECK(std::string(p.validate()) == "fit");
   p = LeanTrim::Params{};
-  p.scale_norm_rad = -1.0f;
-  CHECK(std::string(p.validate()) == "scale_norm_rad");
-  p = LeanTrim::Params{};
-  p.min_scale = -1.0f;  // a zero lean for any slope
-  CHECK(std::string(p.validate()) == "min_scale");
-  p = LeanTrim::Params{};
-  p.max_scale = NAN;
-  CHECK(std::string(p.validate()) == "max_scale");
+  p.fit.max_scale = NAN;
+  CHECK(std::string(p.validate()) == "fit");
 }
