@@ -31,7 +31,8 @@
 //   offset of 0.3 m/s^2) drove the robot away at every seed; the trim learns that lean.
 // - the lean lead and the lean scale (from 2026-12-22): RMS position error, seeds 1-8, paper-sine
 //   / piecewise / updown 0.145 / 0.066 / 0.049 -> 0.090 / 0.056 / 0.040 m; the 1000-case sweep's
-//   p95 0.172 -> 0.095 m (seed 1). Both act only adapt_after_s after a release: with the lead from
+//   p95 0.172 -> 0.095 m (seed 1); with the scale from LeanScaleFit (later that day) 0.081 /
+//   0.052 / 0.041 m and p95 0.088 m. Both act only adapt_after_s after a release: with the lead from
 //   0.3 s, two heavier-than-model bodies released beside a steep valley fell at 2.8 and 3.9 s
 //   (sweep seed 1, cases 239 and 351), and a lead on the observer's first 55 ms (d_hat rising
 //   from 0 to the slope's torque) kicked a robot released on a 30 deg slope over.
