@@ -1,7 +1,8 @@
 // ns per ControlLoop::step for each controller (issue 3 target: under 1 us per tick).
 //   cmake --build <build> --target bench_control_loop && <build>/tests/bench/bench_control_loop
-// The frames are computed before timing: a swaying, rolling robot with sensor noise, every
-// sample fresh, so each tick runs the whole chain in BALANCE (EKF windows close every 20 ticks).
+// The frames are computed before timing: a swaying, rocking robot holding its place with sensor
+// noise, every sample fresh, so each tick runs the whole chain in BALANCE (EKF windows close every 20 ticks),
+// after a still boot that passes the IMU standstill calibration.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,8 @@
 
 namespace {
 
+// Two whole periods of the sway in the n frames, so the stream loops without a jump; the body
+// sways +-0.05 rad and the wheels rock +-0.2 rad (counts_per_rev 8192) about a held position.
 std::vector<twip::SensorFrame> make_frames(int n) {
   std::vector<twip::SensorFrame> frames(static_cast<std::size_t>(n));
   uint32_t lcg = 1u;
@@ -21,17 +24,18 @@ std::vector<twip::SensorFrame> make_frames(int n) {
     lcg = lcg * 1664525u + 1013904223u;
     return static_cast<float>(lcg >> 8) / 8388608.0f - 1.0f;
   };
+  const float w = 2.0f * 6.2831853f / (0.001f * static_cast<float>(n));  // rad/s
   for (int k = 0; k < n; ++k) {
     const float t = 0.001f * static_cast<float>(k);
-    const float th = 0.05f * std::sin(3.0f * t);
+    const float th = 0.05f * std::sin(w * t);
     twip::SensorFrame& f = frames[static_cast<std::size_t>(k)];
-    f.imu.gyro_radps = {0.0f, 0.15f * std::cos(3.0f * t) + 0.01f * noise(), 0.0f};
+    f.imu.gyro_radps = {0.0f, 0.05f * w * std::cos(w * t) + 0.01f * noise(), 0.0f};
     f.imu.accel_mps2 = {-9.8f * std::sin(th) + 0.2f * noise(), 0.0f, 9.8f * std::cos(th)};
     f.imu.fresh = true;
-    for (auto& w : f.wheel) {
-      w.count = static_cast<int32_t>(400.0f * t);
-      w.velocity_radps = 0.3f + 0.05f * noise();
-      w.fresh = true;
+    for (auto& wheel : f.wheel) {
+      wheel.count = static_cast<int32_t>(std::lround(0.2f * std::sin(w * t) * 8192.0f / 6.2831853f));
+      wheel.velocity_radps = 0.2f * w * std::cos(w * t) + 0.05f * noise();
+      wheel.fresh = true;
     }
   }
   return frames;
@@ -42,10 +46,14 @@ void bench_step(benchmark::State& state, twip::ControllerKind kind) {
   twip::ControlLoop loop{twip::ControlLoop::Params{}};
   twip::Command cmd;
   cmd.controller = kind;
-  cmd.target_speed_mps = 0.2f;
-  for (int i = 0; i < 20; ++i) loop.step(frames[0], cmd);
+  // Boot on a still robot until the IMU standstill calibration lets it arm, then arm.
+  twip::SensorFrame still = frames[0];
+  still.imu.gyro_radps = {0.0f, 0.0f, 0.0f};
+  still.imu.accel_mps2 = {0.0f, 0.0f, 9.8f};
+  for (int i = 0; i < 5000 && !loop.step(still, cmd).telemetry.arm_ready; ++i) {
+  }
   cmd.request = twip::ModeRequest::kArm;
-  loop.step(frames[0], cmd);
+  loop.step(still, cmd);
   cmd.request = twip::ModeRequest::kNone;
   std::size_t k = 0;
   bool balancing = true;
