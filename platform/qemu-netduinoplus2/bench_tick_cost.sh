@@ -2,8 +2,9 @@
 # Cost of one control tick on the target, in instructions, under qemu-system-arm
 # -icount shift=0 (one instruction = 1 ns of virtual time; SysTick at 168 MHz of it, so
 # instructions = SysTick counts / 0.168: cycle_counter.hpp). Two measurements:
-#   ControlLoop::step per controller  twip-fw-qemu (main.cpp): 3000 ticks on a synthetic
-#                                     stream (robot at rest leaning 0.05 rad), step() alone
+#   ControlLoop::step per controller  twip-fw-qemu (main.cpp): the 2000 balancing ticks after
+#                                     the 2 s IMU calibration on a synthetic stream (robot at
+#                                     rest leaning 0.05 rad), step() alone
 #   FirmwareApp::step, closed loop    twip-pil-qemu (pil_main.cpp) under twip-pil: 3 s of
 #                                     paper-piecewise with smc-epe, the whole tick (frames
 #                                     in, ControlLoop::step, SLCAN frames out)
@@ -28,7 +29,7 @@ row() {  # name median max
 echo "tick cost under qemu-system-arm -icount shift=0 (netduinoplus2, Cortex-M4F)"
 smoke=$(qemu-system-arm -M netduinoplus2 -nographic -monitor none -serial null \
           -semihosting-config enable=on,target=native -icount shift=0 -kernel "$img/twip-fw-qemu.elf" 2>&1)
-echo "ControlLoop::step, synthetic stream, 3000 ticks per controller kind:"
+echo "ControlLoop::step, synthetic stream, the 2000 balancing ticks after the 2 s calibration, per controller kind:"
 # one line per kind of the controller table (firmware/control/controller_kinds.hpp)
 while IFS= read -r line; do
   row "${line%%:*}" "$(sed -E 's/.*median ([0-9]+).*/\1/' <<<"$line")" "$(sed -E 's/.* max ([0-9]+).*/\1/' <<<"$line")"
