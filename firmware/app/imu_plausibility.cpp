@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-namespace twip::app {
+#include "firmware/loop/param_checks.hpp"
 
-namespace {
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
-}  // namespace
+namespace twip::app {
 
 const char* ImuPlausibility::Params::validate() const {
   if (!positive_finite(max_gyro_step_radps)) return "max_gyro_step_radps";

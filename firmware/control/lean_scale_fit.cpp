@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
-
-namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
-
-}  // namespace
 
 const char* LeanScaleFit::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";

@@ -2,12 +2,11 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/model/twip_model.hpp"
 
 namespace twip {
 namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 // c g-hat at upright in the law's float arithmetic (check_surface has it in double).
 float upright_cg(const InertiaTerms& m, float c2) {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 float clamp(float v, float lo, float hi) { return v > hi ? hi : (v < lo ? lo : v); }
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 float wrap_pi(float a) {
   if (a > kPi) return a - 2.0f * kPi;

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 constexpr float kPi = 3.14159265358979f;
 

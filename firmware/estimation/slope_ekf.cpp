@@ -5,14 +5,12 @@
 
 #include <Eigen/Core>
 
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/loop/ticks.hpp"
 
 namespace twip {
 
 namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
-bool non_negative_finite(float v) { return v >= 0.0f && std::isfinite(v); }
 
 // The integrands of the window means at one sample: dphi, sin th_b, sin/cos th_b dth_b dth_w.
 struct Integrands {

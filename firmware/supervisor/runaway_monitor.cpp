@@ -2,14 +2,9 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
-
-namespace {
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
-bool non_negative_finite(float v) { return v >= 0.0f && std::isfinite(v); }
-
-}  // namespace
 
 const char* RunawayMonitor::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";

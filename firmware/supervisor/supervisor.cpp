@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/loop/ticks.hpp"
 
 namespace twip {
@@ -10,8 +11,6 @@ namespace twip {
 namespace {
 
 uint32_t count_up(uint32_t n) { return n == UINT32_MAX ? n : n + 1u; }
-
-bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
 
 // Only a fresh sample is used downstream, so only a fresh sample can poison the chain.
 bool frame_finite(const SensorFrame& f) {
