@@ -89,9 +89,7 @@ app::FirmwareAppParams firmware_app_params(const FirmwareConfig& c, float dt_s) 
   app::FirmwareAppParams p{ControlLoop::Params::for_robot(c.robot, dt_s)};
   p.loop.attitude.imu_height_m = c.imu_height_m;
   p.loop.controllers = controller_params(c);
-  p.loop.controllers.lqr_epe.trim.dt_s = dt_s;
-  p.loop.controllers.lqr_epe.trim.fit.dt_s = dt_s;
-  p.loop.controllers.lqr_epe.lead.dt_s = dt_s;
+  p.loop.controllers.lqr_epe.set_dt_s(dt_s);
   p.loop.allocator.max_torque_nm = c.torque_limit_nm;
   p.loop.allocator.slew_nmps = c.torque_slew_nmps;
   p.loop.supervisor = supervisor_params(c, dt_s);

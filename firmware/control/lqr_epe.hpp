@@ -60,6 +60,9 @@ class LqrEpe {
     LeanLead::Params lead{};              // the lean ahead of a changing equilibrium (its dt_s = trim's)
     float adapt_after_s = 2.0f;           // s after a release before the lead acts and the scale learns
 
+    // The update period of the trim, its scale fit and the lead, which must be one.
+    void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = dt_s; }
+
     // nullptr, or "robot", or the first bad field ("gain": the feedback with k_p does not
     // stabilise `robot`; "lead" also when its dt_s is not the trim's).
     const char* validate(const RobotParams& robot) const;

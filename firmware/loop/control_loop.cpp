@@ -30,9 +30,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.disturbance.dt_s = dt_s;
   p.slip.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
-  p.controllers.lqr_epe.trim.dt_s = dt_s;
-  p.controllers.lqr_epe.trim.fit.dt_s = dt_s;
-  p.controllers.lqr_epe.lead.dt_s = dt_s;
+  p.controllers.lqr_epe.set_dt_s(dt_s);
   p.yaw.dt_s = dt_s;
   p.allocator.dt_s = dt_s;
   p.supervisor.dt_s = dt_s;
@@ -63,8 +61,6 @@ const char* ControlLoop::Params::validate() const {
   if (slip.dt_s != dt_s) return "slip.dt_s";
   if (controllers.validate(robot) != nullptr) return "controllers";
   if (controllers.lqr_epe.trim.dt_s != dt_s) return "controllers.lqr_epe.trim.dt_s";
-  if (controllers.lqr_epe.trim.fit.dt_s != dt_s) return "controllers.lqr_epe.trim.fit.dt_s";
-  if (controllers.lqr_epe.lead.dt_s != dt_s) return "controllers.lqr_epe.lead.dt_s";
   if (yaw.validate(robot) != nullptr) return "yaw";
   if (yaw.dt_s != dt_s) return "yaw.dt_s";
   if (allocator.validate() != nullptr) return "allocator";
