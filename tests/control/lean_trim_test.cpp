@@ -7,11 +7,20 @@
 
 using twip::LeanTrim;
 
-TEST_CASE("GIVEN a pitch estimate 31 mrad off the equilibrium (0.3 m/s^2 accelerometer x offset) WHEN balancing "
-          "THEN the trim learns it with the 1 s time constant") {
+namespace {
+
+LeanTrim::Params at_1khz() {
   LeanTrim::Params p;
   p.dt_s = 0.001f;
   p.fit.dt_s = p.dt_s;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("GIVEN a pitch estimate 31 mrad off the equilibrium (0.3 m/s^2 accelerometer x offset) WHEN balancing "
+          "THEN the trim learns it with the 1 s time constant") {
+  const LeanTrim::Params p = at_1khz();
   LeanTrim trim(p);
   const float offset = 0.3f / 9.8f;
   float t = 0.0f;
@@ -22,9 +31,7 @@ TEST_CASE("GIVEN a pitch estimate 31 mrad off the equilibrium (0.3 m/s^2 acceler
 }
 
 TEST_CASE("GIVEN a learnt trim WHEN the torque saturates or the input is not finite THEN it holds; reset clears it") {
-  LeanTrim::Params p;
-  p.dt_s = 0.001f;
-  p.fit.dt_s = p.dt_s;
+  const LeanTrim::Params p = at_1khz();
   LeanTrim trim(p);
   for (int k = 0; k < 3000; ++k) trim.update(0.02f, 0.0f, 0.0f, 0.0f, false, false);
   const float held = trim.trim_rad();
@@ -44,9 +51,7 @@ namespace {
 // equilibrium for a slope that rocks the model's lean between -0.2 and 0.2 rad (a 12 s wave),
 // read by a pitch estimate `offset_rad` off the vertical, for `seconds`.
 LeanTrim rocked(float n12_ratio, float offset_rad, float seconds, bool learn_scale) {
-  LeanTrim::Params p;
-  p.dt_s = 0.001f;
-  p.fit.dt_s = p.dt_s;
+  const LeanTrim::Params p = at_1khz();
   LeanTrim trim(p);
   const int n = static_cast<int>(seconds / p.dt_s);
   for (int k = 0; k < n; ++k) {
@@ -76,9 +81,7 @@ TEST_CASE("GIVEN learn_scale is false (lqr-epe's start hold) THEN the scale stay
 
 TEST_CASE("GIVEN a body 40 % lighter than the model (it wants a scale of 0.7) THEN the scale reaches max_scale and "
           "never passes it") {
-  LeanTrim::Params p;
-  p.dt_s = 0.001f;
-  p.fit.dt_s = p.dt_s;
+  const LeanTrim::Params p = at_1khz();
   LeanTrim trim(p);
   float highest = 0.0f;
   for (int k = 0; k < 60000; ++k) {
