@@ -32,6 +32,7 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
     : p_(params),
       r_m_(robot.r),
       n12_(InertiaTerms::from(robot).n12),
+      s_max_(std::sin(params.lean_max_rad)),
       trim_(params.trim),
       lead_(params.lead),
       adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)) {}
@@ -39,10 +40,9 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
   const float d = in.wheel_disturbance_nm;
-  const float s_max = std::sin(p_.lean_max_rad);
   // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
   // plus the attitude estimate's offset, which the trim learns
-  const float theta_eq = std::asin(clamp(d / n12_, s_max));
+  const float theta_eq = std::asin(clamp(d / n12_, s_max_));
   // The lead is held for the first adapt_ticks_ ticks after the release; the scale learns from
   // the last of them on.
   if (ticks_ <= adapt_ticks_) ++ticks_;

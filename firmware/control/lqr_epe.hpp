@@ -83,6 +83,7 @@ class LqrEpe {
   Params p_;
   float r_m_;  // m, wheel radius
   float n12_;
+  float s_max_;  // sin(lean_max_rad)
   LeanTrim trim_;
   LeanLead lead_;
   uint32_t adapt_ticks_;  // adapt_after_s in ticks

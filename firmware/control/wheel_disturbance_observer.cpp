@@ -14,7 +14,7 @@ const char* WheelDisturbanceObserver::Params::validate(const RobotParams& robot)
 }
 
 WheelDisturbanceObserver::WheelDisturbanceObserver(const RobotParams& robot, const Params& params)
-    : p_(params), c_w_(robot.c_w), m_(InertiaTerms::from(robot)) {}
+    : p_(params), c_w_(robot.c_w), m_(InertiaTerms::from(robot)), s_max_(std::sin(params.alpha_max_rad)) {}
 
 float WheelDisturbanceObserver::momentum(const Input& in) const {
   return m_.m22 * in.dtheta_w_radps + m_.m12 * std::cos(in.theta_b_rad + est_.alpha_rad) * in.dtheta_b_radps;
@@ -37,9 +37,8 @@ WheelDisturbance WheelDisturbanceObserver::update(const Input& in) {
   }
   p_hat_ = next;
   est_.torque_nm = p_.gain_per_s * (p_hat_ - p);
-  const float s_max = std::sin(p_.alpha_max_rad);
   float s = est_.torque_nm / m_.n22;
-  s = s > s_max ? s_max : (s < -s_max ? -s_max : s);
+  s = s > s_max_ ? s_max_ : (s < -s_max_ ? -s_max_ : s);
   est_.alpha_rad = std::asin(s);
   return est_;
 }

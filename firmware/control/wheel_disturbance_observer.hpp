@@ -65,6 +65,7 @@ class WheelDisturbanceObserver {
   Params p_;
   float c_w_;  // N m s/rad, wheel damping
   InertiaTerms m_;
+  float s_max_;  // sin(alpha_max_rad)
   float p_hat_ = 0.0f;  // kg m^2/s, predicted wheel momentum
   WheelDisturbance est_{};
 };

@@ -58,17 +58,25 @@ void AttitudeEstimator::reset() {
   rejected_ = 0;
 }
 
-AttitudeEstimator::Rates AttitudeEstimator::euler_rates(const ImuSample& imu) const {
+AttitudeEstimator::RollTrig AttitudeEstimator::roll_trig() const {
+  return {std::sin(est_.roll_rad), std::cos(est_.roll_rad)};
+}
+
+float AttitudeEstimator::pitch_rate(const ImuSample& imu, const RollTrig& roll) const {
+  return (imu.gyro_radps[1] - est_.gyro_bias_radps) * roll.c - (imu.gyro_radps[2] - yaw_gyro_bias_radps_) * roll.s;
+}
+
+AttitudeEstimator::Rates AttitudeEstimator::euler_rates(const ImuSample& imu, const RollTrig& roll) const {
   const float wx = imu.gyro_radps[0] - est_.roll_gyro_bias_radps;
   const float wy = imu.gyro_radps[1] - est_.gyro_bias_radps;
   const float wz = imu.gyro_radps[2] - yaw_gyro_bias_radps_;
-  const float sp = std::sin(est_.roll_rad), cp = std::cos(est_.roll_rad);
+  const float sp = roll.s, cp = roll.c;
   const float ct = std::cos(est_.theta_b_rad);
   // The rate about the vertical, seen as (w_y sin phi + w_z cos phi) = dpsi cos th on the
   // pitched, unrolled z; near +-90 deg of pitch dpsi is not observable and is taken as 0.
   const float yaw_cos = wy * sp + wz * cp;
   const bool upright = std::fabs(ct) > 0.1f;
-  return {wy * cp - wz * sp, wx + (upright ? yaw_cos * std::sin(est_.theta_b_rad) / ct : 0.0f),
+  return {pitch_rate(imu, roll), wx + (upright ? yaw_cos * std::sin(est_.theta_b_rad) / ct : 0.0f),
           upright ? yaw_cos / ct : 0.0f};
 }
 
@@ -77,7 +85,8 @@ AttitudeEstimator::Rates AttitudeEstimator::euler_rates(const ImuSample& imu) co
 // (x along the body's forward axis, y horizontal to the left, z up the body in the pitch
 // plane): (ap cos(th + slope) + d ddth, v dpsi, ap sin(th + slope) - d dth^2), then rolled
 // by phi onto the body axes: (a_x, a_y cos phi + a_z sin phi, -a_y sin phi + a_z cos phi).
-AttitudeEstimator::AccelReading AttitudeEstimator::accel_attitude(const Input& in, const Rates& rates) const {
+AttitudeEstimator::AccelReading AttitudeEstimator::accel_attitude(const Input& in, const Rates& rates,
+                                                                   const RollTrig& roll) const {
   float ap = in.path_accel_mps2;
   float ddth = in.pitch_accel_radps2;
   float slope = in.slope_rad;
@@ -85,7 +94,7 @@ AttitudeEstimator::AccelReading AttitudeEstimator::accel_attitude(const Input& i
   if (!std::isfinite(ap) || !std::isfinite(ddth) || !std::isfinite(slope)) ap = ddth = slope = 0.0f;
   if (!std::isfinite(v)) v = 0.0f;
   const float th = est_.theta_b_rad;
-  const float sp = std::sin(est_.roll_rad), cp = std::cos(est_.roll_rad);
+  const float sp = roll.s, cp = roll.c;
   const float w = rates.pitch_radps;
   const float d = params_.imu_height_m;
   const float ax = ap * std::cos(th + slope) + d * ddth;
@@ -130,8 +139,9 @@ AttitudeEstimate AttitudeEstimator::update(const Input& in) {
     // first accelerometer pitch below is read at the right roll.
     est_.roll_rad = std::atan2(imu.accel_mps2[1], imu.accel_mps2[2]);
   }
-  const Rates rates = euler_rates(imu);
-  const AccelReading acc = accel_attitude(in, rates);
+  const RollTrig roll = roll_trig();
+  const Rates rates = euler_rates(imu, roll);
+  const AccelReading acc = accel_attitude(in, rates, roll);
   if (!initialised_) {
     est_.theta_b_rad = acc.theta_rad;
     est_.roll_rad = acc.roll_rad;
@@ -172,7 +182,7 @@ AttitudeEstimate AttitudeEstimator::update(const Input& in) {
   };
   est_.gyro_bias_radps = learn(est_.gyro_bias_radps, ki, err);
   est_.roll_gyro_bias_radps = learn(est_.roll_gyro_bias_radps, ki_roll, err_roll);
-  est_.dtheta_b_radps = euler_rates(imu).pitch_radps;
+  est_.dtheta_b_radps = pitch_rate(imu, roll_trig());
   est_.accel_weight = acc.weight;
   est_.accel_theta_rad = acc.theta_rad;
   est_.accel_roll_rad = acc.roll_rad;

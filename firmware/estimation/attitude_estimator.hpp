@@ -131,8 +131,14 @@ class AttitudeEstimator {
     float roll_radps;   // dphi
     float yaw_radps;    // dpsi, about the vertical
   };
-  Rates euler_rates(const ImuSample& imu) const;
-  AccelReading accel_attitude(const Input& in, const Rates& rates) const;
+  // sin and cos of the estimated roll, shared by the rates and the accelerometer reading.
+  struct RollTrig {
+    float s, c;
+  };
+  RollTrig roll_trig() const;
+  float pitch_rate(const ImuSample& imu, const RollTrig& roll) const;  // Rates::pitch_radps alone
+  Rates euler_rates(const ImuSample& imu, const RollTrig& roll) const;
+  AccelReading accel_attitude(const Input& in, const Rates& rates, const RollTrig& roll) const;
 
   Params params_;
   float g_mps2_;  // m/s^2, the robot's gravity

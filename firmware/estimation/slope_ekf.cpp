@@ -10,21 +10,6 @@
 
 namespace twip {
 
-namespace {
-
-// The integrands of the window means at one sample: dphi, sin th_b, sin/cos th_b dth_b dth_w.
-struct Integrands {
-  float dphi, sin_b, sin_rates, cos_rates;
-};
-
-Integrands integrands(float theta_b, float dtheta_b, float dtheta_w) {
-  const float rates = dtheta_b * dtheta_w;
-  const float s = std::sin(theta_b);
-  return {dtheta_w - dtheta_b, s, s * rates, std::cos(theta_b) * rates};
-}
-
-}  // namespace
-
 const char* SlopeEkf::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   if (model != SlopeObservationModel::kWheelTorque && model != SlopeObservationModel::kPaperBody &&
@@ -87,11 +72,18 @@ void SlopeEkf::anchor_momentum(float theta_b, float dtheta_b, float dtheta_w) {
   p_(2, 2) = params_.momentum_noise_kg2m4ps2;
 }
 
-void SlopeEkf::start_window(const Input& in) {
+SlopeEkf::Integrands SlopeEkf::integrands(const Input& in) {
+  const float rates = in.dtheta_b_radps * in.dtheta_w_radps;
+  const float s = std::sin(in.theta_b_rad);
+  return {in.dtheta_w_radps - in.dtheta_b_radps, s, s * rates, std::cos(in.theta_b_rad) * rates};
+}
+
+void SlopeEkf::start_window(const Input& in, const Integrands& at_start) {
   window_ = SlopeWindowT<float>{};
   window_.theta_b0 = window_.theta_b1 = in.theta_b_rad;
   window_.dtheta_b0 = window_.dtheta_b1 = in.dtheta_b_radps;
   window_.dtheta_w0 = window_.dtheta_w1 = in.dtheta_w_radps;
+  last_ = at_start;
   sum_tau_ = 0.0f;
   distance_m_ = 0.0f;
   ticks_ = 0;
@@ -117,14 +109,14 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
     return est_;
   }
   if (!open_) {
-    start_window(in);
+    start_window(in, integrands(in));
     anchor_momentum(in.theta_b_rad, in.dtheta_b_radps, in.dtheta_w_radps);
     return est_;
   }
 
   // Trapezoidal sums of the window means; the torque is the one held over the tick just ended.
-  const Integrands before = integrands(window_.theta_b1, window_.dtheta_b1, window_.dtheta_w1);
-  const Integrands now = integrands(in.theta_b_rad, in.dtheta_b_radps, in.dtheta_w_radps);
+  const Integrands& before = last_;
+  const Integrands now = integrands(in);
   window_.mean_dphi += 0.5f * (before.dphi + now.dphi);
   window_.mean_sin_theta_b += 0.5f * (before.sin_b + now.sin_b);
   window_.mean_sin_rates += 0.5f * (before.sin_rates + now.sin_rates);
@@ -134,10 +126,11 @@ SlopeEstimate SlopeEkf::update(const Input& in) {
   window_.dtheta_b1 = in.dtheta_b_radps;
   window_.dtheta_w1 = in.dtheta_w_radps;
   sum_tau_ += in.tau_applied_nm;
+  last_ = now;
   if (++ticks_ < window_ticks_) return est_;
 
   close_window();
-  start_window(in);  // windows share their end sample
+  start_window(in, now);  // windows share their end sample
   return est_;
 }
 
@@ -156,11 +149,10 @@ void SlopeEkf::close_window() {
   // The window's torque balance at the slope of its middle, alpha + kappa ds / 2, split into
   // the momentum change and the rest: h = (M_end - M_start) / T + g (slope_observation.hpp).
   const float alpha_mid = est_.alpha_rad + 0.5f * ds * est_.curvature_radpm;
-  const SlopeObservationT<float> o = observe(params_.model, terms_, c_w_, w, alpha_mid);
-  const SlopeMomentumT<float> m0 =
-      momentum(params_.model, terms_, w.theta_b0, w.dtheta_b0, w.dtheta_w0, alpha_mid);
-  const SlopeMomentumT<float> m1m =
-      momentum(params_.model, terms_, w.theta_b1, w.dtheta_b1, w.dtheta_w1, alpha_mid);
+  const SlopeEndAnglesT<float> e = end_angles(w, alpha_mid);
+  const SlopeObservationT<float> o = observe(params_.model, terms_, c_w_, w, alpha_mid, e);
+  const SlopeMomentumT<float> m0 = momentum_at(params_.model, terms_, e.c0, e.s0, w.dtheta_b0, w.dtheta_w0);
+  const SlopeMomentumT<float> m1m = momentum_at(params_.model, terms_, e.c1, e.s1, w.dtheta_b1, w.dtheta_w1);
   const float g = o.h - (m1m.m - m0.m) / t;
   const float dg = o.dh_dalpha - (m1m.dm_dalpha - m0.dm_dalpha) / t;
   const float y_window = meas - o.h;  // the window's own residual (used to re-acquire)

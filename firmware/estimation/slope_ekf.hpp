@@ -119,7 +119,14 @@ class SlopeEkf {
   uint32_t window_ticks() const { return window_ticks_; }       // window_s in ticks of dt_s
 
  private:
-  void start_window(const Input& in);
+  // The integrands of the window means at one sample: dphi, sin th_b, sin/cos th_b dth_b dth_w.
+  struct Integrands {
+    float dphi, sin_b, sin_rates, cos_rates;
+  };
+  static Integrands integrands(const Input& in);
+  // `at_start`: in's integrands (each sample's are computed once: a window's end sample
+  // starts the next window).
+  void start_window(const Input& in, const Integrands& at_start);
   void close_window();
   void reset_covariance();
   void anchor_momentum(float theta_b, float dtheta_b, float dtheta_w);
@@ -133,6 +140,7 @@ class SlopeEkf {
   InertiaTerms terms_;
   uint32_t window_ticks_;  // window_s in ticks of dt_s, derived once
   SlopeWindowT<float> window_{};  // start sample and running sums of the open window
+  Integrands last_{};             // the integrands of the window's latest sample
   float sum_tau_ = 0.0f;
   float distance_m_ = 0.0f;  // m, path travelled in the open window (r dth_w, trapezoidal)
   float momentum_ = 0.0f;  // kg m^2/s, the model's momentum at the open window's start

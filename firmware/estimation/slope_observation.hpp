@@ -65,52 +65,73 @@ T slope_measurement(SlopeObservationModel model, T mean_tau) {
   return model == SlopeObservationModel::kTorqueFree ? T(0) : mean_tau;
 }
 
-// eq (2) in impulse form.
+// cos and sin of th_b + a at a window's two end samples: the impulse forms and the momenta
+// at the ends share them (the EKF's window close evaluates both at one slope).
 template <typename T>
-SlopeObservationT<T> observe_wheel(const InertiaTermsT<T>& k, T c_w, const SlopeWindowT<T>& w,
-                                   T a) {
+struct SlopeEndAnglesT {
+  T c0, s0;  // at the window start
+  T c1, s1;  // at the window end
+};
+
+template <typename T>
+SlopeEndAnglesT<T> end_angles(const SlopeWindowT<T>& w, T a) {
+  using std::cos;
+  using std::sin;
+  return {cos(w.theta_b0 + a), sin(w.theta_b0 + a), cos(w.theta_b1 + a), sin(w.theta_b1 + a)};
+}
+
+// eq (2) in impulse form; `e` = end_angles(w, a).
+template <typename T>
+SlopeObservationT<T> observe_wheel(const InertiaTermsT<T>& k, T c_w, const SlopeWindowT<T>& w, T a,
+                                   const SlopeEndAnglesT<T>& e) {
   using std::cos;
   using std::sin;
   const T inv_t = T(1) / w.duration_s;
-  const T dp = k.m12 * (cos(w.theta_b1 + a) * w.dtheta_b1 - cos(w.theta_b0 + a) * w.dtheta_b0) +
-               k.m22 * (w.dtheta_w1 - w.dtheta_w0);
-  const T ddp = -k.m12 * (sin(w.theta_b1 + a) * w.dtheta_b1 - sin(w.theta_b0 + a) * w.dtheta_b0);
+  const T dp = k.m12 * (e.c1 * w.dtheta_b1 - e.c0 * w.dtheta_b0) + k.m22 * (w.dtheta_w1 - w.dtheta_w0);
+  const T ddp = -k.m12 * (e.s1 * w.dtheta_b1 - e.s0 * w.dtheta_b0);
   return {dp * inv_t + k.n22 * sin(a) + c_w * w.mean_dphi, ddp * inv_t + k.n22 * cos(a)};
 }
 
 // eq (1) solved for tau (the paper's eq 24) in impulse form; sin(th_b + a) expanded so the
-// window means of sin th_b and cos th_b times dth_b dth_w carry it exactly.
+// window means of sin th_b and cos th_b times dth_b dth_w carry it exactly; `e` = end_angles(w, a).
 template <typename T>
-SlopeObservationT<T> observe_body(const InertiaTermsT<T>& k, T c_w, const SlopeWindowT<T>& w, T a) {
+SlopeObservationT<T> observe_body(const InertiaTermsT<T>& k, T c_w, const SlopeWindowT<T>& w, T a,
+                                  const SlopeEndAnglesT<T>& e) {
   using std::cos;
   using std::sin;
   const T inv_t = T(1) / w.duration_s;
   const T ca = cos(a);
   const T sa = sin(a);
-  const T dp = k.m11 * (w.dtheta_b1 - w.dtheta_b0) +
-               k.m12 * (cos(w.theta_b1 + a) * w.dtheta_w1 - cos(w.theta_b0 + a) * w.dtheta_w0);
-  const T ddp = -k.m12 * (sin(w.theta_b1 + a) * w.dtheta_w1 - sin(w.theta_b0 + a) * w.dtheta_w0);
+  const T dp = k.m11 * (w.dtheta_b1 - w.dtheta_b0) + k.m12 * (e.c1 * w.dtheta_w1 - e.c0 * w.dtheta_w0);
+  const T ddp = -k.m12 * (e.s1 * w.dtheta_w1 - e.s0 * w.dtheta_w0);
   const T coriolis = k.m12 * (ca * w.mean_sin_rates + sa * w.mean_cos_rates);
   const T dcoriolis = k.m12 * (-sa * w.mean_sin_rates + ca * w.mean_cos_rates);
   return {-dp * inv_t - coriolis + k.n12 * w.mean_sin_theta_b + c_w * w.mean_dphi,
           -ddp * inv_t - dcoriolis};
 }
 
+// The model's prediction at slope `alpha`; `e` = end_angles(w, alpha).
 template <typename T>
 SlopeObservationT<T> observe(SlopeObservationModel model, const InertiaTermsT<T>& k, T c_w,
-                             const SlopeWindowT<T>& w, T alpha) {
+                             const SlopeWindowT<T>& w, T alpha, const SlopeEndAnglesT<T>& e) {
   switch (model) {
     case SlopeObservationModel::kPaperBody:
-      return observe_body(k, c_w, w, alpha);
+      return observe_body(k, c_w, w, alpha, e);
     case SlopeObservationModel::kTorqueFree: {
-      const SlopeObservationT<T> wheel = observe_wheel(k, c_w, w, alpha);
-      const SlopeObservationT<T> body = observe_body(k, c_w, w, alpha);
+      const SlopeObservationT<T> wheel = observe_wheel(k, c_w, w, alpha, e);
+      const SlopeObservationT<T> body = observe_body(k, c_w, w, alpha, e);
       return {wheel.h - body.h, wheel.dh_dalpha - body.dh_dalpha};
     }
     case SlopeObservationModel::kWheelTorque:
     default:
-      return observe_wheel(k, c_w, w, alpha);
+      return observe_wheel(k, c_w, w, alpha, e);
   }
+}
+
+template <typename T>
+SlopeObservationT<T> observe(SlopeObservationModel model, const InertiaTermsT<T>& k, T c_w,
+                             const SlopeWindowT<T>& w, T alpha) {
+  return observe(model, k, c_w, w, alpha, end_angles(w, alpha));
 }
 
 // The generalised momentum M of a model at one sample, such that the model's impulse form is
@@ -125,13 +146,10 @@ struct SlopeMomentumT {
   T dm_dalpha;  // kg m^2/s/rad
 };
 
+// At one sample with c = cos(th_b + a), s = sin(th_b + a).
 template <typename T>
-SlopeMomentumT<T> momentum(SlopeObservationModel model, const InertiaTermsT<T>& k, T theta_b,
-                           T dtheta_b, T dtheta_w, T a) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(theta_b + a);
-  const T s = sin(theta_b + a);
+SlopeMomentumT<T> momentum_at(SlopeObservationModel model, const InertiaTermsT<T>& k, T c, T s, T dtheta_b,
+                              T dtheta_w) {
   const SlopeMomentumT<T> wheel{k.m12 * c * dtheta_b + k.m22 * dtheta_w, -k.m12 * s * dtheta_b};
   const SlopeMomentumT<T> body{k.m11 * dtheta_b + k.m12 * c * dtheta_w, -k.m12 * s * dtheta_w};
   switch (model) {
@@ -143,6 +161,14 @@ SlopeMomentumT<T> momentum(SlopeObservationModel model, const InertiaTermsT<T>& 
     default:
       return wheel;
   }
+}
+
+template <typename T>
+SlopeMomentumT<T> momentum(SlopeObservationModel model, const InertiaTermsT<T>& k, T theta_b,
+                           T dtheta_b, T dtheta_w, T a) {
+  using std::cos;
+  using std::sin;
+  return momentum_at(model, k, cos(theta_b + a), sin(theta_b + a), dtheta_b, dtheta_w);
 }
 
 }  // namespace twip
