@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/control/state_feedback_check.hpp"
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/loop/ticks.hpp"
 
 namespace twip {
@@ -25,6 +26,9 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (trim.validate() != nullptr) return "trim";
   if (lead.validate() != nullptr || lead.dt_s != trim.dt_s) return "lead";
   if (!(adapt_after_s >= 0.0f && adapt_after_s <= 60.0f)) return "adapt_after_s";
+  if (!positive_finite(hold_lean_max_rad)) return "hold_lean_max_rad";
+  if (!non_negative_finite(trust_speed_error_mps)) return "trust_speed_error_mps";
+  if (!positive_finite(trust_width_mps)) return "trust_width_mps";
   return nullptr;
 }
 
@@ -33,6 +37,7 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
       r_m_(robot.r),
       n12_(InertiaTerms::from(robot).n12),
       s_max_(std::sin(params.lean_max_rad)),
+      s_hold_max_(std::sin(std::fmin(params.hold_lean_max_rad, params.lean_max_rad))),
       trim_(params.trim),
       lead_(params.lead),
       adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)) {}
@@ -41,8 +46,9 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
   const float d = in.wheel_disturbance_nm;
   // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
-  // plus the attitude estimate's offset, which the trim learns
-  const float theta_eq = std::asin(clamp(d / n12_, s_max_));
+  // plus the attitude estimate's offset, which the trim learns. Until the scale learns, a body
+  // heavier than the model's is asked for more lean than it needs: held to hold_lean_max_rad.
+  const float theta_eq = std::asin(clamp(d / n12_, ticks_ < adapt_ticks_ ? s_hold_max_ : s_max_));
   // The lead is held for the first adapt_ticks_ ticks after the release; the scale learns from
   // the last of them on.
   if (ticks_ <= adapt_ticks_) ++ticks_;
@@ -51,10 +57,12 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float speed_error_mps = in.dtheta_w_radps * r_m_ - in.vel_ref_mps;
   const float offset =
       trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= adapt_ticks_);
-  const float theta_ref = theta_scaled + lead + offset;
+  const float excess = std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
+  trust_ = 1.0f / (1.0f + excess * excess);
+  const float theta_ref = trust_ * (theta_scaled + lead + offset);
   const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;
-  out.tau_nm = d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -
+  out.tau_nm = trust_ * d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -
                p_.position_gain_scale * p_.gain[2] * e_pos * inv_r +
                p_.gain[3] * (in.dtheta_w_radps - in.vel_ref_mps * inv_r);
   out.theta_b_ref_rad = theta_ref;

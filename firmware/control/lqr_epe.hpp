@@ -15,9 +15,12 @@
 //                                                          (lean_trim.hpp), LeanLead's lead of
 //                                                          the scaled lean (lean_lead.hpp)
 //   e_p = clamp(pos_ref - r theta_w, +-position_error_limit_m)
-//   tau = d + k1 (th_b - th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
+//   w = 1 / (1 + (max(|dth_w r - v_ref| - trust_speed_error_mps, 0) / trust_width_mps)^2)
+//   tau = w d + k1 (th_b - w th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
 // i.e. the slope torque fed forward, the body leaned for it, and the LQR gains (lqr_gains.hpp)
-// as the feedback around that equilibrium. What each part buys (measured, out/report.md):
+// as the feedback around that equilibrium; w, the trust in that equilibrium, takes the law
+// towards plain LQR while the robot is far off its reference speed. What each part buys
+// (measured, out/report.md):
 // - d from a 55 ms momentum observer instead of the EKF: after a corner the EKF needs five
 //   gated windows to re-acquire, and a stale slope feed-forward pushes the robot off a crest.
 // - the feedback of LQR rather than the sliding surface: with c = [15, 6, 0.5] the surface's
@@ -36,6 +39,13 @@
 //   0.3 s, two heavier-than-model bodies released beside a steep valley fell at 2.8 and 3.9 s
 //   (sweep seed 1, cases 239 and 351), and a lead on the observer's first 55 ms (d_hat rising
 //   from 0 to the slope's torque) kicked a robot released on a 30 deg slope over.
+// - the trust w and the hold's lean clamp (2026-12-22, third session): without them 22 of the
+//   8000 cases of the sweep at seeds 1-8 failed, every one a heavier-than-model body on a steep
+//   harmonic ground, released beside a 13-31 deg slope (the model's lean, up to x1.7 of what the
+//   body needs, went past what 38 N m can catch) or rolled back into a valley and shot over the
+//   next crest (the velocity term's lean-in overshot, then saturated braking); with them none
+//   fails, at the price of 0.081 -> 0.084 m on paper-sine and 0.052 -> 0.057 m on piecewise,
+//   whose corners are speed-error transients (README, "Robustness sweep").
 
 #include <array>
 #include <cstdint>
@@ -59,6 +69,9 @@ class LqrEpe {
     LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass) and scale
     LeanLead::Params lead{};              // the lean ahead of a changing equilibrium (its dt_s = trim's)
     float adapt_after_s = 2.0f;           // s after a release before the lead acts and the scale learns
+    float hold_lean_max_rad = 0.2f;       // rad, |theta_eq| clamp during those adapt_after_s (x1.7 bodies)
+    float trust_speed_error_mps = 0.2f;   // m/s, |speed error| up to which the equilibrium is trusted (w = 1)
+    float trust_width_mps = 0.5f;         // m/s, speed error beyond that which halves w
 
     // The update period of the trim, its scale fit and the lead, which must be one.
     void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = dt_s; }
@@ -74,16 +87,20 @@ class LqrEpe {
     trim_.reset();
     lead_.reset();
     ticks_ = 0;
+    trust_ = 1.0f;
   }
   ControllerOutput update(const ControllerInput& in);
   float trim_rad() const { return trim_.trim_rad(); }
   float lean_scale() const { return trim_.scale(); }
+  float trust() const { return trust_; }  // w of the latest update, 0..1
 
  private:
   Params p_;
   float r_m_;  // m, wheel radius
   float n12_;
-  float s_max_;  // sin(lean_max_rad)
+  float s_max_;       // sin(lean_max_rad)
+  float s_hold_max_;  // sin(min(hold_lean_max_rad, lean_max_rad))
+  float trust_ = 1.0f;
   LeanTrim trim_;
   LeanLead lead_;
   uint32_t adapt_ticks_;  // adapt_after_s in ticks

@@ -133,3 +133,77 @@ TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
   p.adapt_after_s = NAN;
   CHECK(std::string(p.validate(robot)) == "adapt_after_s");
 }
+
+TEST_CASE("GIVEN a robot at a slope's equilibrium lean WHEN it rolls back 0.7 m/s below its reference speed THEN the "
+          "law takes the slope's feed-forward and lean at half trust; within 0.2 m/s of it at whole trust") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  const float d = m.n22 * std::sin(15.0f * 3.14159265f / 180.0f);
+  const float theta_eq = std::asin(d / m.n12);  // 0.118 rad: inside the start hold's 0.2 rad
+  const auto first_tick = [&](float speed_error_mps, LqrEpe& lqr_epe) {
+    ControllerInput in;
+    in.wheel_disturbance_nm = d;
+    in.theta_b_rad = theta_eq;  // on the equilibrium: the trim's first tick learns nothing
+    in.vel_ref_mps = 0.3f;
+    in.dtheta_w_radps = (0.3f + speed_error_mps) / robot.r;
+    return lqr_epe.update(in);
+  };
+  const float k4_term = p.gain[3] * -0.7f / robot.r;
+  LqrEpe rolling{robot, p};
+  const twip::ControllerOutput out = first_tick(-0.7f, rolling);
+  CHECK(rolling.trust() == doctest::Approx(0.5f));  // 0.5 m/s past the 0.2 m/s dead band, 0.5 m/s width
+  CHECK(out.theta_b_ref_rad == doctest::Approx(0.5f * theta_eq).epsilon(1e-5));
+  CHECK(out.tau_nm == doctest::Approx(0.5f * d + p.gain[0] * 0.5f * theta_eq + k4_term).epsilon(1e-5));
+  // AND with the robot 0.15 m/s slow the law is the whole one: the feed-forward and the velocity term
+  LqrEpe slow{robot, p};
+  const twip::ControllerOutput near = first_tick(-0.15f, slow);
+  CHECK(slow.trust() == 1.0f);
+  CHECK(near.theta_b_ref_rad == doctest::Approx(theta_eq).epsilon(1e-5));
+  CHECK(near.tau_nm == doctest::Approx(d + p.gain[3] * -0.15f / robot.r).epsilon(1e-5));
+  // AND a release trusts again
+  rolling.reset();
+  CHECK(rolling.trust() == 1.0f);
+}
+
+TEST_CASE("GIVEN a robot released beside a 30 deg slope WHEN the observer reads its torque THEN the lean reference "
+          "is held to hold_lean_max_rad for adapt_after_s, and is the slope's whole equilibrium after it") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  const float d = m.n22 * 0.5f;
+  const float theta_eq = std::asin(d / m.n12);  // 0.229 rad
+  REQUIRE(theta_eq > p.hold_lean_max_rad);
+  LqrEpe lqr_epe{robot, p};
+  ControllerInput in;
+  in.wheel_disturbance_nm = d;
+  in.theta_b_rad = p.hold_lean_max_rad;  // the body on the held lean: nothing for the trim to learn
+  in.vel_ref_mps = 0.0f;
+  float worst_held = 0.0f;
+  const int hold_ticks = static_cast<int>(p.adapt_after_s / p.trim.dt_s);
+  for (int k = 0; k < hold_ticks; ++k)
+    worst_held = std::fmax(worst_held, std::fabs(lqr_epe.update(in).theta_b_ref_rad - p.hold_lean_max_rad));
+  CHECK(worst_held < 1e-5f);
+  // WHEN the hold ends and the body takes the whole lean for 2 s (the lead's step response has died out)
+  in.theta_b_rad = theta_eq;
+  twip::ControllerOutput out;
+  for (int k = 0; k < 2 * hold_ticks; ++k) out = lqr_epe.update(in);
+  CHECK(out.theta_b_ref_rad == doctest::Approx(theta_eq).epsilon(2e-3));
+}
+
+TEST_CASE("LqrEpe::Params::validate names the hold's lean clamp and the trust's band") {
+  const RobotParams robot;
+  LqrEpe::Params p;
+  p.hold_lean_max_rad = 0.0f;
+  CHECK(std::string(p.validate(robot)) == "hold_lean_max_rad");
+  p = LqrEpe::Params{};
+  p.trust_speed_error_mps = -0.1f;
+  CHECK(std::string(p.validate(robot)) == "trust_speed_error_mps");
+  p.trust_speed_error_mps = NAN;
+  CHECK(std::string(p.validate(robot)) == "trust_speed_error_mps");
+  p = LqrEpe::Params{};
+  p.trust_width_mps = 0.0f;
+  CHECK(std::string(p.validate(robot)) == "trust_width_mps");
+  p.trust_width_mps = INFINITY;
+  CHECK(std::string(p.validate(robot)) == "trust_width_mps");
+}
