@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/loop/ticks.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
 #include "firmware/protocol/trace_frames.hpp"
@@ -22,7 +23,7 @@ struct CanTelemetryParams {
 
   // nullptr, or the bad field ("period_s": under half a tick of dt_s, or over an hour).
   const char* validate() const {
-    if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+    if (!positive_finite(dt_s)) return "dt_s";
     if (!(period_s <= 3600.0f) || ticks_of(period_s, dt_s) == 0) return "period_s";
     return nullptr;
   }

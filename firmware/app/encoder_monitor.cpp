@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip::app {
 
 namespace {
@@ -9,8 +11,8 @@ constexpr float kTwoPi = 6.28318530717959f;
 }
 
 const char* EncoderMonitor::Params::validate() const {
-  if (!(max_step_error_rad > 0.0f) || !std::isfinite(max_step_error_rad)) return "max_step_error_rad";
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!positive_finite(max_step_error_rad)) return "max_step_error_rad";
+  if (!positive_finite(dt_s)) return "dt_s";
   if (counts_per_rev < 1) return "counts_per_rev";
   return nullptr;
 }

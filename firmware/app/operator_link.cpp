@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
 #include "firmware/protocol/drive_command.hpp"
 
 namespace twip::app {
@@ -23,7 +24,7 @@ ModeRequest to_mode_request(protocol::OperatorRequest r) {
 }  // namespace
 
 const char* OperatorLink::Params::validate() const {
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!positive_finite(dt_s)) return "dt_s";
   if (!(timeout_s >= dt_s) || !(timeout_s <= 60.0f)) return "timeout_s";
   return nullptr;
 }

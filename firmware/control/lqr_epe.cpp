@@ -18,8 +18,8 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   for (float k : gain)
     if (!std::isfinite(k)) return "gain";
-  if (!(position_gain_scale >= 0.0f) || !std::isfinite(position_gain_scale)) return "position_gain_scale";
-  if (!(position_error_limit_m > 0.0f) || !std::isfinite(position_error_limit_m)) return "position_error_limit_m";
+  if (!non_negative_finite(position_gain_scale)) return "position_gain_scale";
+  if (!positive_finite(position_error_limit_m)) return "position_error_limit_m";
   if (!(lean_max_rad > 0.0f && lean_max_rad < 1.5f)) return "lean_max_rad";
   // Around the lean the feedback is gain with the position term scaled by k_p.
   if (!check_state_feedback(robot, {gain[0], gain[1], position_gain_scale * gain[2], gain[3]}).stable) return "gain";

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 
 const char* WheelDisturbanceObserver::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!positive_finite(dt_s)) return "dt_s";
   // Forward Euler of a first-order lag is stable and monotone for K dt < 1.
   if (!(gain_per_s > 0.0f) || !(gain_per_s * dt_s < 0.5f)) return "gain_per_s";
   if (!(alpha_max_rad > 0.0f && alpha_max_rad < 1.5f)) return "alpha_max_rad";

@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 
 const char* WheelSlipDetector::Params::validate() const {
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
-  if (!(threshold_radps > 0.0f) || !std::isfinite(threshold_radps)) return "threshold_radps";
-  if (!(hold_s >= 0.0f) || !std::isfinite(hold_s)) return "hold_s";
+  if (!positive_finite(dt_s)) return "dt_s";
+  if (!positive_finite(threshold_radps)) return "threshold_radps";
+  if (!non_negative_finite(hold_s)) return "hold_s";
   return nullptr;
 }
 

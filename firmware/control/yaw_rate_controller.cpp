@@ -10,7 +10,7 @@ const char* YawRateController::Params::validate(const RobotParams& robot) const 
   if (!positive_finite(dt_s)) return "dt_s";
   if (robot.validate() != nullptr) return "robot";
   if (!positive_finite(kp_per_s)) return "kp_per_s";
-  if (!(ki_per_s2 >= 0.0f) || !std::isfinite(ki_per_s2)) return "ki_per_s2";
+  if (!non_negative_finite(ki_per_s2)) return "ki_per_s2";
   if (!positive_finite(max_integral_rad)) return "max_integral_rad";
   return nullptr;
 }

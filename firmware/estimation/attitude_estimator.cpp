@@ -22,11 +22,11 @@ float wrap_pi(float a) {
 const char* AttitudeEstimator::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";
   if (!positive_finite(kp_radps)) return "kp_radps";
-  if (!(ki_radps2 >= 0.0f) || !std::isfinite(ki_radps2)) return "ki_radps2";
+  if (!non_negative_finite(ki_radps2)) return "ki_radps2";
   if (!positive_finite(kp_roll_radps)) return "kp_roll_radps";
-  if (!(ki_roll_radps2 >= 0.0f) || !std::isfinite(ki_roll_radps2)) return "ki_roll_radps2";
+  if (!non_negative_finite(ki_roll_radps2)) return "ki_roll_radps2";
   if (!positive_finite(kp_rest_radps)) return "kp_rest_radps";
-  if (!(ki_rest_radps2 >= 0.0f) || !std::isfinite(ki_rest_radps2)) return "ki_rest_radps2";
+  if (!non_negative_finite(ki_rest_radps2)) return "ki_rest_radps2";
   // Forward-Euler stability of the correction loop needs kp dt well below 1.
   if (kp_roll_radps * dt_s > 0.1f) return "kp_roll_radps";
   if (std::max(kp_radps, kp_rest_radps) * dt_s > 0.1f) return "kp_rest_radps";
@@ -35,9 +35,9 @@ const char* AttitudeEstimator::Params::validate() const {
   if (!std::isfinite(imu_height_m)) return "imu_height_m";
   if (!positive_finite(rest_rate_radps)) return "rest_rate_radps";
   if (!positive_finite(rest_norm_tol_mps2)) return "rest_norm_tol_mps2";
-  if (!(rest_dwell_s >= 0.0f) || !std::isfinite(rest_dwell_s)) return "rest_dwell_s";
-  if (!(rest_filter_s >= 0.0f) || !std::isfinite(rest_filter_s)) return "rest_filter_s";
-  if (!(startup_s >= 0.0f) || !std::isfinite(startup_s)) return "startup_s";
+  if (!non_negative_finite(rest_dwell_s)) return "rest_dwell_s";
+  if (!non_negative_finite(rest_filter_s)) return "rest_filter_s";
+  if (!non_negative_finite(startup_s)) return "startup_s";
   if (!positive_finite(max_bias_radps)) return "max_bias_radps";
   return nullptr;
 }

@@ -15,7 +15,7 @@ const char* HeadingEstimator::Params::validate(const RobotParams& robot) const {
   if (!positive_finite(dt_s)) return "dt_s";
   if (robot.validate() != nullptr) return "robot";
   if (!positive_finite(bias_tau_s)) return "bias_tau_s";
-  if (!(max_bias_radps >= 0.0f) || !std::isfinite(max_bias_radps)) return "max_bias_radps";
+  if (!non_negative_finite(max_bias_radps)) return "max_bias_radps";
   return nullptr;
 }
 

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 
 const char* RateDifferentiator::Params::validate() const {
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
-  if (!(tau_s >= 0.0f) || !std::isfinite(tau_s)) return "tau_s";
+  if (!positive_finite(dt_s)) return "dt_s";
+  if (!non_negative_finite(tau_s)) return "tau_s";
   return nullptr;
 }
 

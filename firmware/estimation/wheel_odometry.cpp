@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 
 const char* WheelOdometry::Params::validate() const {
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!positive_finite(dt_s)) return "dt_s";
   if (counts_per_rev <= 0) return "counts_per_rev";
   if (!(count_gain_radps > 0.0f) || !(count_gain_radps * dt_s < 0.5f)) return "count_gain_radps";
   return nullptr;

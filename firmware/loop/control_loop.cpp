@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "firmware/loop/param_checks.hpp"
+
 namespace twip {
 namespace {
 
@@ -39,7 +41,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
 }
 
 const char* ControlLoop::Params::validate() const {
-  if (!(dt_s > 0.0f) || !std::isfinite(dt_s)) return "dt_s";
+  if (!positive_finite(dt_s)) return "dt_s";
   if (robot.validate() != nullptr) return "robot";
   if (calibration.validate() != nullptr) return "calibration";
   if (calibration.dt_s != dt_s) return "calibration.dt_s";

@@ -6,8 +6,6 @@
 
 #include <cmath>
 
-#include "firmware/loop/param_checks.hpp"
-
 namespace twip {
 
 inline bool positive_finite(float v) { return v > 0.0f && std::isfinite(v); }
