@@ -261,6 +261,7 @@ class FirmwareAppT {
     s.yaw_rate_radps = t.yaw_rate_radps;
     s.yaw_rate_ref_radps = t.yaw_rate_ref_radps;
     s.disarming = t.disarming;
+    s.tracking_hold = t.tracking_hold;
     s.arm_ready = t.arm_ready;
     s.link_fresh = link_.fresh();
     s.config_error = config_error_code_;

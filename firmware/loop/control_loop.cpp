@@ -185,6 +185,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     // A run starts where the robot stands: no position step for the controller.
     reference_.reset(pos_m);
     runaway_.reset();
+    runaway_check_ = RunawayCheck{};
     slip_.reset();
     controllers_.reset();
     yaw_.reset();
@@ -226,7 +227,9 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   ControllerOutput ctl{};
   TorqueAllocation alloc{};
   if (balancing) {
-    ref = reference_.update(supervisor_.disarming() ? rest_command(command) : command);
+    // A disarm, and the runaway monitor's controlled stop, bring the robot to rest.
+    const bool to_rest = supervisor_.disarming() || runaway_check_.holding();
+    ref = reference_.update(to_rest ? rest_command(command) : command);
     ControllerInput in;
     in.theta_b_rad = att.theta_b_rad;
     in.dtheta_b_radps = att.dtheta_b_radps;
@@ -248,6 +251,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     runaway_check_ = runaway_.update({wheel_radius_m_ * wheel_.dtheta_w_radps, ref.vel_mps, pos_m - ref.pos_m,
                                       att.theta_b_rad, att.accel_theta_rad, att.valid});
     if (runaway_check_.tripped()) supervisor_.report_fault(FaultCode::kRunaway);
+    // The robot cannot follow on a sound vertical: it stops where it stands (from the next tick).
+    if (runaway_check_.hold_began) reference_.reset(pos_m);
   }
 
   // At rest means neither driving nor turning.
@@ -288,6 +293,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   t.yaw_rate_radps = head.yaw_rate_radps;
   t.yaw_rate_ref_radps = ref.yaw_rate_radps;
   t.disarming = supervisor_.disarming();
+  t.tracking_hold = supervisor_.mode() == Mode::kBalance && runaway_check_.holding();
   t.arm_ready = supervisor_.arm_ready();
   return out;
 }

@@ -6,6 +6,10 @@
 //   disturbance observer ->
 //   reference -> controller (LQR | SMC | SMC+EPE | SMC+EPE+, Command::controller) + yaw-rate
 //   controller -> torque allocation (balance first) -> runaway monitor -> supervisor gate.
+// The runaway monitor's trip latches FAULT; its controlled stop (a tracking trip on a sound
+// vertical, runaway_monitor.hpp) instead re-anchors the reference at rest where the robot
+// stands and overrides the drive command, like a disarm's ramp but without the torque off,
+// until the operator disarms (Telemetry::tracking_hold).
 //
 //   static twip::ControlLoop loop{twip::ControlLoop::Params{}};  // params.validate() == nullptr
 //   const twip::ControlOutput out = loop.step(frame, command);   // every dt_s

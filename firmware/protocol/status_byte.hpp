@@ -12,6 +12,7 @@ inline constexpr uint8_t kMaxModeByte = static_cast<uint8_t>(Mode::kFault);
 inline constexpr uint8_t kMaxFaultByte = static_cast<uint8_t>(FaultCode::kRunaway);
 inline constexpr uint8_t kFlagEnable = 1u << 0;     // the drivers are enabled
 inline constexpr uint8_t kFlagSaturated = 1u << 1;  // a motor torque was clipped
+inline constexpr uint8_t kTraceFlagTrackingHold = 1u << 2;  // Trace_Command only: the controlled stop
 
 constexpr uint8_t flags_byte(bool enable, bool saturated) {
   return static_cast<uint8_t>((enable ? kFlagEnable : 0u) | (saturated ? kFlagSaturated : 0u));

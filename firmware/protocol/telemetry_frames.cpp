@@ -30,8 +30,9 @@ constexpr uint8_t kStatusConfigInvalid = 1u << 3;
 constexpr uint8_t kStatusSourceShift = 4;
 constexpr uint8_t kStatusSource = 3u << kStatusSourceShift;
 constexpr uint8_t kStatusParamsUnapplied = 1u << 6;
-constexpr uint8_t kStatusFlags =
-    kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid | kStatusSource | kStatusParamsUnapplied;
+constexpr uint8_t kStatusTrackingHold = 1u << 7;
+constexpr uint8_t kStatusFlags = kStatusDisarming | kStatusArmReady | kStatusLinkFresh | kStatusConfigInvalid |
+                                 kStatusSource | kStatusParamsUnapplied | kStatusTrackingHold;
 
 // The heading grows without bound while turning; the frame shows it modulo one turn.
 float wrap_pi(float a) {
@@ -106,7 +107,8 @@ hal::CanFrame encode_telemetry_status(const TelemetryStatus& st) {
                                    (st.link_fresh ? kStatusLinkFresh : 0u) |
                                    (st.config_error != 0 ? kStatusConfigInvalid : 0u) |
                                    ((st.config_source & 3u) << kStatusSourceShift) |
-                                   (st.params_unapplied ? kStatusParamsUnapplied : 0u));
+                                   (st.params_unapplied ? kStatusParamsUnapplied : 0u) |
+                                   (st.tracking_hold ? kStatusTrackingHold : 0u));
   f.data[7] = st.config_error;
   return f;
 }
@@ -191,6 +193,7 @@ Decoded<TelemetryStatus> decode_telemetry_status(const hal::CanFrame& frame) {
   s.config_error = frame.data[7];
   s.config_source = source;
   s.params_unapplied = (flags & kStatusParamsUnapplied) != 0;
+  s.tracking_hold = (flags & kStatusTrackingHold) != 0;
   return {s, DecodeError::kNone};
 }
 

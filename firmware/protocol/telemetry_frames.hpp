@@ -69,6 +69,7 @@ struct TelemetryStatus {
   uint8_t config_error = 0;         // 0: parameters valid; else the bad part (never arms)
   uint8_t config_source = 0;        // where the running parameters came from at boot (config::StoreSource)
   bool params_unapplied = false;    // a committed parameter set the loop does not run yet
+  bool tracking_hold = false;       // BALANCE, stopped by the runaway monitor: at rest until disarm
   TelemetryLink link{};             // sent in its own frame, encode_telemetry_link
 };
 

@@ -46,7 +46,8 @@ hal::CanFrame encode_trace_command(const ControlOutput& output) {
   put_f32_le(&f.data[0], t.tau_cmd_nm);
   f.data[4] = static_cast<uint8_t>(t.mode);
   f.data[5] = static_cast<uint8_t>(t.fault);
-  f.data[6] = flags_byte(output.actuator.enable, t.saturated);
+  f.data[6] = static_cast<uint8_t>(flags_byte(output.actuator.enable, t.saturated) |
+                                   (t.tracking_hold ? kTraceFlagTrackingHold : 0u));
   return f;
 }
 
@@ -77,7 +78,7 @@ Decoded<TraceYaw> decode_trace_yaw(const hal::CanFrame& frame) {
 Decoded<TraceCommand> decode_trace_command(const hal::CanFrame& frame) {
   const DecodeError e = check(frame, kTraceCommandId);
   if (e != DecodeError::kNone) return decode_failure<TraceCommand>(e);
-  if (!valid_mode_byte(frame.data[4]) || !valid_fault_byte(frame.data[5]) || !valid_flags_byte(frame.data[6]) ||
+  if (!valid_mode_byte(frame.data[4]) || !valid_fault_byte(frame.data[5]) || !valid_flags_byte(frame.data[6] & ~kTraceFlagTrackingHold) ||
       frame.data[7] != 0) {
     return decode_failure<TraceCommand>(DecodeError::kBadValue);
   }
@@ -87,6 +88,7 @@ Decoded<TraceCommand> decode_trace_command(const hal::CanFrame& frame) {
   c.fault = static_cast<FaultCode>(frame.data[5]);
   c.enable = (frame.data[6] & kFlagEnable) != 0;
   c.saturated = (frame.data[6] & kFlagSaturated) != 0;
+  c.tracking_hold = (frame.data[6] & kTraceFlagTrackingHold) != 0;
   return {c, DecodeError::kNone};
 }
 

@@ -8,7 +8,7 @@
 //   0x113 reference: 0-3 pos_ref_m f32, 4-7 vel_ref_mps f32
 //   0x114 estimate : 0-3 theta_b_ref_rad f32, 4-7 alpha_hat_rad f32
 //   0x115 command  : 0-3 tau_cmd_nm f32, 4 mode, 5 fault, 6 flags (bit 0 enable,
-//                    bit 1 saturated), 7 zero
+//                    bit 1 saturated, bit 2 tracking hold), 7 zero
 //   0x117 yaw      : 0-3 yaw_rate_ref_radps f32, 4-7 yaw_rate_radps f32 (the estimate)
 // NaN is carried as is (the trace shows what the loop computed); the decoder rejects only
 // ids, lengths, flags and enum values it does not know.
@@ -47,6 +47,7 @@ struct TraceCommand {
   FaultCode fault = FaultCode::kNone;
   bool enable = false;
   bool saturated = false;
+  bool tracking_hold = false;  // the runaway monitor's controlled stop (Telemetry::tracking_hold)
 };
 
 hal::CanFrame encode_trace_reference(const ControlOutput& output);

@@ -17,6 +17,8 @@ const char* RunawayMonitor::Params::validate() const {
   if (!positive_finite(max_attitude_disagreement_rad)) return "max_attitude_disagreement_rad";
   if (!non_negative_finite(attitude_time_s)) return "attitude_time_s";
   if (!non_negative_finite(filter_s)) return "filter_s";
+  if (!non_negative_finite(hold_max_disagreement_rad) || hold_max_disagreement_rad > max_attitude_disagreement_rad)
+    return "hold_max_disagreement_rad";
   return nullptr;
 }
 
@@ -42,6 +44,7 @@ void RunawayMonitor::reset() {
   attitude_ticks_ = 0;
   disagreement_lp_rad_ = 0.0f;
   cause_ = RunawayCause::kNone;
+  hold_cause_ = RunawayCause::kNone;
 }
 
 // A condition trips on the tick it has held for limit_ticks ticks in a row.
@@ -63,13 +66,27 @@ RunawayCheck RunawayMonitor::update(const Input& in) {
       held(std::fabs(in.pos_err_m) > p_.max_position_error_m, position_error_ticks_, position_error_limit_ticks_);
   const bool attitude = held(std::fabs(disagreement_lp_rad_) > p_.max_attitude_disagreement_rad, attitude_ticks_,
                              attitude_limit_ticks_);
+  RunawayCheck check;
   if (cause_ == RunawayCause::kNone) {
     if (speed) cause_ = RunawayCause::kSpeed;
     else if (speed_error) cause_ = RunawayCause::kSpeedError;
     else if (position_error) cause_ = RunawayCause::kPositionError;
     else if (attitude) cause_ = RunawayCause::kAttitude;
+    const bool tracking = cause_ == RunawayCause::kSpeedError || cause_ == RunawayCause::kPositionError;
+    if (tracking && hold_cause_ == RunawayCause::kNone &&
+        std::fabs(disagreement_lp_rad_) < p_.hold_max_disagreement_rad) {
+      // The controlled stop: the reference is re-anchored at rest, so the tracking errors start afresh.
+      hold_cause_ = cause_;
+      cause_ = RunawayCause::kNone;
+      speed_error_ticks_ = 0;
+      position_error_ticks_ = 0;
+      check.hold_began = true;
+    }
   }
-  return {cause_, disagreement_lp_rad_};
+  check.cause = cause_;
+  check.hold_cause = hold_cause_;
+  check.attitude_disagreement_rad = disagreement_lp_rad_;
+  return check;
 }
 
 }  // namespace twip

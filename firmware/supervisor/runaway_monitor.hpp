@@ -11,10 +11,18 @@
 //     path acceleration already compensated) by more than max_attitude_disagreement_rad.
 // The first condition held for its time trips the monitor; the caller latches FAULT (kRunaway):
 // torque off, drivers idle, which is the only stop that does not rely on the failed estimate.
+// One exception, the controlled stop: the first speed- or position-error trip of a run while
+// the estimated pitch agrees with the accelerometer's (|disagreement| below
+// hold_max_disagreement_rad) is a robot that cannot follow on a sound vertical (a slope
+// steeper than its lean can climb, a blocked wheel, a push), and torque off would drop it on
+// that slope. The check then says holding() instead: the caller re-anchors the reference where
+// the robot stands, at rest, and ignores the drive command until a disarm; any condition that
+// trips after that (the robot cannot even hold still) latches FAULT as above.
 //
 //   RunawayMonitor mon(RunawayMonitor::Params{});   // params.validate() == nullptr
 //   mon.reset();                                    // at each release
 //   const RunawayCheck c = mon.update(in);          // every tick while balancing
+//   if (c.tripped()) ... FAULT;  if (c.hold_began) ... reference at rest where the robot is
 
 #include <cstdint>
 
@@ -29,9 +37,12 @@ enum class RunawayCause : uint8_t {
 };
 
 struct RunawayCheck {
-  RunawayCause cause = RunawayCause::kNone;  // the condition that tripped (kNone: none yet)
-  float attitude_disagreement_rad = 0.0f;    // low-passed estimate minus accelerometer pitch
+  RunawayCause cause = RunawayCause::kNone;       // the condition that tripped FAULT (kNone: none yet)
+  RunawayCause hold_cause = RunawayCause::kNone;  // the tracking trip that started the hold (kNone: none)
+  bool hold_began = false;                        // the hold started this tick
+  float attitude_disagreement_rad = 0.0f;         // low-passed estimate minus accelerometer pitch
   bool tripped() const { return cause != RunawayCause::kNone; }
+  bool holding() const { return hold_cause != RunawayCause::kNone; }
 };
 
 class RunawayMonitor {
@@ -47,6 +58,10 @@ class RunawayMonitor {
     float max_attitude_disagreement_rad = 0.2f;  // rad, |low-passed (theta_hat - theta_accel)|
     float attitude_time_s = 1.0f;        // s
     float filter_s = 0.5f;               // s, low pass on the disagreement (body accelerations average out)
+    // rad, a speed- or position-error trip with |disagreement| below this holds position instead of
+    // FAULT, once per run (a stall on a sound vertical reads 1-2 mrad, a 0.05 rad/s gyro offset
+    // 0.18 rad); 0 never holds; at most max_attitude_disagreement_rad
+    float hold_max_disagreement_rad = 0.05f;
     const char* validate() const;
   };
 
@@ -77,6 +92,7 @@ class RunawayMonitor {
   uint32_t attitude_ticks_ = 0;
   float disagreement_lp_rad_ = 0.0f;
   RunawayCause cause_ = RunawayCause::kNone;
+  RunawayCause hold_cause_ = RunawayCause::kNone;
 };
 
 }  // namespace twip

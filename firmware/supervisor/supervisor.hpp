@@ -8,6 +8,7 @@
 //                       then STANDBY (torque off: the operator catches the robot)
 //   any --e-stop--> FAULT (kEstop)    any --fault cause--> FAULT (latched, torque off)
 //   FAULT --reset, every cause gone--> STANDBY, which again needs a new arm press
+//   (the ControlLoop's tracking hold stays in BALANCE: at rest, drive ignored, until a disarm)
 //
 // Requests are levels held by the operator's device; only a press that follows a released
 // button (kNone) in STANDBY arms, so neither a held arm nor a disarm/arm glitch re-arms after

@@ -46,6 +46,7 @@ struct Telemetry {
   bool saturated = false;          // a motor torque was clipped this tick
   bool disarming = false;          // BALANCE after a disarm: ramping to rest, then torque off
   bool arm_ready = false;          // STANDBY, upright and still, arm released: a new arm press balances
+  bool tracking_hold = false;      // BALANCE, stopped by the runaway monitor: holding at rest, drive ignored until disarm
   float heading_rad = 0.0f;        // estimated heading psi, counter-clockwise from above positive
   float yaw_rate_radps = 0.0f;     // estimated yaw rate dpsi/dt
   float yaw_rate_ref_radps = 0.0f; // yaw-rate reference

@@ -121,6 +121,7 @@ void Board::status_line(uint32_t updates, const ControlOutput& out) {
                     .text(" fault ").u32(static_cast<uint32_t>(t.fault))
                     .text(t.arm_ready ? " ready" : "")
                     .text(t.disarming ? " disarming" : "")
+                    .text(t.tracking_hold ? " hold" : "")
                     .text(app.link().fresh() ? " link" : " nolink")
                     .text(" pitch_mrad ").milli(t.theta_b_rad)
                     .text(" v_mmps ").milli(t.vel_mps)

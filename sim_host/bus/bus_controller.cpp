@@ -83,7 +83,7 @@ TickDecision BusController::operator()(const SensorFrame& frame, double t_s, con
   released_ = released_ || tr.command.mode == Mode::kBalance;
   const FirmwareReport report{tr.command.mode,        tr.position.pos_m,        tr.command.tau_cmd_nm,
                               tr.reference.pos_ref_m, tr.reference.vel_ref_mps, tr.estimate.theta_b_ref_rad,
-                              tr.estimate.alpha_hat_rad, tr.yaw.yaw_rate_ref_radps};
+                              tr.estimate.alpha_hat_rad, tr.yaw.yaw_rate_ref_radps, tr.command.tracking_hold};
   TickDecision d = firmware_decision(report, released_, r_, plant, offset_m_);
   // The plant gets what the drivers apply: a disabled loop's torque, or an input a driver
   // holds while the firmware's frames do not reach it (a fault). A disabled loop sends +0

@@ -58,15 +58,15 @@ void run_sweep_command(const SweepArgs& args, const std::string& command, std::o
   if (plots.made) write_sweep_outputs(result, summary, ctx);
 
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %6s %14s %14s %14s %14s %12s\n", "controller", "runs", "fell", "ran away",
-                "left ground", "failed", "RMS pos p95");
+  std::snprintf(line, sizeof line, "%-14s %6s %14s %14s %14s %14s %14s %12s\n", "controller", "runs", "fell",
+                "ran away", "left ground", "stopped", "failed", "RMS pos p95");
   out << line;
   for (const ControllerSummary& s : summary) {
     char p95[32];
     if (std::isinf(s.rms_pos_m.p95)) std::snprintf(p95, sizeof p95, "failed");
     else std::snprintf(p95, sizeof p95, "%.3f m", s.rms_pos_m.p95);
-    std::snprintf(line, sizeof line, "%-14s %6d %14d %14d %14d %14d %12s\n", controller_name(s.controller), s.runs, s.fell,
-                  s.ran_away, s.left_ground, s.failed, p95);
+    std::snprintf(line, sizeof line, "%-14s %6d %14d %14d %14d %14d %14d %12s\n", controller_name(s.controller), s.runs,
+                  s.fell, s.ran_away, s.left_ground, s.stopped, s.failed, p95);
     out << line;
   }
   std::snprintf(line, sizeof line, "\n%zu cases x %zu controllers = %zu runs in %.1f s wall on %u threads", result.cases.size(),

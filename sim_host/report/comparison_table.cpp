@@ -14,9 +14,13 @@ struct Cells {
 
 Cells cells(const RunMetrics& m) {
   Cells c{};
-  // A run away or off the checked ground is no upright run either (metrics.hpp).
+  // A run away, off the checked ground or stopped by the firmware is no upright run either (metrics.hpp).
   std::snprintf(c.text[0], sizeof c.text[0], "%s",
-                m.fell ? "FELL" : m.left_ground ? "LEFT-GROUND" : m.ran_away ? "RAN-AWAY" : "no");
+                m.fell          ? "FELL"
+                : m.left_ground ? "LEFT-GROUND"
+                : m.ran_away    ? "RAN-AWAY"
+                : m.stopped     ? "STOPPED"
+                                : "no");
   std::snprintf(c.text[1], sizeof c.text[1], "%.1f", m.duration_s);
   std::snprintf(c.text[2], sizeof c.text[2], "%.4f", m.rms_pos_err_m);
   std::snprintf(c.text[3], sizeof c.text[3], "%.4f", m.max_pos_err_m);

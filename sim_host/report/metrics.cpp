@@ -71,6 +71,7 @@ void MetricsAccumulator::add(const RunLogRow& row) {
   track_slope(row);
   if (row.failure == "ran-away") ran_away_ = true;
   if (row.failure == "left-ground") left_ground_ = true;
+  if (row.failure == "stopped") stopped_ = true;
   max_tilt_ = std::max(max_tilt_, std::fabs(row.theta_b_rad));
   // Half a tick of slack: t is k * tick_s in floating point.
   if (row.t_s + 0.5 * p_.tick_s < p_.start_window_s) {
@@ -102,6 +103,7 @@ RunMetrics MetricsAccumulator::finish(const std::string& scenario, const std::st
   m.max_abs_tilt_rad = max_tilt_;
   m.ran_away = ran_away_;
   m.left_ground = left_ground_;
+  m.stopped = stopped_;
   m.slope_hold_max_s = static_cast<double>(max_held_rows_) * p_.tick_s;
   if (!p_.segment_slopes_rad.empty())
     m.slope_settle_max_s = any_corner_ ? std::max(settle_max_s_, settling_ ? last_t_s_ - settle_start_s_ : 0.0) : 0.0;

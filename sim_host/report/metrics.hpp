@@ -22,7 +22,8 @@
 //                       segment (alpha equal to its slope) until |alpha_hat - alpha| <= 2 deg;
 //                       an estimate still off at the next corner or the end counts the time
 //                       until then. The max over the corners.
-// ran_away / left_ground: the RunFailureMonitor's verdict (run_log.hpp `failure` column).
+// ran_away / left_ground / stopped: the RunFailureMonitor's verdict (run_log.hpp `failure`
+// column); stopped: the firmware's runaway monitor stopped tracking and held the robot at rest.
 
 #include <limits>
 #include <string>
@@ -49,6 +50,7 @@ struct RunMetrics {
   double rms_slope_err_rad = 0.0;
   bool ran_away = false;
   bool left_ground = false;
+  bool stopped = false;
   // Not in summary.json: which runaway limit fired ("speed", "velocity-error",
   // "position-error"; "" when it did not run away), set by measured_run.
   const char* ran_away_cause = "";
@@ -106,7 +108,7 @@ class MetricsAccumulator {
   double settle_max_s_ = 0.0;
   bool any_corner_ = false;
   double last_t_s_ = 0.0;
-  bool ran_away_ = false, left_ground_ = false;
+  bool ran_away_ = false, left_ground_ = false, stopped_ = false;
 };
 
 }  // namespace twip::sim

@@ -41,7 +41,8 @@ struct RunLogRow {
   double tau_left_nm = 0.0;
   double tau_right_nm = 0.0;
   // The simulator's verdict so far (sim_host/sil/run_failure_monitor.hpp): "none",
-  // "ran-away" (latched) or "left-ground" (the last row of a run that left the checked ground)
+  // "stopped" (the firmware's controlled stop, latched), "ran-away" (latched) or "left-ground"
+  // (the last row of a run that left the checked ground)
   std::string_view failure = "none";
 };
 

@@ -53,7 +53,7 @@ std::string paper_order(const RunMetrics& lqr, const RunMetrics& smc, const RunM
 bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, ControllerKind controller,
                const std::vector<ControllerKind>& others) {
   const RunMetrics* me = find(runs, scenario, controller);
-  if (!me || me->fell || me->ran_away || me->left_ground) return false;
+  if (!me || me->fell || me->ran_away || me->left_ground || me->stopped) return false;
   for (const ControllerKind o : others) {
     const RunMetrics* m = find(runs, scenario, o);
     if (!m) return false;
@@ -81,12 +81,15 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
     out += fell.empty() ? "- No controller fell.\n" : "- Fell: " + fell + " (its metrics cover the run up to the fall).\n";
     std::string away;
     for (const RunMetrics* m : here)
-      if (!m->fell && (m->ran_away || m->left_ground))
+      if (!m->fell && (m->ran_away || m->left_ground || m->stopped))
         away += (away.empty() ? "`" : ", `") + m->controller + "` (" +
-                (m->left_ground ? "left the checked ground at t = " + fmt("%.2f", m->duration_s) + " s" : std::string("ran away")) + ")";
+                (m->left_ground ? "left the checked ground at t = " + fmt("%.2f", m->duration_s) + " s"
+                 : m->ran_away  ? std::string("ran away")
+                                : std::string("stopped by the firmware")) + ")";
     if (!away.empty())
       out += "- Failed without falling: " + away +
-             ": speed or tracking error beyond the runaway limits for 1 s, or off the validated ground; not an upright run.\n";
+             ": speed or tracking error beyond the runaway limits for 1 s, off the validated ground, or stopped by "
+             "the firmware's runaway monitor (it could not follow and holds at rest); not an upright run.\n";
     out += "- RMS position error, best first: " + ranking(here, &RunMetrics::rms_pos_err_m, 100.0, "cm") + ".\n";
     out += "- RMS velocity error, best first: " + ranking(here, &RunMetrics::rms_vel_err_mps, 100.0, "cm/s") + ".\n";
     out += "- Torque variation (chattering), lowest first: " + ranking(here, &RunMetrics::torque_tv_nmps, 1.0, "N m/s") + ".\n";

@@ -79,6 +79,8 @@ std::string summary_json(const std::vector<RunMetrics>& runs) {
     out += m.ran_away ? "true" : "false";
     out += ", \"left_ground\": ";
     out += m.left_ground ? "true" : "false";
+    out += ", \"stopped\": ";
+    out += m.stopped ? "true" : "false";
     out += ", \"slope_hold_max_s\": ";
     append_json_number(out, m.slope_hold_max_s);
     out += ", \"slope_settle_max_s\": ";

@@ -1,7 +1,7 @@
 #pragma once
 // out/summary.json: {"runs": [{...}]} with the keys of DESIGN.md section 5, in that order,
 // then window_s (the measured time after the start window), then issue 12's ran_away,
-// left_ground, slope_hold_max_s and slope_settle_max_s (null unless the ground is piecewise;
+// left_ground, stopped, slope_hold_max_s and slope_settle_max_s (null unless the ground is piecewise;
 // metrics.hpp defines them), one run per line. Numbers are std::to_chars shortest round-trip
 // form (the same bytes on every run). A run that ended inside the start window (window_s = 0)
 // has its tracking metrics written as null: not measured. A non-finite tracking metric is

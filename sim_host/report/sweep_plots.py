@@ -3,8 +3,8 @@
 
 Usage: /usr/bin/python3 sim_host/report/sweep_plots.py OUT_DIR
 Reads OUT_DIR/runs.csv (one row per run: case, ground, controller, the perturbation values,
-failed/fell/ran_away/left_ground, the metrics) and writes
-  failure_rate.png  the failure rate (fell, ran away or left the ground) of each controller
+failed/fell/ran_away/left_ground/stopped, the metrics) and writes
+  failure_rate.png  the failure rate (fell, ran away, left the ground or stopped) of each controller
                     against each perturbation that was drawn, in 8 equal bins of its range
   rms_pos_cdf.png   the cumulative distribution of the RMS position error per controller;
                     failed runs count as infinitely bad, so a curve tops out at 1 - failure rate
@@ -74,7 +74,7 @@ def failure_rate(rows, perturbations, ctls, out):
     for ax in list(axes.flat)[len(varied):]:
         ax.axis("off")
     axes.flat[0].legend(fontsize=8)
-    fig.suptitle("Failure rate (fell, ran away or left the ground) against each perturbation")
+    fig.suptitle("Failure rate (fell, ran away, left the ground or stopped) against each perturbation")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "failure_rate.png"), dpi=90)
     plt.close(fig)
@@ -111,6 +111,8 @@ def outcome(r):
         return "left ground"
     if r["ran_away"] == "1":
         return "ran away"
+    if r["stopped"] == "1":
+        return "stopped"
     return "upright"
 
 

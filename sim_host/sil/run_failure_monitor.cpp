@@ -32,8 +32,12 @@ RunFailureMonitor::RunFailureMonitor(const Params& params, const TerrainSpec& te
 }
 
 const RunFailure& RunFailureMonitor::update(double t_s, double x_m, double pos_m, double pos_ref_m,
-                                            double vel_mps, double vel_ref_mps) {
+                                            double vel_mps, double vel_ref_mps, bool tracking_hold) {
   if (x_m < x_min_m_ || x_m > x_max_m_) failure_.left_ground = true;
+  if (tracking_hold && !failure_.stopped) {
+    failure_.stopped = true;
+    failure_.stopped_t_s = t_s;
+  }
   if (failure_.ran_away) return failure_;
   auto count = [](bool excess, long& ticks) { ticks = excess ? ticks + 1 : 0; };
   count(std::fabs(vel_mps) > p_.max_speed_mps, speed_ticks_);
@@ -65,6 +69,7 @@ const char* cause_name(RunFailure::Cause cause) {
 std::string_view failure_name(const RunFailure& f) {
   if (f.left_ground) return "left-ground";
   if (f.ran_away) return "ran-away";
+  if (f.stopped) return "stopped";
   return "none";
 }
 

@@ -6,6 +6,10 @@
 //                max_vel_err_mps, or |p - p_ref| exceeds max_pos_err_m (a lost reference),
 //                one of them without a break for hold_s (a biased gyro driving the robot off at 10 m/s; a wheel that
 //                has lost the reference for good). Latches.
+//   stopped      the firmware reported its runaway monitor's controlled stop (a tracking
+//                trip on a sound vertical: the robot could not follow and holds at rest;
+//                Telemetry::tracking_hold). Its reference no longer follows the scenario's, so
+//                the run failed, though upright. Latches.
 //   left ground  the wheel-centre x leaves the ground the loader validated: harmonic
 //                ground on [kHarmonicCheckMin_m, kHarmonicCheckMax_m] (terrain.hpp),
 //                piecewise ground between its first and last corner (the end segments
@@ -27,7 +31,9 @@ struct RunFailure {
   enum class Cause { kNone, kSpeed, kVelocityError, kPositionError };
   bool ran_away = false;
   bool left_ground = false;
+  bool stopped = false;
   double ran_away_t_s = 0.0;  // time the condition had held for hold_s
+  double stopped_t_s = 0.0;   // first tick the firmware reported its tracking hold
   Cause cause = Cause::kNone;
 };
 
@@ -45,9 +51,10 @@ class RunFailureMonitor {
 
   RunFailureMonitor(const Params& params, const TerrainSpec& terrain);
 
-  // One tick's truth: wheel-centre x, path position/speed and their references.
+  // One tick's truth: wheel-centre x, path position/speed and their references; and whether
+  // the firmware reported its tracking hold this tick.
   const RunFailure& update(double t_s, double x_m, double pos_m, double pos_ref_m, double vel_mps,
-                           double vel_ref_mps);
+                           double vel_ref_mps, bool tracking_hold);
   const RunFailure& failure() const { return failure_; }
 
  private:
@@ -58,7 +65,8 @@ class RunFailureMonitor {
   RunFailure failure_{};
 };
 
-// The run log's `failure` column: "none", "ran-away", "left-ground".
+// The run log's `failure` column: "none", "stopped", "ran-away", "left-ground" (the later
+// ones win when several hold).
 std::string_view failure_name(const RunFailure& f);
 // "", "speed", "velocity-error", "position-error".
 const char* cause_name(RunFailure::Cause cause);

@@ -44,6 +44,7 @@ TickDecision firmware_decision(const FirmwareReport& report, bool released, doub
   d.alpha_hat_rad = report.alpha_hat_rad;
   d.yaw_rate_ref_radps = report.yaw_rate_ref_radps;
   d.mode = mode_name(report.mode);
+  d.tracking_hold = report.tracking_hold;
   return d;
 }
 
@@ -106,7 +107,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
     plant.step(d.tau_nm);
     ++result.ticks;
     const RunFailure& failure =
-        monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps);
+        monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps, d.tracking_hold);
     if (log || sink) {
       RunLogRow row;
       row.t_s = t;

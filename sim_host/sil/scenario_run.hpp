@@ -36,6 +36,7 @@ struct TickDecision {
   double yaw_rate_ref_radps = 0.0;
   std::string_view mode = kOpenLoopMode;
   bool hold = false;               // keep the robot still this tick (not released yet)
+  bool tracking_hold = false;      // the firmware stopped tracking: its runaway monitor's controlled stop
 };
 
 // `plant` and `kin` are the truth at the start of the tick: a controller must not look at
@@ -67,6 +68,7 @@ struct FirmwareReport {
   float theta_b_ref_rad = 0.0f;
   float alpha_hat_rad = 0.0f;
   float yaw_rate_ref_radps = 0.0f;
+  bool tracking_hold = false;   // its runaway monitor's controlled stop (Telemetry::tracking_hold)
 };
 
 // The log's view of a firmware tick (tau_nm is left to the caller): held until the firmware

@@ -47,6 +47,7 @@ const char* failure_of(const SweepRun& r) {
   if (r.metrics.fell) return "fell";
   if (r.metrics.left_ground) return "left ground";
   if (r.metrics.ran_away) return "ran away";
+  if (r.metrics.stopped) return "stopped";
   return "upright";
 }
 
@@ -74,7 +75,7 @@ void percentiles_json(std::string& out, const char* key, const Percentiles& p) {
 std::string sweep_runs_csv(const SweepResult& result) {
   std::string out = "case,ground,controller";
   for (const PerturbationInfo& p : perturbation_table()) out += std::string(",") + p.column;
-  out += ",failed,fell,ran_away,left_ground,ran_away_cause,duration_s,rms_pos_err_m,max_pos_err_m,rms_vel_err_mps,max_vel_err_mps,"
+  out += ",failed,fell,ran_away,left_ground,stopped,ran_away_cause,duration_s,rms_pos_err_m,max_pos_err_m,rms_vel_err_mps,max_vel_err_mps,"
          "max_abs_tilt_rad,rms_torque_nm,torque_tv_nmps,sat_fraction,rms_slope_err_rad,slope_hold_max_s,"
          "slope_settle_max_s\n";
   for (const SweepRun& r : result.runs) {
@@ -84,7 +85,7 @@ std::string sweep_runs_csv(const SweepResult& result) {
       out += ',';
       out += num(v);
     }
-    for (bool b : {r.failed(), m.fell, m.ran_away, m.left_ground}) out += b ? ",1" : ",0";
+    for (bool b : {r.failed(), m.fell, m.ran_away, m.left_ground, m.stopped}) out += b ? ",1" : ",0";
     out += ',';
     out += m.ran_away_cause;
     for (double v : {m.duration_s, m.rms_pos_err_m, m.max_pos_err_m, m.rms_vel_err_mps, m.max_vel_err_mps,
@@ -123,6 +124,7 @@ std::string sweep_json(const SweepResult& result, const std::vector<ControllerSu
            "\", \"runs\": " + std::to_string(s.runs) + ", \"fell\": " + std::to_string(s.fell) +
            ", \"fall_rate\": " + num(s.fell / n) + ", \"ran_away\": " + std::to_string(s.ran_away) +
            ", \"runaway_rate\": " + num(s.ran_away / n) + ", \"left_ground\": " + std::to_string(s.left_ground) +
+           ", \"stopped\": " + std::to_string(s.stopped) +
            ", \"failed\": " + std::to_string(s.failed) + ", \"failure_rate\": " + num(s.failed / n);
     percentiles_json(out, "rms_pos_err_m", s.rms_pos_m);
     percentiles_json(out, "rms_vel_err_mps", s.rms_vel_mps);
@@ -175,8 +177,10 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
         "(`[robot]`, defaults), the world is the perturbed one (`[plant_robot]`). Errors are RMS after a " +
         fixed(kSweepStartWindowS, 0) +
         " s start window. A run **failed** when it fell (|theta_b| reached 90 deg), ran away (path speed "
-        "above 2 m/s, |p - p_ref| above 2 m or |v - v_ref| above 1 m/s for 1 s without a break) or left the "
-        "checked ground (harmonic: |x| > 100 m; piecewise: beyond its first or last corner).\n\n";
+        "above 2 m/s, |p - p_ref| above 2 m or |v - v_ref| above 1 m/s for 1 s without a break), left the "
+        "checked ground (harmonic: |x| > 100 m; piecewise: beyond its first or last corner) or was **stopped** "
+        "by the firmware (its runaway monitor found the robot could not follow on a sound vertical and held it "
+        "at rest, upright: the robot's own controlled stop).\n\n";
   md += "## Perturbations drawn (uniform in each range, per case)\n\n| perturbation | range | unit | nominal |\n|---|---|---|---|\n";
   for (std::size_t p = 0; p < kPerturbationCount; ++p) {
     if (!spec.ranges[p]) continue;
@@ -189,13 +193,13 @@ std::string sweep_report_md(const SweepResult& result, const std::vector<Control
         "I_b. Biases are drawn per axis (x, y, z).\n\n";
   md += "## Result per controller\n\nPercentiles over all runs rank a failed run worst (\"failed\" where a "
         "percentile lands on one); \"upright\" columns use the runs that did not fail.\n\n";
-  md += "| controller | runs | fell | ran away | left ground | failed | RMS pos p50 (m) | RMS pos p95 (m) | "
+  md += "| controller | runs | fell | ran away | left ground | stopped | failed | RMS pos p50 (m) | RMS pos p95 (m) | "
         "RMS vel p95 (m/s) | upright RMS pos p95 (m) | upright max tilt p95 (deg) |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ControllerSummary& s : summary)
     md += std::string("| ") + controller_name(s.controller) + " | " + std::to_string(s.runs) + " | " +
           percent(s.fell, s.runs) + " | " + percent(s.ran_away, s.runs) + " | " + percent(s.left_ground, s.runs) +
-          " | " + percent(s.failed, s.runs) + " | " + fixed(s.rms_pos_m.p50, 3) + " | " + fixed(s.rms_pos_m.p95, 3) +
+          " | " + percent(s.stopped, s.runs) + " | " + percent(s.failed, s.runs) + " | " + fixed(s.rms_pos_m.p50, 3) + " | " + fixed(s.rms_pos_m.p95, 3) +
           " | " + fixed(s.rms_vel_mps.p95, 3) + " | " + fixed(s.rms_pos_upright_m.p95, 3) + " | " +
           fixed(s.max_tilt_upright_rad.p95 * kDeg, 1) + " |\n";
   md += "\nA run away by limit (the first to hold for 1 s): ";

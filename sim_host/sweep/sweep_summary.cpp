@@ -74,6 +74,7 @@ std::vector<ControllerSummary> summarise_sweep(const SweepResult& result) {
       s.fell += m.fell;
       s.ran_away += m.ran_away;
       s.left_ground += m.left_ground;
+      s.stopped += m.stopped && !m.fell && !m.ran_away && !m.left_ground;
       s.failed += r->failed();
       pos.push_back(r->failed() ? kInf : m.rms_pos_err_m);
       vel.push_back(r->failed() ? kInf : m.rms_vel_err_mps);

@@ -34,7 +34,7 @@ struct Envelope {
 
 struct ControllerSummary {
   ControllerKind controller = ControllerKind::kLqr;
-  int runs = 0, fell = 0, ran_away = 0, left_ground = 0, failed = 0;
+  int runs = 0, fell = 0, ran_away = 0, left_ground = 0, stopped = 0, failed = 0;  // stopped: by the firmware, upright
   int away_speed = 0, away_velocity = 0, away_position = 0;  // ran_away by the limit that fired
   Envelope envelope{};
   Percentiles rms_pos_m, rms_vel_mps;           // all runs, failures worst

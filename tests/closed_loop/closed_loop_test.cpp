@@ -184,6 +184,45 @@ TEST_CASE("GIVEN SMC driving at 0.3 m/s on flat ground WHEN a 0.05 rad/s gyro of
   CHECK(max_speed < 2.0);  // the monitor's 1.5 m/s for 0.5 s, plus what builds up in that time
 }
 
+TEST_CASE("GIVEN SMC on a body 40 % shorter than its model WHEN it stalls at the foot of a 0.35 rad ramp THEN the "
+          "runaway monitor stops it where it stands, balancing (it fell when the stop was torque off); a disarm ends it") {
+  PlantConfig c;
+  c.robot.l_c *= 0.6;  // the plant only: the firmware keeps the nominal robot
+  c.terrain.kind = twip::sim::TerrainKind::kPiecewise;
+  c.terrain.points = {{-1.0, 0.0}, {1.0, 0.0}, {12.0, 11.0 * std::tan(0.35)}};
+  ClosedLoop cl(c, 0.0, PlantState{}, ControllerKind::kSmc);
+  cl.command.target_speed_mps = 0.3f;
+  int hold_tick = -1;
+  double hold_pos_m = 0.0;
+  for (int k = 1; k <= 30000; ++k) {
+    cl.tick();
+    REQUIRE(cl.out.telemetry.mode == Mode::kBalance);
+    if (hold_tick < 0 && cl.out.telemetry.tracking_hold) {
+      hold_tick = k;
+      hold_pos_m = cl.out.telemetry.pos_m;
+    }
+  }
+  const double pos_m = cl.config.robot.r * cl.plant.state().theta_w;
+  std::printf("tracking hold at %.3f s (x = %.3f m, hold cause %d), at 30 s x = %.3f m, tilt %.3f rad\n",
+              0.001 * hold_tick, cl.plant.kinematics().x_m, static_cast<int>(cl.loop.runaway().hold_cause), pos_m,
+              cl.plant.state().theta_b);
+  REQUIRE(hold_tick > 0);
+  CHECK(cl.loop.runaway().hold_cause == twip::RunawayCause::kPositionError);
+  // THEN 20 s later it still balances with the torque on, at rest where it stopped, whatever the stick says
+  CHECK(cl.out.telemetry.tracking_hold);
+  CHECK(cl.out.actuator.enable);
+  CHECK(cl.out.telemetry.vel_ref_mps == 0.0f);
+  CHECK(cl.command.target_speed_mps == 0.3f);
+  CHECK(std::fabs(cl.plant.state().theta_b) < 0.5);
+  CHECK(std::fabs(cl.out.telemetry.pos_m - hold_pos_m) < 0.5);
+  // WHEN the operator disarms THEN it goes to STANDBY (torque off: the operator catches it)
+  cl.command.request = ModeRequest::kDisarm;
+  for (int k = 0; k < 3000 && cl.out.telemetry.mode == Mode::kBalance; ++k) cl.tick();
+  CHECK(cl.out.telemetry.mode == Mode::kStandby);
+  CHECK_FALSE(cl.out.telemetry.tracking_hold);
+  CHECK_FALSE(cl.out.actuator.enable);
+}
+
 TEST_CASE("the runaway monitor stays quiet on a nominal run: lqr-epe 20 s at 1.0 m/s on flat ground") {
   PlantConfig c;
   PlantState s0;

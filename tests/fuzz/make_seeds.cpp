@@ -184,6 +184,9 @@ std::vector<hal::CanFrame> valid_frames() {
   v.push_back(protocol::encode_trace_reference(out));
   v.push_back(protocol::encode_trace_estimate(out));
   v.push_back(protocol::encode_trace_command(out));
+  out.telemetry.tracking_hold = true;
+  v.push_back(protocol::encode_trace_command(out));
+  out.telemetry.tracking_hold = false;
   v.push_back(protocol::encode_trace_position(out));
   protocol::TelemetryStatus status;
   status.heading_rad = 0.5f;
@@ -191,6 +194,9 @@ std::vector<hal::CanFrame> valid_frames() {
   status.arm_ready = true;
   status.link_fresh = true;
   v.push_back(protocol::encode_telemetry_status(status));
+  status.tracking_hold = true;
+  v.push_back(protocol::encode_telemetry_status(status));
+  status.tracking_hold = false;
   v.push_back(protocol::encode_telemetry_link(protocol::TelemetryLink{1, 2, 3, 4, 5}));
   using protocol::ParamOp;
   using protocol::ParamReason;

@@ -43,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const protocol::TelemetryStatus& b = again.value;
     TWIP_FUZZ_CHECK(a.heading_rad == b.heading_rad && a.yaw_rate_radps == b.yaw_rate_radps &&
                     a.yaw_rate_ref_radps == b.yaw_rate_ref_radps && a.disarming == b.disarming &&
-                    a.arm_ready == b.arm_ready && a.link_fresh == b.link_fresh && a.config_error == b.config_error);
+                    a.arm_ready == b.arm_ready && a.link_fresh == b.link_fresh && a.config_error == b.config_error &&
+                    a.tracking_hold == b.tracking_hold);
   }
   if (const auto d = protocol::decode_telemetry_link(f); d.ok()) {
     const protocol::TelemetryLink& a = d.value;

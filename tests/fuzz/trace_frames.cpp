@@ -30,6 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     t.mode = d.value.mode;
     t.fault = d.value.fault;
     t.saturated = d.value.saturated;
+    t.tracking_hold = d.value.tracking_hold;
     out.actuator.enable = d.value.enable;
     TWIP_FUZZ_CHECK(protocol::encode_trace_command(out) == f);
   }

@@ -147,7 +147,8 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
     case p::kTraceCommandId:
       return take(p::decode_trace_command(f), [](const p::TraceCommand& t) {
         return Signals{{"Tau_Cmd", d(t.tau_cmd_nm)}, {"Mode", static_cast<double>(t.mode)},
-                       {"Fault", static_cast<double>(t.fault)}, {"Enable", b(t.enable)}, {"Saturated", b(t.saturated)}};
+                       {"Fault", static_cast<double>(t.fault)}, {"Enable", b(t.enable)}, {"Saturated", b(t.saturated)},
+                       {"Tracking_Hold", b(t.tracking_hold)}};
       });
     case p::kTelemetryStatusId:
       return take(p::decode_telemetry_status(f), [](const p::TelemetryStatus& t) {
@@ -155,7 +156,8 @@ std::optional<Signals> project_signals(const hal::CanFrame& f, od::Generation g)
                        {"Yaw_Rate_Ref", d(t.yaw_rate_ref_radps)}, {"Disarming", b(t.disarming)},
                        {"Arm_Ready", b(t.arm_ready)},       {"Link_Fresh", b(t.link_fresh)},
                        {"Config_Invalid", b(t.config_error != 0)}, {"Config_Source", t.config_source},
-                       {"Params_Unapplied", b(t.params_unapplied)}, {"Config_Error", t.config_error}};
+                       {"Params_Unapplied", b(t.params_unapplied)}, {"Config_Error", t.config_error},
+                       {"Tracking_Hold", b(t.tracking_hold)}};
       });
     case p::kParamRequestId:
       return take(p::decode_param_request(f), [](const p::ParamRequest& r) {

@@ -108,7 +108,13 @@ std::vector<Sample> all_samples() {
   v.push_back({encode_trace_yaw(out), {{"Yaw_Rate_Ref", 0.5}, {"Yaw_Rate", -0.125}}});
   v.push_back({encode_nmt(Nmt{NmtCommand::kStop, 0}), {{"Nmt_Command", 2}, {"Nmt_Node", 0}}});
   v.push_back({encode_trace_command(out),
-               {{"Tau_Cmd", -37.5}, {"Mode", 3}, {"Fault", 6}, {"Enable", 0}, {"Saturated", 1}}});
+               {{"Tau_Cmd", -37.5}, {"Mode", 3}, {"Fault", 6}, {"Enable", 0}, {"Saturated", 1}, {"Tracking_Hold", 0}}});
+  out.telemetry.mode = Mode::kBalance;
+  out.telemetry.fault = FaultCode::kNone;
+  out.telemetry.tracking_hold = true;
+  out.actuator.enable = true;
+  v.push_back({encode_trace_command(out),
+               {{"Tau_Cmd", -37.5}, {"Mode", 2}, {"Fault", 0}, {"Enable", 1}, {"Saturated", 1}, {"Tracking_Hold", 1}}});
   TelemetryStatus st;
   st.heading_rad = -1.25f;
   st.yaw_rate_radps = 0.5f;
@@ -121,7 +127,13 @@ std::vector<Sample> all_samples() {
   v.push_back({encode_telemetry_status(st),
                {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 1},
                 {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Source", 2}, {"Params_Unapplied", 1},
-                {"Config_Error", 2}}});
+                {"Config_Error", 2}, {"Tracking_Hold", 0}}});
+  st.tracking_hold = true;
+  st.arm_ready = false;
+  v.push_back({encode_telemetry_status(st),
+               {{"Heading", -1.25}, {"Yaw_Rate", 0.5}, {"Yaw_Rate_Ref", -2.75}, {"Disarming", 0}, {"Arm_Ready", 0},
+                {"Link_Fresh", 1}, {"Config_Invalid", 1}, {"Config_Source", 2}, {"Params_Unapplied", 1},
+                {"Config_Error", 2}, {"Tracking_Hold", 1}}});
   v.push_back({encode_param_request(ParamRequest{ParamOp::kSet, 200, 513, -31.5f}),
                {{"Op", 3}, {"Seq", 200}, {"Index", 513}, {"Value", -31.5}}});
   v.push_back({encode_param_response(ParamResponse{ParamOp::kCommit, ParamReason::kConfigInvalid, 7, 40, 0.25f}),

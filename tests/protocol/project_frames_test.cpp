@@ -6,6 +6,7 @@
 #include "firmware/protocol/imu_frames.hpp"
 #include "firmware/protocol/sync_frame.hpp"
 #include "firmware/protocol/telemetry_frames.hpp"
+#include "firmware/protocol/trace_frames.hpp"
 #include "tests/protocol/frame_bytes.hpp"
 
 using namespace twip;
@@ -107,6 +108,13 @@ TEST_CASE("telemetry decoders reject undefined modes, stray flags and wrong leng
   CHECK(decode_telemetry_state(frame(0x110, {1, 11, 0, 0, 0, 0, 0, 0})).error == DecodeError::kBadValue);  // 10 is kRunaway, the last code
   CHECK(decode_telemetry_torque(frame(0x111, {0, 0, 0, 0, 0, 0, 0x04, 0})).error == DecodeError::kBadValue);
   CHECK(decode_telemetry_timing(frame(0x112, {0, 0, 0, 0, 0, 0, 0})).error == DecodeError::kWrongLength);
+  // the trace's command frame carries the tracking hold in flag bit 2 (the torque frame does not)
+  const auto hold = decode_trace_command(frame(0x115, {0, 0, 0, 0, 2, 0, 0x05, 0}));
+  REQUIRE(hold.ok());
+  CHECK(hold.value.tracking_hold);
+  CHECK(hold.value.enable);
+  CHECK_FALSE(hold.value.saturated);
+  CHECK(decode_trace_command(frame(0x115, {0, 0, 0, 0, 2, 0, 0x08, 0})).error == DecodeError::kBadValue);
 }
 
 TEST_CASE("the operator status and link frames match hand-built bytes; the heading is sent modulo one turn") {
@@ -146,6 +154,15 @@ TEST_CASE("the operator status and link frames match hand-built bytes; the headi
   st.params_unapplied = false;
   CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 10 00");
 
+  // the runaway monitor's tracking hold in bit 7
+  st = TelemetryStatus{};
+  st.tracking_hold = true;
+  CHECK(hex(encode_telemetry_status(st)) == "00 00 00 00 00 00 80 00");
+  const auto hold = decode_telemetry_status(encode_telemetry_status(st));
+  REQUIRE(hold.ok());
+  CHECK(hold.value.tracking_hold);
+  CHECK_FALSE(hold.value.disarming);
+
   CHECK(hex(encode_telemetry_link(TelemetryLink{70000, 3, 513, 7, 300})) == "FF FF 03 00 01 02 07 FF");
   CHECK(encode_telemetry_link(TelemetryLink{}).id == 0x121);
   const auto l = decode_telemetry_link(encode_telemetry_link(TelemetryLink{1, 2, 3, 4, 5}));
@@ -154,10 +171,9 @@ TEST_CASE("the operator status and link frames match hand-built bytes; the headi
   CHECK(l.value.skipped_counter == 5u);
 }
 
-TEST_CASE("the status decoder rejects stray flags and a config error without its flag") {
+TEST_CASE("the status decoder rejects an undefined config source and a config error without its flag") {
+  // (every bit of the flag byte is defined since bit 7 became the tracking hold)
   CanFrame f = encode_telemetry_status(TelemetryStatus{});
-  f.data[6] = 0x80;
-  CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
   f.data[6] = 0x30;  // config source 3: no such source
   CHECK(decode_telemetry_status(f).error == DecodeError::kBadValue);
   f.data[6] = 0x00;

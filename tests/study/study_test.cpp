@@ -76,7 +76,7 @@ TEST_CASE("summary.json has the DESIGN.md keys, in order, then window_s and issu
   const std::vector<std::string> keys = {"scenario", "controller", "fell", "duration_s", "rms_pos_err_m",
                                          "max_pos_err_m", "rms_vel_err_mps", "max_vel_err_mps",
                                          "max_abs_tilt_rad", "rms_torque_nm", "torque_tv_nmps", "sat_fraction",
-                                         "rms_slope_err_rad", "window_s", "ran_away", "left_ground",
+                                         "rms_slope_err_rad", "window_s", "ran_away", "left_ground", "stopped",
                                          "slope_hold_max_s", "slope_settle_max_s"};
   std::istringstream lines(json);
   std::string line;

@@ -112,6 +112,12 @@ TEST_CASE("the status line shows the telemetry it has seen, '--' for what it has
   CHECK(s.accept(twip::protocol::encode_telemetry_status(status)));
   CHECK(s.format(sending).find("yaw rate +0.500 rad/s") != std::string::npos);
   CHECK(s.format(sending).find("heading -1.250 rad") != std::string::npos);
+  CHECK(s.format(sending).find("hold") == std::string::npos);
+  // AND the runaway monitor's controlled stop tells the operator to disarm
+  status.tracking_hold = true;
+  CHECK(s.accept(twip::protocol::encode_telemetry_status(status)));
+  CHECK(s.tracking_hold());
+  CHECK(s.format(sending).find("(hold: could not follow, disarm)") != std::string::npos);
   CHECK_FALSE(s.accept(twip::hal::CanFrame{}));
 }
 

@@ -30,6 +30,7 @@ bool StatusLine::accept(const hal::CanFrame& frame) {
   if (const auto st = protocol::decode_telemetry_status(frame); st.ok()) {
     yaw_rate_radps_ = st.value.yaw_rate_radps;
     arm_ready_ = st.value.arm_ready;
+    tracking_hold_ = st.value.tracking_hold;
     heading_rad_ = st.value.heading_rad;
     return true;
   }
@@ -41,11 +42,12 @@ bool StatusLine::accept(const hal::CanFrame& frame) {
 }
 
 std::string StatusLine::format(const protocol::DriveCommand& sending) const {
-  char b[320];
+  char b[360];
   std::snprintf(b, sizeof b,
-                "mode %s%s | speed %s (cmd %+.2f) | yaw rate %s (cmd %+.2f) | heading %s | tilt %s | slope %s | "
+                "mode %s%s%s | speed %s (cmd %+.2f) | yaw rate %s (cmd %+.2f) | heading %s | tilt %s | slope %s | "
                 "last fault %u | sending %s",
-                mode_ ? sim::mode_name(*mode_) : "--", arm_ready() ? " (ready)" : "", field(speed_mps_, " m/s").c_str(),
+                mode_ ? sim::mode_name(*mode_) : "--", arm_ready() ? " (ready)" : "",
+                tracking_hold() ? " (hold: could not follow, disarm)" : "", field(speed_mps_, " m/s").c_str(),
                 static_cast<double>(sending.speed_mps), field(yaw_rate_radps_, " rad/s").c_str(),
                 static_cast<double>(sending.yaw_rate_radps), field(heading_rad_, " rad").c_str(),
                 field(tilt_rad_, " rad").c_str(), field(slope_rad_, " rad").c_str(),

@@ -1,7 +1,7 @@
 #pragma once
 // The teleop's one live status line, from the firmware's telemetry on the bus: mode, speed
-// (from the trace's velocity when the bus carries it), ready to arm, yaw rate and heading
-// (status frame),
+// (from the trace's velocity when the bus carries it), ready to arm, the runaway monitor's
+// tracking hold, yaw rate and heading (status frame),
 // tilt, slope estimate and the last fault seen, next to what the remote is sending. A field
 // never received shows "--".
 
@@ -25,6 +25,8 @@ class StatusLine {
   std::optional<Mode> mode() const { return mode_; }
   // The status frame's ready light: STANDBY, upright, still, IMU calibrated; a press arms.
   bool arm_ready() const { return arm_ready_.value_or(false); }
+  // The status frame's hold light: balancing, stopped because the robot could not follow; disarm.
+  bool tracking_hold() const { return tracking_hold_.value_or(false); }
   FaultCode last_fault() const { return last_fault_; }
 
  private:
@@ -33,6 +35,7 @@ class StatusLine {
   std::optional<float> yaw_rate_radps_;
   std::optional<float> heading_rad_;
   std::optional<bool> arm_ready_;
+  std::optional<bool> tracking_hold_;
   std::optional<float> tilt_rad_;
   std::optional<float> slope_rad_;
   FaultCode last_fault_ = FaultCode::kNone;

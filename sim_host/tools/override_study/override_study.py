@@ -13,7 +13,8 @@ environment: SEEDS (default "1 2 3 4 5 6 7 8"), OUT (default out/override-study)
 Keys of a table the scenario already has are appended to it (TOML then rejects a key given
 twice, so an override never silently loses); other tables are added at the end.
 Prints one line per scenario: controller: min-max RMS position error over the seeds, "F<n>"
-when n seeds fell, "A<n>" when n ran away or left the ground.
+when n seeds fell, "A<n>" when n ran away or left the ground, "S<n>" when the firmware stopped
+n of them upright (its runaway monitor's controlled stop).
 """
 import json
 import os
@@ -71,7 +72,8 @@ def main():
             cell = f"{min(pos):.3f}-{max(pos):.3f}" if pos else "-"
             fell = sum(1 for x in rs if x["fell"])
             away = sum(1 for x in rs if not x["fell"] and (x["ran_away"] or x["left_ground"]))
-            cell += (f" F{fell}" if fell else "") + (f" A{away}" if away else "")
+            stopped = sum(1 for x in rs if not x["fell"] and not x["ran_away"] and not x["left_ground"] and x["stopped"])
+            cell += (f" F{fell}" if fell else "") + (f" A{away}" if away else "") + (f" S{stopped}" if stopped else "")
             cells.append(f"{c}: {cell}")
         print(f"{sc:16s} " + " | ".join(cells))
 
