@@ -19,7 +19,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(TWIP_ARM_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard")
 # -ffunction-sections/-fdata-sections + --gc-sections drop what is not referenced.
 # -fno-math-errno lets sqrtf compile to vsqrt.f32 (errno is never read on the board).
-# -fstack-usage writes a .su file per object; platform/stm32f4/image_report.py sums them.
+# -fstack-usage writes a .su file per object; platform/stm32f4/image_report.py sums those of an image's linked objects.
 set(TWIP_ARM_COMMON_FLAGS "${TWIP_ARM_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-math-errno -fstack-usage")
 set(CMAKE_C_FLAGS_INIT "${TWIP_ARM_COMMON_FLAGS}")
 # No exceptions, no RTTI; function-local statics need no guard (single thread of control

@@ -19,6 +19,13 @@ if(TWIP_QEMU_SYSTEM_ARM)
                    -kernel $<TARGET_FILE:twip-fw-qemu>)
   set_tests_properties(qemu_smoke PROPERTIES LABELS target TIMEOUT 120 FIXTURES_REQUIRED qemu_image
                        PASS_REGULAR_EXPRESSION "qemu smoke: PASS")
+  # The image's stack bound reads only its own objects' .su files (image_report.py).
+  add_test(NAME image_report_linked_objects
+           COMMAND ${TWIP_PYTHON} ${PROJECT_SOURCE_DIR}/platform/stm32f4/image_report_test.py
+                   $<TARGET_FILE:twip-fw-qemu> $<TARGET_FILE_DIR:twip-fw-qemu>/twip-fw-qemu.map
+                   ${CMAKE_OBJDUMP} ${TWIP_ARM_SIZE})
+  set_tests_properties(image_report_linked_objects PROPERTIES LABELS target TIMEOUT 120
+                       FIXTURES_REQUIRED qemu_image PASS_REGULAR_EXPRESSION "image_report_test: PASS")
 else()
   message(STATUS "twip: qemu-system-arm not found, qemu_smoke not registered (install qemu-system-arm)")
 endif()

@@ -39,7 +39,7 @@ function(twip_firmware_image name)
     COMMAND ${CMAKE_OBJCOPY} -O ihex $<TARGET_FILE:${name}> ${out}.hex
     COMMAND ${TWIP_PYTHON} ${TWIP_IMAGE_REPORT} --elf $<TARGET_FILE:${name}>
             --objdump ${CMAKE_OBJDUMP} --size ${TWIP_ARM_SIZE}
-            --su-root ${CMAKE_BINARY_DIR}
+            --map ${out}.map
             --flash-budget ${TWIP_FLASH_BUDGET} --ram-budget ${TWIP_RAM_BUDGET}
             --stack-budget ${TWIP_STACK_BUDGET} --out ${out}.report.txt
             --indirect-callees "${indirect_callees}"

@@ -8,7 +8,10 @@ Worst-case stack, summed along the call graph of the linked image:
   * frame of each function = what its prologue reserves, read from the disassembly
     (push/stmdb = 4 bytes per register, vpush = 4 per S / 8 per D register,
     sub sp = the immediate), cross-checked with the compiler's -fstack-usage (.su) figure
-    where the .su names the same function; the larger of the two is used.
+    where the .su names the same function; the larger of the two is used. Only the .su files
+    of the objects the linker map says went into this image are read: the build tree also
+    holds other images and the on-target test programs, whose own `main` (or any function of
+    the same name) would otherwise lend this image its frame.
   * edges = bl/blx to a function, and tail calls (b/b.w to another function's start).
   * thread worst = deepest path from Reset_Handler; interrupt worst = deepest path from any
     vector-table handler + 108 bytes (the FPU exception frame of 26 words, plus 4 of
@@ -117,9 +120,40 @@ def qualified_name(signature):
     return tok or (tokens[-1] if tokens else head)
 
 
-def su_frames(root):
+MAP_OBJECT_RE = re.compile(r"(\S+\.a)\(([^()\s]+\.o(?:bj)?)\)|(\S+\.o(?:bj)?)$")
+
+
+def linked_su_files(map_path):
+    """The .su file of every object the map lists as linked: a direct object's sits beside it
+    (x.cpp.obj -> x.cpp.su); an archive member's under the archive's CMake object directory
+    (dir/libNAME.a(x.cpp.obj) -> dir/CMakeFiles/NAME.dir/**/x.cpp.su). Objects without one
+    (newlib, libgcc) are skipped: the disassembly alone sizes their frames."""
+    base = os.path.dirname(os.path.abspath(map_path))
+    objects = set()
+    with open(map_path) as f:
+        for line in f:
+            m = MAP_OBJECT_RE.search(line.rstrip("\n"))
+            if m:
+                objects.add((m.group(1), m.group(2)) if m.group(1) else (None, m.group(3)))
+    files = set()
+    for archive, obj in objects:
+        stem = os.path.splitext(obj)[0] + ".su"
+        if archive is None:
+            path = os.path.join(base, stem)
+            if os.path.exists(path):
+                files.add(os.path.normpath(path))
+            continue
+        lib = os.path.basename(archive)
+        if not (lib.startswith("lib") and lib.endswith(".a")):
+            continue
+        obj_dir = os.path.join(base, os.path.dirname(archive), "CMakeFiles", lib[3:-2] + ".dir")
+        files.update(os.path.normpath(p) for p in glob.glob(os.path.join(obj_dir, "**", stem), recursive=True))
+    return sorted(files)
+
+
+def su_frames(paths):
     frames = {}
-    for path in glob.glob(os.path.join(root, "**", "*.su"), recursive=True):
+    for path in paths:
         with open(path) as f:
             for line in f:
                 parts = line.rstrip("\n").split("\t")
@@ -191,7 +225,7 @@ def main():
     ap.add_argument("--elf", required=True)
     ap.add_argument("--objdump", default="arm-none-eabi-objdump")
     ap.add_argument("--size", default="arm-none-eabi-size")
-    ap.add_argument("--su-root", required=True, help="directory searched for .su files")
+    ap.add_argument("--map", required=True, help="the image's linker map: its objects' .su files are read")
     ap.add_argument("--flash-budget", type=int, required=True)
     ap.add_argument("--ram-budget", type=int, required=True)
     ap.add_argument("--stack-budget", type=int, required=True)
@@ -223,7 +257,8 @@ def main():
         rows.append("  %-14s %8d  0x%08x" % (name, size, addr))
 
     funcs = disassemble(a.objdump, a.elf)
-    su = su_frames(a.su_root)
+    su_files = linked_su_files(a.map)
+    su = su_frames(su_files)
     names = demangled(list(funcs), tool_prefix + "c++filt")
     su_used = 0
     for raw, f in funcs.items():
@@ -265,8 +300,8 @@ def main():
         "  thread     %7d  %s" % (thread, show(thread_path)),
         "  interrupt  %7d  %s (+%d frame)" % (isr_best, show(isr_path), EXCEPTION_FRAME),
         "  fault      %7d  HardFault on top (+%d frame)" % (fault, EXCEPTION_FRAME),
-        "  functions %d, of them %d cross-checked with -fstack-usage; max .su frame %d" % (
-            len(funcs), su_used, max(su.values()) if su else 0),
+        "  functions %d, of them %d cross-checked with -fstack-usage (%d .su files of linked objects); "
+        "max .su frame %d" % (len(funcs), su_used, len(su_files), max(su.values()) if su else 0),
     ]
     failed = []
     if flash > a.flash_budget:
