@@ -12,6 +12,7 @@ target_sources(twip_firmware PRIVATE
   lean_trim.cpp
   lean_scale_fit.cpp
   lean_lead.cpp
+  speed_ring.cpp
   wheel_disturbance_observer.cpp
   wheel_slip_detector.cpp
   yaw_rate_controller.cpp)

@@ -18,8 +18,16 @@
 //                                                                            with plant l_c x1.2 or a payload)
 // and a one-lag lead (gain 1 over a 0.2 s lag) gave 0.046 / 0.039 / 0.037 at +66 % torque TV.
 //
-//   LeanLead lead(LeanLead::Params{});              // params.validate() == nullptr
-//   const float lead_rad = lead.update(theta_eq, hold);  // hold: 0, the filter follows
+// The lead is a derivative of the observer's d_hat, which on a body lighter than the model also
+// answers the wheel's acceleration: fed back through the lean, that rings the loop at 2.6-2.8 Hz
+// (plant m_b x0.6; slower lags only moved the ringing to 2.1-2.2 Hz on the slopes). So the lead
+// is multiplied by the authority of a SpeedRing (speed_ring.hpp) on the speed error, which stays
+// 1 on ground-driven speed errors and falls towards 0 while the loop rings.
+//
+//   LeanLead lead(LeanLead::Params{});                        // params.validate() == nullptr
+//   const float lead_rad = lead.update(theta_eq, v_err, hold);  // hold: 0, the filters follow
+
+#include "firmware/control/speed_ring.hpp"
 
 namespace twip {
 
@@ -30,18 +38,25 @@ class LeanLead {
     float lead_s = 0.15f;        // s, how far ahead of the equilibrium the reference leans
     float filter_s = 0.05f;      // s, each of the two lags the equilibrium's rate is taken through
     float max_lead_rad = 0.03f;  // rad, |lead| (1.7 deg): a corner's step is not anticipated
-    const char* validate() const;  // nullptr or the bad field
+    SpeedRing::Params ring{};    // the lead's authority against the loop's own ringing (its dt_s = dt_s)
+    const char* validate() const;  // nullptr or the bad field ("ring" for ring's, or its dt_s)
   };
 
-  explicit LeanLead(const Params& params) : p_(params), gain_(params.lead_s / params.filter_s) {}
-  void reset() { lag1_ = lag2_ = 0.0f; }
-  // The lead for this tick of the equilibrium `theta_rad`; 0 while `hold`, the filter then
-  // following theta so the lead starts from 0 when the hold ends. A non-finite theta holds too.
-  float update(float theta_rad, bool hold);
+  explicit LeanLead(const Params& params) : p_(params), gain_(params.lead_s / params.filter_s), ring_(params.ring) {}
+  void reset() {
+    lag1_ = lag2_ = 0.0f;
+    ring_.reset();
+  }
+  // The lead for this tick of the equilibrium `theta_rad` and the speed error (m/s); 0 while
+  // `hold`, the filters then following so the lead starts from 0 when the hold ends. A
+  // non-finite theta gives 0 (the ring keeps its state).
+  float update(float theta_rad, float speed_error_mps, bool hold);
+  float authority() const { return ring_.authority(); }  // the ring's, this tick: 0..1
 
  private:
   Params p_;
   float gain_;         // 1, lead_s / filter_s
+  SpeedRing ring_;
   float lag1_ = 0.0f;  // rad, theta through one filter_s lag
   float lag2_ = 0.0f;  // rad, through two
 };

@@ -53,8 +53,8 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   // the last of them on.
   if (ticks_ <= adapt_ticks_) ++ticks_;
   const float theta_scaled = theta_eq * (1.0f + trim_.scale());
-  const float lead = lead_.update(theta_scaled, ticks_ <= adapt_ticks_);
   const float speed_error_mps = in.dtheta_w_radps * r_m_ - in.vel_ref_mps;
+  const float lead = lead_.update(theta_scaled, speed_error_mps, ticks_ <= adapt_ticks_);
   const float offset =
       trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= adapt_ticks_);
   const float excess = std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;

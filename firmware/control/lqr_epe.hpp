@@ -74,7 +74,7 @@ class LqrEpe {
     float trust_width_mps = 0.5f;         // m/s, speed error beyond that which halves w
 
     // The update period of the trim, its scale fit and the lead, which must be one.
-    void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = dt_s; }
+    void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = lead.ring.dt_s = dt_s; }
 
     // nullptr, or "robot", or the first bad field ("gain": the feedback with k_p does not
     // stabilise `robot`; "lead" also when its dt_s is not the trim's).

@@ -10,5 +10,5 @@ twip_add_test(control_tests LABEL unit
   LIBS twip_firmware)
 twip_add_test(control_lqr_epe_tests LABEL unit
   SOURCES lqr_epe_test.cpp wheel_disturbance_observer_test.cpp wheel_slip_detector_test.cpp lean_trim_test.cpp
-          lean_lead_test.cpp lean_scale_fit_test.cpp
+          lean_lead_test.cpp lean_scale_fit_test.cpp speed_ring_test.cpp
   LIBS twip_firmware)

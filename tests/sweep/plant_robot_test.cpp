@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "sim_host/plant/sensors/imu_model.hpp"
@@ -102,4 +103,22 @@ TEST_CASE("oracle slope: the controllers get the true slope, so the logged estim
   // AND the loader reads the key
   CHECK(parse_scenario(std::string(kBase).replace(kBase.find("kind = \"lqr\""), 12, "kind = \"lqr\"\noracle_slope = true"), "o.toml")
             .oracle_slope);
+}
+
+TEST_CASE("GIVEN paper-piecewise with the plant's body 40 % lighter than the firmware's model WHEN lqr-epe runs THEN "
+          "its RMS position error is below LQR's (before the lead's ring authority: 0.455 m at seed 3 and 0.307 at "
+          "seed 6 against LQR's 0.255, its loop ringing at 2.7 Hz)") {
+  for (const int seed : {3, 6}) {
+    Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/paper-piecewise.toml");
+    s.plant.robot.m_b *= 0.6;
+    s.run.seed = static_cast<uint64_t>(seed);
+    s.controller = twip::ControllerKind::kLqr;
+    const RunMetrics lqr = measured_run(s, 2.0, nullptr);
+    s.controller = twip::ControllerKind::kLqrEpe;
+    const RunMetrics epe = measured_run(s, 2.0, nullptr);
+    MESSAGE("seed " << seed << ": lqr " << lqr.rms_pos_err_m << " m, lqr-epe " << epe.rms_pos_err_m << " m, RMS speed "
+                    << epe.rms_vel_err_mps << " m/s");
+    CHECK_FALSE(epe.fell);
+    CHECK(epe.rms_pos_err_m < lqr.rms_pos_err_m);
+  }
 }
