@@ -26,6 +26,7 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (trim.validate() != nullptr) return "trim";
   if (lead.validate() != nullptr || lead.dt_s != trim.dt_s) return "lead";
   if (!(adapt_after_s >= 0.0f && adapt_after_s <= 60.0f)) return "adapt_after_s";
+  if (!(scale_after_s >= 0.0f && scale_after_s <= adapt_after_s)) return "scale_after_s";
   if (!positive_finite(hold_lean_max_rad)) return "hold_lean_max_rad";
   if (!non_negative_finite(trust_speed_error_mps)) return "trust_speed_error_mps";
   if (!positive_finite(trust_width_mps)) return "trust_width_mps";
@@ -40,7 +41,8 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
       s_hold_max_(std::sin(std::fmin(params.hold_lean_max_rad, params.lean_max_rad))),
       trim_(params.trim),
       lead_(params.lead),
-      adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)) {}
+      adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)),
+      scale_ticks_(ticks_of(params.scale_after_s, params.trim.dt_s)) {}
 
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
@@ -50,13 +52,13 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   // heavier than the model's is asked for more lean than it needs: held to hold_lean_max_rad.
   const float theta_eq = std::asin(clamp(d / n12_, ticks_ < adapt_ticks_ ? s_hold_max_ : s_max_));
   // The lead is held for the first adapt_ticks_ ticks after the release; the scale learns from
-  // the last of them on.
+  // tick scale_ticks_ on.
   if (ticks_ <= adapt_ticks_) ++ticks_;
   const float theta_scaled = theta_eq * (1.0f + trim_.scale());
   const float speed_error_mps = in.dtheta_w_radps * r_m_ - in.vel_ref_mps;
   const float lead = lead_.update(theta_scaled, speed_error_mps, ticks_ <= adapt_ticks_);
   const float offset =
-      trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= adapt_ticks_);
+      trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= scale_ticks_);
   const float excess = std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
   trust_ = 1.0f / (1.0f + excess * excess);
   const float theta_ref = trust_ * (theta_scaled + lead + offset);

@@ -46,6 +46,13 @@
 //   next crest (the velocity term's lean-in overshot, then saturated braking); with them none
 //   fails, at the price of 0.081 -> 0.084 m on paper-sine and 0.052 -> 0.057 m on piecewise,
 //   whose corners are speed-error transients (README, "Robustness sweep").
+// - the scale learning from 1 s after a release instead of 2 s (scale_after_s; fourth session of
+//   2026-12-22): paper-sine, released on a 19 deg descent, runs ahead during the start hold and
+//   spends the rest of the run recovering it (62 % of its squared error was in 2-4 s); a scale
+//   learnt a second earlier leans the body right sooner: seed 1 0.0835 -> 0.0730 m on
+//   paper-sine, l_c x0.8 0.141 -> 0.138, m_b x0.8 0.105 -> 0.099, accelerometer x +0.3
+//   0.136 -> 0.127. From 0.5 s one heavier body with a payload (sweep seed 2, case 930)
+//   overspeeds over a crest and falls at 5.8 s; from 1 s the sweep has no failure at seeds 1-8.
 
 #include <array>
 #include <cstdint>
@@ -68,7 +75,8 @@ class LqrEpe {
     float lean_max_rad = 0.6f;            // rad, |theta_b_ref| clamp (34 deg)
     LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass) and scale
     LeanLead::Params lead{};              // the lean ahead of a changing equilibrium (its dt_s = trim's)
-    float adapt_after_s = 2.0f;           // s after a release before the lead acts and the scale learns
+    float adapt_after_s = 2.0f;           // s after a release before the lead acts (the start hold)
+    float scale_after_s = 1.0f;           // s after a release before the lean scale learns (<= adapt_after_s)
     float hold_lean_max_rad = 0.2f;       // rad, |theta_eq| clamp during those adapt_after_s (x1.7 bodies)
     float trust_speed_error_mps = 0.2f;   // m/s, |speed error| up to which the equilibrium is trusted (w = 1)
     float trust_width_mps = 0.5f;         // m/s, speed error beyond that which halves w
@@ -104,6 +112,7 @@ class LqrEpe {
   LeanTrim trim_;
   LeanLead lead_;
   uint32_t adapt_ticks_;  // adapt_after_s in ticks
+  uint32_t scale_ticks_;  // scale_after_s in ticks
   uint32_t ticks_ = 0;    // since the release, counted up to adapt_ticks_ + 1
 };
 

@@ -119,6 +119,30 @@ TEST_CASE("GIVEN a robot at the equilibrium of a steepening slope WHEN released 
   CHECK(lqr_epe.update(in).theta_b_ref_rad == doctest::Approx(theta_eq).epsilon(1e-5));
 }
 
+TEST_CASE("GIVEN a body that balances at 1.25x the model's equilibrium (a shorter body) on a changing slope WHEN "
+          "released THEN the lean scale stays 0 for scale_after_s, then learns towards +0.25") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  REQUIRE(p.scale_after_s < p.adapt_after_s);
+  LqrEpe lqr_epe{robot, p};
+  float scale_before = 1.0f;
+  const int ticks = static_cast<int>(8.0f / p.trim.dt_s);
+  for (int k = 1; k <= ticks; ++k) {
+    const float t = static_cast<float>(k) * p.trim.dt_s;
+    const float theta_eq = 0.1f + 0.08f * std::sin(2.0f * 3.14159265f * 0.1f * t);
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+    in.theta_b_rad = 1.25f * theta_eq;
+    lqr_epe.update(in);
+    if (t < p.scale_after_s - 0.5f * p.trim.dt_s) scale_before = std::fmin(scale_before, std::fabs(lqr_epe.lean_scale()));
+  }
+  MESSAGE("lean scale after 8 s: " << lqr_epe.lean_scale());
+  CHECK(scale_before == 0.0f);
+  CHECK(lqr_epe.lean_scale() > 0.1f);
+  CHECK(lqr_epe.lean_scale() < 0.4f);
+}
+
 TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
   const RobotParams robot;
   LqrEpe::Params p;
@@ -132,6 +156,11 @@ TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
   CHECK(std::string(p.validate(robot)) == "adapt_after_s");
   p.adapt_after_s = NAN;
   CHECK(std::string(p.validate(robot)) == "adapt_after_s");
+  p = LqrEpe::Params{};
+  p.scale_after_s = p.adapt_after_s + 0.5f;  // the scale may not wait past the start hold
+  CHECK(std::string(p.validate(robot)) == "scale_after_s");
+  p.scale_after_s = -0.1f;
+  CHECK(std::string(p.validate(robot)) == "scale_after_s");
 }
 
 TEST_CASE("GIVEN a robot at a slope's equilibrium lean WHEN it rolls back 0.7 m/s below its reference speed THEN the "
