@@ -51,6 +51,8 @@ struct RunMetrics {
   bool ran_away = false;
   bool left_ground = false;
   bool stopped = false;
+  // Not an upright run: it fell, ran away, left the checked ground or was stopped by the firmware.
+  bool failed() const { return fell || ran_away || left_ground || stopped; }
   // Not in summary.json: which runaway limit fired ("speed", "velocity-error",
   // "position-error"; "" when it did not run away), set by measured_run.
   const char* ran_away_cause = "";

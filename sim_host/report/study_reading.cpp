@@ -53,7 +53,7 @@ std::string paper_order(const RunMetrics& lqr, const RunMetrics& smc, const RunM
 bool beats_all(const std::vector<RunMetrics>& runs, const std::string& scenario, ControllerKind controller,
                const std::vector<ControllerKind>& others) {
   const RunMetrics* me = find(runs, scenario, controller);
-  if (!me || me->fell || me->ran_away || me->left_ground || me->stopped) return false;
+  if (!me || me->failed()) return false;
   for (const ControllerKind o : others) {
     const RunMetrics* m = find(runs, scenario, o);
     if (!m) return false;
@@ -81,7 +81,7 @@ std::string study_reading(const std::vector<RunMetrics>& runs) {
     out += fell.empty() ? "- No controller fell.\n" : "- Fell: " + fell + " (its metrics cover the run up to the fall).\n";
     std::string away;
     for (const RunMetrics* m : here)
-      if (!m->fell && (m->ran_away || m->left_ground || m->stopped))
+      if (m->failed() && !m->fell)
         away += (away.empty() ? "`" : ", `") + m->controller + "` (" +
                 (m->left_ground ? "left the checked ground at t = " + fmt("%.2f", m->duration_s) + " s"
                  : m->ran_away  ? std::string("ran away")

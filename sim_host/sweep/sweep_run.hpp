@@ -20,7 +20,7 @@ struct SweepRun {
   const SweepCase* sweep_case = nullptr;
   ControllerKind controller = ControllerKind::kLqr;
   RunMetrics metrics;
-  bool failed() const { return metrics.fell || metrics.ran_away || metrics.left_ground || metrics.stopped; }
+  bool failed() const { return metrics.failed(); }
 };
 
 struct SweepResult {
