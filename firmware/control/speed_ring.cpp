@@ -28,11 +28,10 @@ float SpeedRing::update(float speed_error_mps, bool hold) {
     authority_ = 1.0f;
     return authority_;
   }
-  const float dt = p_.dt_s;
-  slow_ += (speed_error_mps - slow_) * dt / p_.low_s;
-  band_ += ((speed_error_mps - slow_) - band_) * dt / p_.high_s;
-  ms_ += (band_ * band_ - ms_) * dt / p_.window_s;
-  const float q = ms_ / (p_.ring_mps * p_.ring_mps);
+  slow_ += (speed_error_mps - slow_) * k_low_;
+  band_ += ((speed_error_mps - slow_) - band_) * k_high_;
+  ms_ += (band_ * band_ - ms_) * k_window_;
+  const float q = ms_ * inv_ring2_;
   const float q2 = q * q;
   authority_ = 1.0f / (1.0f + q2 * q2);
   return authority_;

@@ -38,7 +38,11 @@ class SpeedRing {
     const char* validate() const;  // nullptr or the bad field
   };
 
-  explicit SpeedRing(const Params& params) : p_(params) {}
+  explicit SpeedRing(const Params& params)
+      : k_low_(params.dt_s / params.low_s),
+        k_high_(params.dt_s / params.high_s),
+        k_window_(params.dt_s / params.window_s),
+        inv_ring2_(1.0f / (params.ring_mps * params.ring_mps)) {}
   void reset();
   // The authority for this tick's speed error (m/s). While `hold` the filters restart from
   // the speed error as it is (no ringing yet) and the authority is 1; a non-finite speed error
@@ -48,7 +52,11 @@ class SpeedRing {
   float authority() const { return authority_; }
 
  private:
-  Params p_;
+  // The filters' per-tick factors dt / tau and 1 / ring_mps^2, derived once.
+  float k_low_;
+  float k_high_;
+  float k_window_;
+  float inv_ring2_;
   float slow_ = 0.0f;   // m/s, the speed error through the low_s lag (the high pass's complement)
   float band_ = 0.0f;   // m/s, the high-passed error through the high_s lag
   float ms_ = 0.0f;     // m^2/s^2, band^2 averaged
