@@ -30,6 +30,8 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (!positive_finite(hold_lean_max_rad)) return "hold_lean_max_rad";
   if (!non_negative_finite(trust_speed_error_mps)) return "trust_speed_error_mps";
   if (!positive_finite(trust_width_mps)) return "trust_width_mps";
+  if (!std::isfinite(trust_lean_scale_min)) return "trust_lean_scale_min";
+  if (!non_negative_finite(trust_signed_max_mps)) return "trust_signed_max_mps";
   return nullptr;
 }
 
@@ -59,7 +61,13 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float lead = lead_.update(theta_scaled, speed_error_mps, ticks_ <= adapt_ticks_);
   const float offset =
       trim_.update(in.theta_b_rad, theta_eq, in.dtheta_b_radps, speed_error_mps, in.saturated, ticks_ >= scale_ticks_);
-  const float excess = std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
+  // Off its speed with the error of the other sign than the lean (behind on a climb, ahead on a
+  // descent), a body the fit found to need more lean than the model's leans too little: taking
+  // lean away would add to the error it shows.
+  const bool short_of_lean = trim_.scale() > p_.trust_lean_scale_min && speed_error_mps * theta_scaled < 0.0f &&
+                             std::fabs(speed_error_mps) <= p_.trust_signed_max_mps;
+  const float excess =
+      short_of_lean ? 0.0f : std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
   trust_ = 1.0f / (1.0f + excess * excess);
   const float theta_ref = trust_ * (theta_scaled + lead + offset);
   const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);

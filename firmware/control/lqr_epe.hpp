@@ -15,7 +15,9 @@
 //                                                          (lean_trim.hpp), LeanLead's lead of
 //                                                          the scaled lean (lean_lead.hpp)
 //   e_p = clamp(pos_ref - r theta_w, +-position_error_limit_m)
-//   w = 1 / (1 + (max(|dth_w r - v_ref| - trust_speed_error_mps, 0) / trust_width_mps)^2)
+//   w = 1 / (1 + (max(|dth_w r - v_ref| - trust_speed_error_mps, 0) / trust_width_mps)^2),
+//       except w = 1 while short of lean: scale > trust_lean_scale_min, the speed error of the
+//       other sign than the lean and |speed error| <= trust_signed_max_mps
 //   tau = w d + k1 (th_b - w th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
 // i.e. the slope torque fed forward, the body leaned for it, and the LQR gains (lqr_gains.hpp)
 // as the feedback around that equilibrium; w, the trust in that equilibrium, takes the law
@@ -53,6 +55,16 @@
 //   paper-sine, l_c x0.8 0.141 -> 0.138, m_b x0.8 0.105 -> 0.099, accelerometer x +0.3
 //   0.136 -> 0.127. From 0.5 s one heavier body with a payload (sweep seed 2, case 930)
 //   overspeeds over a crest and falls at 5.8 s; from 1 s the sweep has no failure at seeds 1-8.
+// - the trust kept whole for a body short of lean (fifth session of 2026-12-22): the trust takes
+//   lean away from every body far off its speed, but a body the scale fit found lighter or
+//   shorter than the model (scale > 0.05) that runs behind on a climb or ahead on a descent is
+//   off its speed because it leans too little, and less lean made it worse. lqr-epe, seeds 1-2,
+//   sine / piecewise / updown against the nominal body (whose figures move by 0.0002 m at most):
+//   m_b x0.8 x1.35 / x1.34 / x1.25 -> x1.34 / x1.26 / x1.20, l_c x0.8 x1.87 / x1.54 / x1.39 ->
+//   x1.86 / x1.38 / x1.34 (seeds 1-8, README: x1.35 / x1.25 / x1.21 and x1.87 / x1.38 / x1.35). Not for any body (the sign alone: 5 sweep falls at
+//   seeds 2-3), not in the start hold (scale still 0), and not past 0.8 m/s: sweep seed 2 case
+//   148 (m_b x1.13, l_c x0.83) crests a 31 deg hump at 1.35 m/s, where the whole lean-back
+//   over-rotated the body (-0.6 rad, 82 N m asked) and it fell at 4.6 s.
 
 #include <array>
 #include <cstdint>
@@ -80,6 +92,8 @@ class LqrEpe {
     float hold_lean_max_rad = 0.2f;       // rad, |theta_eq| clamp during those adapt_after_s (x1.7 bodies)
     float trust_speed_error_mps = 0.2f;   // m/s, |speed error| up to which the equilibrium is trusted (w = 1)
     float trust_width_mps = 0.5f;         // m/s, speed error beyond that which halves w
+    float trust_lean_scale_min = 0.05f;   // -, learnt scale above which a body short of lean keeps w = 1
+    float trust_signed_max_mps = 0.8f;    // m/s, |speed error| beyond which w acts whatever its sign
 
     // The update period of the trim, its scale fit and the lead, which must be one.
     void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = lead.ring.dt_s = dt_s; }

@@ -143,6 +143,50 @@ TEST_CASE("GIVEN a body that balances at 1.25x the model's equilibrium (a shorte
   CHECK(lqr_epe.lean_scale() < 0.4f);
 }
 
+TEST_CASE("GIVEN a shorter body whose lean scale has been learnt (it leans 1.25x the model's equilibrium on a climb) "
+          "WHEN it falls 0.5 m/s behind THEN the trust stays whole; WHEN 0.5 m/s ahead or 0.9 m/s behind THEN it "
+          "takes lean away") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  LqrEpe learnt{robot, p};
+  const float theta_eq = 0.1f;
+  const auto tick = [&](LqrEpe& lqr_epe, float speed_error_mps, float theta_b_rad) {
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+    in.theta_b_rad = theta_b_rad;
+    in.vel_ref_mps = 0.3f;
+    in.dtheta_w_radps = (0.3f + speed_error_mps) / robot.r;
+    return lqr_epe.update(in);
+  };
+  const int ticks = static_cast<int>(8.0f / p.trim.dt_s);
+  for (int k = 1; k <= ticks; ++k) {
+    const float t = static_cast<float>(k) * p.trim.dt_s;
+    const float eq = 0.1f + 0.08f * std::sin(2.0f * 3.14159265f * 0.1f * t);
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n12 * std::sin(eq);
+    in.theta_b_rad = 1.25f * eq;
+    in.vel_ref_mps = 0.3f;
+    in.dtheta_w_radps = 0.3f / robot.r;
+    learnt.update(in);
+  }
+  REQUIRE(learnt.lean_scale() > p.trust_lean_scale_min);
+  const float theta_b = learnt.lean_scale() * theta_eq + theta_eq;
+  LqrEpe behind = learnt;
+  tick(behind, -0.5f, theta_b);
+  CHECK(behind.trust() == 1.0f);
+  LqrEpe ahead = learnt;
+  tick(ahead, 0.5f, theta_b);
+  CHECK(ahead.trust() == doctest::Approx(1.0f / (1.0f + 0.6f * 0.6f)));  // 0.3 m/s past the band, 0.5 wide
+  LqrEpe far_behind = learnt;
+  tick(far_behind, -0.9f, theta_b);
+  CHECK(far_behind.trust() == doctest::Approx(1.0f / (1.0f + 1.4f * 1.4f)));
+  // AND a body whose scale is the model's (a fresh release, scale 0) behind on the climb loses trust as before
+  LqrEpe fresh{robot, p};
+  tick(fresh, -0.5f, theta_eq);
+  CHECK(fresh.trust() == doctest::Approx(1.0f / (1.0f + 0.6f * 0.6f)));
+}
+
 TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
   const RobotParams robot;
   LqrEpe::Params p;
@@ -235,4 +279,12 @@ TEST_CASE("LqrEpe::Params::validate names the hold's lean clamp and the trust's 
   CHECK(std::string(p.validate(robot)) == "trust_width_mps");
   p.trust_width_mps = INFINITY;
   CHECK(std::string(p.validate(robot)) == "trust_width_mps");
+  p = LqrEpe::Params{};
+  p.trust_lean_scale_min = NAN;
+  CHECK(std::string(p.validate(robot)) == "trust_lean_scale_min");
+  p = LqrEpe::Params{};
+  p.trust_signed_max_mps = -0.1f;
+  CHECK(std::string(p.validate(robot)) == "trust_signed_max_mps");
+  p.trust_signed_max_mps = INFINITY;
+  CHECK(std::string(p.validate(robot)) == "trust_signed_max_mps");
 }

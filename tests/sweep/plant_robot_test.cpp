@@ -122,3 +122,16 @@ TEST_CASE("GIVEN paper-piecewise with the plant's body 40 % lighter than the fir
     CHECK(epe.rms_pos_err_m < lqr.rms_pos_err_m);
   }
 }
+
+TEST_CASE("GIVEN paper-piecewise with the plant's body 20 % lighter than the firmware's model WHEN lqr-epe runs THEN "
+          "its RMS position error is within 1.3x of the nominal body's (x1.34 while the trust took lean away from a "
+          "body short of it at the corners)") {
+  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/paper-piecewise.toml");
+  s.controller = twip::ControllerKind::kLqrEpe;
+  const RunMetrics nominal = measured_run(s, 2.0, nullptr);
+  s.plant.robot.m_b *= 0.8;
+  const RunMetrics lighter = measured_run(s, 2.0, nullptr);
+  MESSAGE("nominal " << nominal.rms_pos_err_m << " m, m_b x0.8 " << lighter.rms_pos_err_m << " m");
+  CHECK_FALSE(lighter.failed());
+  CHECK(lighter.rms_pos_err_m < 1.3 * nominal.rms_pos_err_m);
+}
