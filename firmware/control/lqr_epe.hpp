@@ -61,10 +61,11 @@
 //   off its speed because it leans too little, and less lean made it worse. lqr-epe, seeds 1-2,
 //   sine / piecewise / updown against the nominal body (whose figures move by 0.0002 m at most):
 //   m_b x0.8 x1.35 / x1.34 / x1.25 -> x1.34 / x1.26 / x1.20, l_c x0.8 x1.87 / x1.54 / x1.39 ->
-//   x1.86 / x1.38 / x1.34 (seeds 1-8, README: x1.35 / x1.25 / x1.21 and x1.87 / x1.38 / x1.35). Not for any body (the sign alone: 5 sweep falls at
-//   seeds 2-3), not in the start hold (scale still 0), and not past 0.8 m/s: sweep seed 2 case
-//   148 (m_b x1.13, l_c x0.83) crests a 31 deg hump at 1.35 m/s, where the whole lean-back
-//   over-rotated the body (-0.6 rad, 82 N m asked) and it fell at 4.6 s.
+//   x1.86 / x1.38 / x1.34 (seeds 1-8, README: x1.35 / x1.25 / x1.21 and x1.87 / x1.38 / x1.35).
+//   Not for any body (the sign alone: 5 sweep falls at seeds 2-3), not in the start hold (scale
+//   still 0), and not past 0.8 m/s: sweep seed 2 case 148 (m_b x1.13, l_c x0.83) crests a 31 deg
+//   hump at 1.35 m/s, where the whole lean-back over-rotated the body (-0.6 rad, 82 N m asked)
+//   and it fell at 4.6 s.
 
 #include <array>
 #include <cstdint>
