@@ -27,6 +27,10 @@ struct ControllerInput {
   // N m, the ground's torque on the wheel equation (WheelDisturbanceObserver): LqrEpe
   // feeds it forward and leans for it; the other kinds ignore it.
   float wheel_disturbance_nm = 0.0f;
+  // rad/s, the wheels' yaw rate less the gyro's (0 when either is invalid): non-zero while one
+  // wheel's path parts from the other's (a bump under it, a slip); LqrEpe's lean lead ignores
+  // a slope change that only one wheel meets.
+  float wheel_yaw_mismatch_radps = 0.0f;
 };
 
 enum class ControllerStatus : uint8_t {

@@ -32,6 +32,9 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (!positive_finite(trust_width_mps)) return "trust_width_mps";
   if (!std::isfinite(trust_lean_scale_min)) return "trust_lean_scale_min";
   if (!non_negative_finite(trust_signed_max_mps)) return "trust_signed_max_mps";
+  if (!non_negative_finite(one_wheel_deadband_radps)) return "one_wheel_deadband_radps";
+  if (!positive_finite(one_wheel_width_radps)) return "one_wheel_width_radps";
+  if (!positive_finite(one_wheel_decay_s) || one_wheel_decay_s < trim.dt_s) return "one_wheel_decay_s";
   return nullptr;
 }
 
@@ -44,7 +47,10 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
       trim_(params.trim),
       lead_(params.lead),
       adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)),
-      scale_ticks_(ticks_of(params.scale_after_s, params.trim.dt_s)) {}
+      scale_ticks_(ticks_of(params.scale_after_s, params.trim.dt_s)) {
+  one_wheel_decay_ = params.trim.dt_s / params.one_wheel_decay_s;
+  inv_one_wheel_width_ = 1.0f / params.one_wheel_width_radps;
+}
 
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
@@ -69,7 +75,19 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float excess =
       short_of_lean ? 0.0f : std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
   trust_ = 1.0f / (1.0f + excess * excess);
-  const float theta_ref = trust_ * (theta_scaled + lead + offset);
+  // A slope change only one wheel meets (a bump under it) is no equilibrium to lean ahead for:
+  // the wheels' yaw rate parting from the gyro's, held at its peak, weighs the lead down.
+  const float mismatch = std::fabs(in.wheel_yaw_mismatch_radps);
+  if (mismatch > one_wheel_radps_)
+    one_wheel_radps_ = mismatch;
+  else if (std::isfinite(mismatch))
+    one_wheel_radps_ += (mismatch - one_wheel_radps_) * one_wheel_decay_;
+  float lead_weighted = lead;
+  if (one_wheel_radps_ > p_.one_wheel_deadband_radps) {
+    const float q = (one_wheel_radps_ - p_.one_wheel_deadband_radps) * inv_one_wheel_width_;
+    lead_weighted = lead / (1.0f + q * q);
+  }
+  const float theta_ref = trust_ * (theta_scaled + lead_weighted + offset);
   const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
   ControllerOutput out;
   out.tau_nm = trust_ * d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -

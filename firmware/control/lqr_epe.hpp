@@ -18,6 +18,8 @@
 //   w = 1 / (1 + (max(|dth_w r - v_ref| - trust_speed_error_mps, 0) / trust_width_mps)^2),
 //       except w = 1 while short of lean: scale > trust_lean_scale_min, the speed error of the
 //       other sign than the lean and |speed error| <= trust_signed_max_mps
+//   lead weighted by 1 / (1 + (max(m - one_wheel_deadband_radps, 0) / one_wheel_width_radps)^2),
+//       m the held |wheel yaw rate - gyro yaw rate|: a slope change one wheel meets alone
 //   tau = w d + k1 (th_b - w th_b_ref) + k2 dth_b - k_p k3 e_p / r + k4 (dth_w - v_ref / r)
 // i.e. the slope torque fed forward, the body leaned for it, and the LQR gains (lqr_gains.hpp)
 // as the feedback around that equilibrium; w, the trust in that equilibrium, takes the law
@@ -66,6 +68,14 @@
 //   still 0), and not past 0.8 m/s: sweep seed 2 case 148 (m_b x1.13, l_c x0.83) crests a 31 deg
 //   hump at 1.35 m/s, where the whole lean-back over-rotated the body (-0.6 rad, 82 N m asked)
 //   and it fell at 4.6 s.
+// - the lead kept from a slope one wheel meets alone (fifth session of 2026-12-22): on MuJoCo's
+//   3 cm bump under the left wheel (sim_host/scenarios/3d/bump.toml) at 0.4 m/s lqr-epe fell at 7
+//   of 8 seeds, at 0.45 at 8 (lqr and smc-epe stood): on the climb the observer reads a slope and
+//   the body leans +0.07 rad for it, at the crest the lead takes the reference to 0 while the body
+//   still leans, the law drives the wheels under it to 0.9-1.2 m/s and a wheel leaves the ground.
+//   A bump under one wheel parts the wheels' yaw rate from the gyro's (the planar studies read
+//   under 0.03 rad/s); with the lead weighted down by that, none falls at 0.3-0.45 m/s and 3 of 8
+//   at 0.5 as before (0.6: 8 of 8 either way), the planar studies and sweep bit for bit the same.
 
 #include <array>
 #include <cstdint>
@@ -95,6 +105,11 @@ class LqrEpe {
     float trust_width_mps = 0.5f;         // m/s, speed error beyond that which halves w
     float trust_lean_scale_min = 0.05f;   // -, learnt scale above which a body short of lean keeps w = 1
     float trust_signed_max_mps = 0.8f;    // m/s, |speed error| beyond which w acts whatever its sign
+    // The lead's weight 1 / (1 + (max(m - one_wheel_deadband_radps, 0) / one_wheel_width_radps)^2),
+    // m = |wheel yaw rate - gyro yaw rate| held at its peak and decaying over one_wheel_decay_s:
+    float one_wheel_deadband_radps = 0.03f;  // rad/s, what both wheels on one ground read (noise, a turn's track error)
+    float one_wheel_width_radps = 0.05f;     // rad/s, beyond the dead band: halves the lead
+    float one_wheel_decay_s = 0.3f;          // s, how long a peak keeps the lead down (a bump's crest and far side)
 
     // The update period of the trim, its scale fit and the lead, which must be one.
     void set_dt_s(float dt_s) { trim.dt_s = trim.fit.dt_s = lead.dt_s = lead.ring.dt_s = dt_s; }
@@ -111,6 +126,7 @@ class LqrEpe {
     lead_.reset();
     ticks_ = 0;
     trust_ = 1.0f;
+    one_wheel_radps_ = 0.0f;
   }
   ControllerOutput update(const ControllerInput& in);
   float trim_rad() const { return trim_.trim_rad(); }
@@ -124,6 +140,9 @@ class LqrEpe {
   float s_max_;       // sin(lean_max_rad)
   float s_hold_max_;  // sin(min(hold_lean_max_rad, lean_max_rad))
   float trust_ = 1.0f;
+  float one_wheel_radps_ = 0.0f;  // held |wheel yaw rate - gyro yaw rate|
+  float one_wheel_decay_;         // dt / one_wheel_decay_s
+  float inv_one_wheel_width_;     // 1 / one_wheel_width_radps
   LeanTrim trim_;
   LeanLead lead_;
   uint32_t adapt_ticks_;  // adapt_after_s in ticks

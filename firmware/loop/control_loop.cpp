@@ -244,6 +244,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     in.alpha_hat_rad = slope_.alpha_rad;
     in.saturated = saturated_;
     in.wheel_disturbance_nm = disturbance_.torque_nm;
+    in.wheel_yaw_mismatch_radps = rates_valid ? head.wheel_yaw_rate_radps - head.yaw_rate_radps : 0.0f;
     ctl = controllers_.update(command.controller, in);
     const YawCommand turn = yaw_.update(YawRateController::Input{
         ref.yaw_rate_radps, ref.yaw_accel_radps2, head.yaw_rate_radps, att.theta_b_rad, yaw_clipped_});

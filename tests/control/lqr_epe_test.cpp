@@ -187,6 +187,42 @@ TEST_CASE("GIVEN a shorter body whose lean scale has been learnt (it leans 1.25x
   CHECK(fresh.trust() == doctest::Approx(1.0f / (1.0f + 0.6f * 0.6f)));
 }
 
+TEST_CASE("GIVEN a robot on a steepening slope after the start hold WHEN its wheels' yaw rate parts from the gyro's "
+          "by 0.08 rad/s (a bump under one wheel) THEN the lead is halved; within 0.03 rad/s it is whole; a peak keeps "
+          "it down for about one_wheel_decay_s") {
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const LqrEpe::Params p;
+  LqrEpe plain{robot, p}, one_wheel{robot, p}, quiet{robot, p};
+  const auto tick = [&](LqrEpe& lqr_epe, float t, float mismatch) {
+    const float theta_eq = 0.05f + 0.02f * t;  // steepening: the lead leans ahead of it
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+    in.theta_b_rad = theta_eq;
+    in.wheel_yaw_mismatch_radps = mismatch;
+    return lqr_epe.update(in).theta_b_ref_rad;
+  };
+  const int ticks = static_cast<int>(3.0f / p.trim.dt_s);
+  float ref_plain = 0.0f, ref_one = 0.0f, ref_quiet = 0.0f;
+  for (int k = 1; k <= ticks; ++k) {
+    const float t = static_cast<float>(k) * p.trim.dt_s;
+    ref_plain = tick(plain, t, 0.0f);
+    ref_one = tick(one_wheel, t, t > 2.5f ? 0.08f : 0.0f);
+    ref_quiet = tick(quiet, t, t > 2.5f ? -0.025f : 0.0f);
+  }
+  const float eq = 0.05f + 0.02f * 3.0f;
+  REQUIRE(ref_plain - eq > 0.001f);  // the lead acts
+  CHECK(ref_quiet == ref_plain);
+  CHECK((ref_one - eq) == doctest::Approx(0.5f * (ref_plain - eq)).epsilon(0.02));
+  // AND 1 s after the wheels agree again the held peak has decayed into the dead band
+  for (int k = ticks + 1; k <= ticks + static_cast<int>(1.0f / p.trim.dt_s); ++k) {
+    const float t = static_cast<float>(k) * p.trim.dt_s;
+    ref_plain = tick(plain, t, 0.0f);
+    ref_one = tick(one_wheel, t, 0.0f);
+  }
+  CHECK(ref_one == doctest::Approx(ref_plain).epsilon(1e-4));
+}
+
 TEST_CASE("LqrEpe::Params::validate names the lead and the start hold") {
   const RobotParams robot;
   LqrEpe::Params p;
@@ -282,6 +318,15 @@ TEST_CASE("LqrEpe::Params::validate names the hold's lean clamp and the trust's 
   p = LqrEpe::Params{};
   p.trust_lean_scale_min = NAN;
   CHECK(std::string(p.validate(robot)) == "trust_lean_scale_min");
+  p = LqrEpe::Params{};
+  p.one_wheel_deadband_radps = -0.01f;
+  CHECK(std::string(p.validate(robot)) == "one_wheel_deadband_radps");
+  p = LqrEpe::Params{};
+  p.one_wheel_width_radps = 0.0f;
+  CHECK(std::string(p.validate(robot)) == "one_wheel_width_radps");
+  p = LqrEpe::Params{};
+  p.one_wheel_decay_s = 0.0f;
+  CHECK(std::string(p.validate(robot)) == "one_wheel_decay_s");
   p = LqrEpe::Params{};
   p.trust_signed_max_mps = -0.1f;
   CHECK(std::string(p.validate(robot)) == "trust_signed_max_mps");

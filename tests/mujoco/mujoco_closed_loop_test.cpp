@@ -139,3 +139,22 @@ TEST_CASE("GIVEN a 3 cm bump under the left wheel (3d/bump.toml) WHEN lqr-epe an
     }
   }
 }
+
+// Met faster, the bump's climb made lqr-epe lean for a slope and its lean lead took that lean
+// away at the crest while the body still leant: the law drove the wheels under it and a wheel
+// left the ground (7 of 8 seeds fell at 0.4 m/s, 8 of 8 at 0.45; lqr and smc-epe stood). The
+// lead now ignores a slope change that one wheel meets alone (lqr_epe.hpp).
+TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.4 and 0.45 m/s WHEN lqr-epe drives over it THEN it does "
+          "not fall") {
+  for (const double speed : {0.4, 0.45}) {
+    for (const uint64_t seed : {2u, 4u}) {
+      Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/bump.toml"));
+      s.controller = twip::ControllerKind::kLqrEpe;
+      s.run.seed = seed;
+      s.reference.speed_mps = speed;
+      const Errors e = errors_of(s);
+      MESSAGE(speed << " m/s, seed " << seed << ": rms position error after 2 s: " << e.rms_pos_m << " m");
+      CHECK_FALSE(e.fell);
+    }
+  }
+}
