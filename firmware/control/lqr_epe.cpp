@@ -44,13 +44,12 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
       n12_(InertiaTerms::from(robot).n12),
       s_max_(std::sin(params.lean_max_rad)),
       s_hold_max_(std::sin(std::fmin(params.hold_lean_max_rad, params.lean_max_rad))),
+      one_wheel_decay_(params.trim.dt_s / params.one_wheel_decay_s),
+      inv_one_wheel_width_(1.0f / params.one_wheel_width_radps),
       trim_(params.trim),
       lead_(params.lead),
       adapt_ticks_(ticks_of(params.adapt_after_s, params.trim.dt_s)),
-      scale_ticks_(ticks_of(params.scale_after_s, params.trim.dt_s)) {
-  one_wheel_decay_ = params.trim.dt_s / params.one_wheel_decay_s;
-  inv_one_wheel_width_ = 1.0f / params.one_wheel_width_radps;
-}
+      scale_ticks_(ticks_of(params.scale_after_s, params.trim.dt_s)) {}
 
 ControllerOutput LqrEpe::update(const ControllerInput& in) {
   const float inv_r = 1.0f / r_m_;
