@@ -74,8 +74,10 @@
 //   the body leans +0.07 rad for it, at the crest the lead takes the reference to 0 while the body
 //   still leans, the law drives the wheels under it to 0.9-1.2 m/s and a wheel leaves the ground.
 //   A bump under one wheel parts the wheels' yaw rate from the gyro's (the planar studies read
-//   under 0.03 rad/s); with the lead weighted down by that, none falls at 0.3-0.45 m/s and 3 of 8
-//   at 0.5 as before (0.6: 8 of 8 either way), the planar studies and sweep bit for bit the same.
+//   under 0.03 rad/s nearly always); with the lead weighted down by that, none falls at 0.3-0.45
+//   m/s and 3 of 8 at 0.5 as before (0.6: 8 of 8 either way); the planar studies move by at most
+//   1e-5 m (seeds 1-8; bit for bit at 7 of them) and 21 of the 1000 sweep runs at seed 1 by at
+//   most 2e-5 m, the sweep's counts and percentiles the same.
 
 #include <array>
 #include <cstdint>
