@@ -119,6 +119,20 @@ TEST_CASE("GIVEN a robot at the equilibrium of a steepening slope WHEN released 
   CHECK(lqr_epe.update(in).theta_b_ref_rad == doctest::Approx(theta_eq).epsilon(1e-5));
 }
 
+namespace {
+
+// A body that balances at 1.25x the model's equilibrium (a shorter one) on a slope rocking at
+// 0.1 Hz around a lean of 0.1 rad, at time t s after the release, on its reference speed.
+ControllerInput shorter_body_rocking(const InertiaTerms& m, float t) {
+  const float theta_eq = 0.1f + 0.08f * std::sin(2.0f * 3.14159265f * 0.1f * t);
+  ControllerInput in;
+  in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
+  in.theta_b_rad = 1.25f * theta_eq;
+  return in;
+}
+
+}  // namespace
+
 TEST_CASE("GIVEN a body that balances at 1.25x the model's equilibrium (a shorter body) on a changing slope WHEN "
           "released THEN the lean scale stays 0 for scale_after_s, then learns towards +0.25") {
   const RobotParams robot;
@@ -130,11 +144,7 @@ TEST_CASE("GIVEN a body that balances at 1.25x the model's equilibrium (a shorte
   const int ticks = static_cast<int>(8.0f / p.trim.dt_s);
   for (int k = 1; k <= ticks; ++k) {
     const float t = static_cast<float>(k) * p.trim.dt_s;
-    const float theta_eq = 0.1f + 0.08f * std::sin(2.0f * 3.14159265f * 0.1f * t);
-    ControllerInput in;
-    in.wheel_disturbance_nm = m.n12 * std::sin(theta_eq);
-    in.theta_b_rad = 1.25f * theta_eq;
-    lqr_epe.update(in);
+    lqr_epe.update(shorter_body_rocking(m, t));
     if (t < p.scale_after_s - 0.5f * p.trim.dt_s) scale_before = std::fmin(scale_before, std::fabs(lqr_epe.lean_scale()));
   }
   MESSAGE("lean scale after 8 s: " << lqr_epe.lean_scale());
@@ -161,11 +171,7 @@ TEST_CASE("GIVEN a shorter body whose lean scale has been learnt (it leans 1.25x
   };
   const int ticks = static_cast<int>(8.0f / p.trim.dt_s);
   for (int k = 1; k <= ticks; ++k) {
-    const float t = static_cast<float>(k) * p.trim.dt_s;
-    const float eq = 0.1f + 0.08f * std::sin(2.0f * 3.14159265f * 0.1f * t);
-    ControllerInput in;
-    in.wheel_disturbance_nm = m.n12 * std::sin(eq);
-    in.theta_b_rad = 1.25f * eq;
+    ControllerInput in = shorter_body_rocking(m, static_cast<float>(k) * p.trim.dt_s);
     in.vel_ref_mps = 0.3f;
     in.dtheta_w_radps = 0.3f / robot.r;
     learnt.update(in);
