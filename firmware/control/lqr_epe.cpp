@@ -20,6 +20,11 @@ const char* LqrEpe::Params::validate(const RobotParams& robot) const {
     if (!std::isfinite(k)) return "gain";
   if (!non_negative_finite(position_gain_scale)) return "position_gain_scale";
   if (!positive_finite(position_error_limit_m)) return "position_error_limit_m";
+  if (!positive_finite(position_error_steep_m) || position_error_steep_m > position_error_limit_m)
+    return "position_error_steep_m";
+  if (!(position_full_slope_rad >= 0.0f && position_full_slope_rad < 1.5f)) return "position_full_slope_rad";
+  if (!(position_steep_slope_rad > position_full_slope_rad && position_steep_slope_rad < 1.5f))
+    return "position_steep_slope_rad";
   if (!(lean_max_rad > 0.0f && lean_max_rad < 1.5f)) return "lean_max_rad";
   // Around the lean the feedback is gain with the position term scaled by k_p.
   if (!check_state_feedback(robot, {gain[0], gain[1], position_gain_scale * gain[2], gain[3]}).stable) return "gain";
@@ -42,6 +47,10 @@ LqrEpe::LqrEpe(const RobotParams& robot, const Params& params)
     : p_(params),
       r_m_(robot.r),
       n12_(InertiaTerms::from(robot).n12),
+      inv_n22_(1.0f / InertiaTerms::from(robot).n22),
+      s_full_(std::sin(params.position_full_slope_rad)),
+      inv_steep_width_(1.0f / (std::sin(params.position_steep_slope_rad) - s_full_)),
+      position_clip_span_(params.position_error_limit_m - params.position_error_steep_m),
       s_max_(std::sin(params.lean_max_rad)),
       s_hold_max_(std::sin(std::fmin(params.hold_lean_max_rad, params.lean_max_rad))),
       one_wheel_decay_(params.trim.dt_s / params.one_wheel_decay_s),
@@ -71,8 +80,8 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   // lean away would add to the error it shows.
   const bool short_of_lean = trim_.scale() > p_.trust_lean_scale_min && speed_error_mps * theta_scaled < 0.0f &&
                              std::fabs(speed_error_mps) <= p_.trust_signed_max_mps;
-  const float excess =
-      short_of_lean ? 0.0f : std::fmax(std::fabs(speed_error_mps) - p_.trust_speed_error_mps, 0.0f) / p_.trust_width_mps;
+  const float beyond_trust_mps = std::fabs(speed_error_mps) - p_.trust_speed_error_mps;
+  const float excess = short_of_lean || !(beyond_trust_mps > 0.0f) ? 0.0f : beyond_trust_mps / p_.trust_width_mps;
   trust_ = 1.0f / (1.0f + excess * excess);
   // A slope change only one wheel meets (a bump under it) is no equilibrium to lean ahead for:
   // the wheels' yaw rate parting from the gyro's, held at its peak, weighs the lead down.
@@ -87,7 +96,13 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
     lead_weighted = lead / (1.0f + q * q);
   }
   const float theta_ref = trust_ * (theta_scaled + lead_weighted + offset);
-  const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, p_.position_error_limit_m);
+  // The position term's clip narrows where the slope's torque leaves less for it: pushed
+  // for the path on a steep descent, a body held at the torque limit could not be caught.
+  // (Comparisons, not fminf / fmaxf: those are library calls on the M4.)
+  float e_max = p_.position_error_limit_m;
+  const float steep = (std::fabs(d) * inv_n22_ - s_full_) * inv_steep_width_;
+  if (steep > 0.0f) e_max -= (steep < 1.0f ? steep : 1.0f) * position_clip_span_;
+  const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, e_max);
   ControllerOutput out;
   out.tau_nm = trust_ * d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -
                p_.position_gain_scale * p_.gain[2] * e_pos * inv_r +

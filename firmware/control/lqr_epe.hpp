@@ -14,7 +14,9 @@
 //   theta_b_ref = (1 + scale) theta_eq + lead + trim       LeanTrim's scale and offset
 //                                                          (lean_trim.hpp), LeanLead's lead of
 //                                                          the scaled lean (lean_lead.hpp)
-//   e_p = clamp(pos_ref - r theta_w, +-position_error_limit_m)
+//   e_p = clamp(pos_ref - r theta_w, +-e_max), e_max from position_error_limit_m (0.5 m) on
+//       ground up to position_full_slope_rad (by the slope torque d / n22) down to
+//       position_error_steep_m (4.5 cm) from position_steep_slope_rad on
 //   w = 1 / (1 + (max(|dth_w r - v_ref| - trust_speed_error_mps, 0) / trust_width_mps)^2),
 //       except w = 1 while short of lean: scale > trust_lean_scale_min, the speed error of the
 //       other sign than the lean and |speed error| <= trust_signed_max_mps
@@ -31,9 +33,10 @@
 //   zero dynamics have a 0.56 1/s pole (1.8 s position recovery), and a surface with fast
 //   zero dynamics (c2 near 5) is singular near upright; inside its boundary layer an SMC is
 //   a linear state feedback anyway, and LQR's is the better-damped one.
-// - a softer, clipped position term (k_p = 0.8, 4.5 cm): a corner costs every controller
-//   10-15 cm of path; recovering it at full stiffness spends more velocity error than LQR
-//   spends by never recovering it (LQR keeps the deficit as its slope offset).
+// - a softer position term (k_p = 0.5), clipped at 0.5 m and, on steep ground, at 4.5 cm (below).
+//   A corner costs every controller 10-15 cm of path; recovering it at full stiffness spends more
+//   velocity error than LQR spends by never recovering it (LQR keeps the deficit as its slope
+//   offset). Until the sixth session of 2026-12-22 the clip was 4.5 cm everywhere (k_p 0.8).
 // - the lean trim: with the position term bounded, a false vertical (an accelerometer x
 //   offset of 0.3 m/s^2) drove the robot away at every seed; the trim learns that lean.
 // - the lean lead and the lean scale (from 2026-12-22): RMS position error, seeds 1-8, paper-sine
@@ -78,6 +81,19 @@
 //   m/s and 3 of 8 at 0.5 as before (0.6: 8 of 8 either way); the planar studies move by at most
 //   1e-5 m (seeds 1-8; bit for bit at 7 of them) and 21 of the 1000 sweep runs at seed 1 by at
 //   most 2e-5 m, the sweep's counts and percentiles the same.
+// - the position clip widened to 0.5 m with k_p 0.8 -> 0.5, narrowed back to 4.5 cm on steep
+//   ground (sixth session of 2026-12-22): the 4.5 cm clip let the position term push back with
+//   at most 1.8 N m, so a robot released on paper-sine's 19 deg descent, 0.35-0.48 m ahead after
+//   the start hold, crept back for seconds, and an unlearnt lean offset above ~12 mrad won over it
+//   (README, "IMU offsets"). Widened everywhere (k_p 0.5), 1-4 sweep falls per seed at seeds 1-4,
+//   each a heavier body held at the torque limit on a 30-34 deg descent that the position term
+//   asked to brake harder; narrowed from the slope torque of 18 deg (position_full_slope_rad)
+//   to 4.5 cm at 27.5 deg (position_steep_slope_rad), none. Seeds 1-8, sine / piecewise / updown:
+//   nominal 0.073-0.074 / 0.057-0.058 / 0.042 -> 0.056-0.057 / 0.052 / 0.042-0.043 m (RMS speed
+//   error at seed 1 0.063 / 0.093 / 0.093 -> 0.069 / 0.103 / 0.095 m/s); m_b x0.8 x1.35 / x1.25 /
+//   x1.21 -> x1.16-1.18 / x1.12 / x1.14-1.19 of that nominal; accelerometer x +0.3 m/s^2 x1.73 /
+//   x1.09 / x1.12 -> x1.26-1.30 / x1.06 / x1.09-1.12; sweep p95 at seeds 1-8 0.079-0.102 ->
+//   0.071-0.086 m, no failure.
 
 #include <array>
 #include <cstdint>
@@ -95,8 +111,11 @@ class LqrEpe {
   struct Params {
     // N m/rad, N m s/rad, N m/rad, N m s/rad: feedback on [th_b, dth_b, th_w, dth_w] errors
     std::array<float, 4> gain = lqr_gains::kGain;
-    float position_gain_scale = 0.8f;     // -, k_p: the position gain is k_p * gain[2]
-    float position_error_limit_m = 0.045f;  // m, |e_p| clip: bounds the catch-up speed
+    float position_gain_scale = 0.5f;     // -, k_p: the position gain is k_p * gain[2]
+    float position_error_limit_m = 0.5f;  // m, |e_p| clip where the ground leaves torque for it: bounds the catch-up speed
+    float position_error_steep_m = 0.045f;  // m, |e_p| clip on steep ground, where the slope takes the torque
+    float position_full_slope_rad = 0.32f;   // rad, slope asin(d / n22) up to which the clip is position_error_limit_m
+    float position_steep_slope_rad = 0.48f;  // rad, slope from which it is position_error_steep_m (linear in sin between)
     float lean_max_rad = 0.6f;            // rad, |theta_b_ref| clamp (34 deg)
     LeanTrim::Params trim{};              // the learnt lean offset (IMU x offset, centre of mass) and scale
     LeanLead::Params lead{};              // the lean ahead of a changing equilibrium (its dt_s = trim's)
@@ -139,6 +158,10 @@ class LqrEpe {
   Params p_;
   float r_m_;  // m, wheel radius
   float n12_;
+  float inv_n22_;             // 1 / n22: d / n22 is the sine of the slope d means
+  float s_full_;              // sin(position_full_slope_rad)
+  float inv_steep_width_;     // 1 / (sin(position_steep_slope_rad) - s_full_)
+  float position_clip_span_;  // position_error_limit_m - position_error_steep_m
   float s_max_;       // sin(lean_max_rad)
   float s_hold_max_;  // sin(min(hold_lean_max_rad, lean_max_rad))
   float trust_ = 1.0f;

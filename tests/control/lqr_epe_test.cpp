@@ -45,13 +45,38 @@ TEST_CASE("with no disturbance its first tick is the LQR law with the softer, cl
                          k[3] * (2.0f - 0.3f / r);
   CHECK(first_tick(in).tau_nm == doctest::Approx(expected).epsilon(1e-5));
   CHECK(first_tick(in).theta_b_ref_rad == doctest::Approx(trim));
-  // WHEN the robot is 1 m behind THEN the position term is that of the 4.5 cm clip
+  // WHEN the robot is 1 m behind on level ground THEN the position term is that of the 0.5 m clip
   ControllerInput far = in;
   far.pos_ref_m = 1.0f;
   ControllerInput clip = in;
   clip.pos_ref_m = p.position_error_limit_m;
   CHECK(first_tick(far).tau_nm == doctest::Approx(first_tick(clip).tau_nm).epsilon(1e-6));
   CHECK(first_tick(far).tau_nm < first_tick(in).tau_nm);  // behind: drive forward (less braking)
+}
+
+TEST_CASE("GIVEN a steep slope's torque on the wheels WHEN the robot is far off its path THEN the position term "
+          "is clipped at 4.5 cm, and between the full and the steep slope the clip narrows linearly in sin(slope)") {
+  const LqrEpe::Params p;
+  const RobotParams robot;
+  const InertiaTerms m = InertiaTerms::from(robot);
+  const float r = robot.r;
+  // the position term alone: the torque with the robot e_ref behind less the torque on its path
+  const auto position_term = [&](float slope_rad, float behind_m) {
+    ControllerInput in;
+    in.wheel_disturbance_nm = m.n22 * std::sin(slope_rad);
+    in.theta_b_rad = std::asin(in.wheel_disturbance_nm / m.n12);
+    ControllerInput off = in;
+    off.pos_ref_m = behind_m;
+    return LqrEpe{robot, p}.update(off).tau_nm - LqrEpe{robot, p}.update(in).tau_nm;
+  };
+  const float per_m = -p.position_gain_scale * p.gain[2] / r;  // N m per m behind, unclipped
+  CHECK(position_term(0.1f, 0.2f) == doctest::Approx(per_m * 0.2f).epsilon(1e-4));   // inside the 0.5 m clip
+  CHECK(position_term(0.1f, 2.0f) == doctest::Approx(per_m * 0.5f).epsilon(1e-4));   // level-ish: 0.5 m
+  CHECK(position_term(0.55f, 2.0f) == doctest::Approx(per_m * 0.045f).epsilon(1e-3));  // steep: 4.5 cm
+  CHECK(position_term(0.55f, -2.0f) == doctest::Approx(-per_m * 0.045f).epsilon(1e-3));  // ahead: the same clip
+  // halfway in sin between 0.32 and 0.48 rad: halfway between the clips
+  const float mid = std::asin(0.5f * (std::sin(p.position_full_slope_rad) + std::sin(p.position_steep_slope_rad)));
+  CHECK(position_term(mid, 2.0f) == doctest::Approx(per_m * 0.5f * (0.5f + 0.045f)).epsilon(1e-3));
 }
 
 TEST_CASE("Controllers dispatches kLqrEpe, and its params name the bad field") {
@@ -66,6 +91,15 @@ TEST_CASE("Controllers dispatches kLqrEpe, and its params name the bad field") {
   CHECK(p.validate(robot) == nullptr);
   p.position_error_limit_m = 0.0f;
   CHECK(std::string(p.validate(robot)) == "position_error_limit_m");
+  p = LqrEpe::Params{};
+  p.position_error_steep_m = 0.6f;  // wider than the level-ground clip
+  CHECK(std::string(p.validate(robot)) == "position_error_steep_m");
+  p = LqrEpe::Params{};
+  p.position_steep_slope_rad = p.position_full_slope_rad;
+  CHECK(std::string(p.validate(robot)) == "position_steep_slope_rad");
+  p = LqrEpe::Params{};
+  p.position_full_slope_rad = -0.1f;
+  CHECK(std::string(p.validate(robot)) == "position_full_slope_rad");
   p = LqrEpe::Params{};
   p.position_gain_scale = -1.0f;
   CHECK(std::string(p.validate(robot)) == "position_gain_scale");
