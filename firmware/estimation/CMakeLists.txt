@@ -5,4 +5,5 @@ target_sources(twip_firmware PRIVATE
   imu_calibration.cpp
   rate_differentiator.cpp
   slope_ekf.cpp
+  traction_hold.cpp
   wheel_odometry.cpp)

@@ -31,6 +31,7 @@ ControlLoop::Params ControlLoop::Params::for_robot(const RobotParams& robot, flo
   p.reference.dt_s = dt_s;
   p.disturbance.dt_s = dt_s;
   p.slip.dt_s = dt_s;
+  p.traction.dt_s = dt_s;
   p.controllers = Controllers::Params::for_robot(robot);
   p.controllers.lqr_epe.set_dt_s(dt_s);
   p.yaw.dt_s = dt_s;
@@ -61,6 +62,8 @@ const char* ControlLoop::Params::validate() const {
   if (disturbance.dt_s != dt_s) return "disturbance.dt_s";
   if (slip.validate() != nullptr) return "slip";
   if (slip.dt_s != dt_s) return "slip.dt_s";
+  if (traction.validate() != nullptr) return "traction";
+  if (traction.dt_s != dt_s) return "traction.dt_s";
   if (controllers.validate(robot) != nullptr) return "controllers";
   if (controllers.lqr_epe.trim.dt_s != dt_s) return "controllers.lqr_epe.trim.dt_s";
   if (yaw.validate(robot) != nullptr) return "yaw";
@@ -90,6 +93,7 @@ ControlLoop::ControlLoop(const Params& params)
       reference_(params.reference),
       disturbance_observer_(params.robot, params.disturbance),
       slip_(params.slip),
+      traction_(params.traction),
       controllers_(params.robot, params.controllers),
       yaw_(params.robot, params.yaw),
       allocator_(params.allocator) {
@@ -109,6 +113,7 @@ void ControlLoop::reset() {
   epe_.reset();
   reference_.reset(0.0f);
   slip_.reset();
+  traction_.reset();
   controllers_.reset();
   yaw_.reset();
   allocator_.reset();
@@ -180,13 +185,13 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   sup_in.imu_calibrated = cal.armable;
   const Mode mode = supervisor_.update(frame, sup_in, command.request);
   const bool balancing = mode == Mode::kBalance;
-  const float pos_m = wheel_radius_m_ * wheel_.theta_w_rad;
   if (balancing && before != Mode::kBalance) {
     // A run starts where the robot stands: no position step for the controller.
-    reference_.reset(pos_m);
+    reference_.reset(wheel_radius_m_ * wheel_.theta_w_rad);
     runaway_.reset();
     runaway_check_ = RunawayCheck{};
     slip_.reset();
+    traction_.reset();
     controllers_.reset();
     yaw_.reset();
     allocator_.reset();
@@ -197,6 +202,11 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   // observer below are held.
   const bool rates_valid = head_in.imu_valid && head_in.wheels_valid;
   const bool slipping = slip_.update(head.wheel_yaw_rate_radps, head.yaw_rate_radps, rates_valid);
+  // The wheel motion the controllers track: held at the ground speed of the tick before a slip.
+  const float yaw_mismatch_radps = rates_valid ? head.wheel_yaw_rate_radps - head.yaw_rate_radps : 0.0f;
+  const TractionHold::Wheel ground =
+      traction_.update(wheel_.theta_w_rad, wheel_.dtheta_w_radps, balancing && slipping, yaw_mismatch_radps);
+  const float pos_m = wheel_radius_m_ * ground.theta_w_rad;
 
   // The EKF sees the torque that acted over the tick just ended; it freezes itself while
   // not balancing or clipped at the motors' limit, and is told a slip as a clipped window
@@ -233,8 +243,8 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     ControllerInput in;
     in.theta_b_rad = att.theta_b_rad;
     in.dtheta_b_radps = att.dtheta_b_radps;
-    in.theta_w_rad = wheel_.theta_w_rad;
-    in.dtheta_w_radps = wheel_.dtheta_w_radps;
+    in.theta_w_rad = ground.theta_w_rad;
+    in.dtheta_w_radps = ground.dtheta_w_radps;
     in.pos_ref_m = ref.pos_m;
     in.vel_ref_mps = ref.vel_mps;
     in.acc_ref_mps2 = ref.acc_mps2;
@@ -244,7 +254,7 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
     in.alpha_hat_rad = slope_.alpha_rad;
     in.saturated = saturated_;
     in.wheel_disturbance_nm = disturbance_.torque_nm;
-    in.wheel_yaw_mismatch_radps = rates_valid ? head.wheel_yaw_rate_radps - head.yaw_rate_radps : 0.0f;
+    in.wheel_yaw_mismatch_radps = yaw_mismatch_radps;
     ctl = controllers_.update(command.controller, in);
     const YawCommand turn = yaw_.update(YawRateController::Input{
         ref.yaw_rate_radps, ref.yaw_accel_radps2, head.yaw_rate_radps, att.theta_b_rad, yaw_clipped_});

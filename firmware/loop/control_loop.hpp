@@ -33,6 +33,7 @@
 #include "firmware/estimation/imu_calibration.hpp"
 #include "firmware/estimation/rate_differentiator.hpp"
 #include "firmware/estimation/slope_ekf.hpp"
+#include "firmware/estimation/traction_hold.hpp"
 #include "firmware/estimation/wheel_odometry.hpp"
 #include "firmware/loop/command.hpp"
 #include "firmware/model/robot_params.hpp"
@@ -67,6 +68,10 @@ class ControlLoop {
     // Holds the slope EKF and the disturbance observer while the wheels' yaw rate parts from
     // the gyro's (a wheel lifted off or slipping).
     WheelSlipDetector::Params slip{};
+    // While it reports a slip that began past engage_radps the controllers see the wheel rate of
+    // the tick before it, and a wheel angle advanced by that rate (a spinning wheel fed back
+    // spins further).
+    TractionHold::Params traction{};
     Controllers::Params controllers = Controllers::Params::for_robot(RobotParams{});
     YawRateController::Params yaw{};
     TorqueAllocator::Params allocator{};
@@ -109,6 +114,7 @@ class ControlLoop {
   ReferenceGenerator reference_;
   WheelDisturbanceObserver disturbance_observer_;
   WheelSlipDetector slip_;
+  TractionHold traction_;
   Controllers controllers_;
   YawRateController yaw_;
   TorqueAllocator allocator_;

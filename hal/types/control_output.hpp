@@ -36,7 +36,7 @@ struct Telemetry {
   float dtheta_b_radps = 0.0f;     // estimated pitch rate
   float theta_w_rad = 0.0f;        // estimated absolute wheel angle
   float dtheta_w_radps = 0.0f;     // estimated absolute wheel rate
-  float pos_m = 0.0f;              // path position r * theta_w
+  float pos_m = 0.0f;              // path position r * theta_w, less what a wheel slip added (TractionHold)
   float pos_ref_m = 0.0f;          // reference path position
   float vel_mps = 0.0f;            // path speed r * dtheta_w
   float vel_ref_mps = 0.0f;        // reference path speed

@@ -158,3 +158,28 @@ TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.4 and 0.45 m/s WHEN
     }
   }
 }
+
+// Faster still, the far side unloads the left wheel and it spins at its motor torque; fed back
+// through the velocity term that asked for more torque on the same wheel: lqr-epe's mean wheel
+// speed ran from 0.9 to 11 m/s within 0.15 s at the motors' limit (8 of 8 seeds fell at 0.55 m/s,
+// lqr 7 of 8 at 0.6, smc-epe 1 of 8 at 0.55-0.6). While the slip detector reports the slip the
+// controllers now see the wheel rate of the tick before it (TractionHold).
+TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.55-0.6 m/s WHEN lqr-epe, lqr and smc-epe drive over it "
+          "THEN none falls: the spinning wheel's rate is not fed back") {
+  struct Case {
+    twip::ControllerKind kind;
+    double speed_mps;
+    uint64_t seed;  // one that fell before the hold
+  };
+  for (const Case c : {Case{twip::ControllerKind::kLqrEpe, 0.55, 1u}, Case{twip::ControllerKind::kLqrEpe, 0.55, 3u},
+                       Case{twip::ControllerKind::kLqr, 0.6, 1u}, Case{twip::ControllerKind::kSmcEpe, 0.6, 1u}}) {
+    Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/bump.toml"));
+    s.controller = c.kind;
+    s.run.seed = c.seed;
+    s.reference.speed_mps = c.speed_mps;
+    const Errors e = errors_of(s);
+    MESSAGE(twip::controller_kind_name(c.kind) << " at " << c.speed_mps << " m/s, seed " << c.seed
+                                              << ": rms position error after 2 s: " << e.rms_pos_m << " m");
+    CHECK_FALSE(e.fell);
+  }
+}

@@ -66,6 +66,7 @@ twip_target_test(target_model_estimation_tests
           ${tests_dir}/estimation/rate_differentiator_test.cpp
           ${tests_dir}/estimation/slope_ekf_test.cpp
           ${tests_dir}/estimation/wheel_odometry_test.cpp
+          ${tests_dir}/estimation/traction_hold_test.cpp
           ${tests_dir}/estimation/heading_estimator_test.cpp)
 twip_target_test(target_control_tests
   SOURCES ${tests_dir}/control/twip_model_test.cpp
