@@ -13,9 +13,8 @@ const char* WheelSlipDetector::Params::validate() const {
   return nullptr;
 }
 
-bool WheelSlipDetector::update(float wheel_yaw_rate_radps, float gyro_yaw_rate_radps, bool valid) {
-  const float disagreement = std::fabs(wheel_yaw_rate_radps - gyro_yaw_rate_radps);
-  if (valid && disagreement > p_.threshold_radps) {
+bool WheelSlipDetector::update(float yaw_mismatch_radps, bool valid) {
+  if (valid && std::fabs(yaw_mismatch_radps) > p_.threshold_radps) {
     hold_left_s_ = p_.hold_s + p_.dt_s;
   } else if (hold_left_s_ > 0.0f) {
     hold_left_s_ -= p_.dt_s;

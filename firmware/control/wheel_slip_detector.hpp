@@ -5,7 +5,7 @@
 // its motor torque makes of its own small inertia, and the two rates part.
 //
 //   WheelSlipDetector slip{WheelSlipDetector::Params{}};  // params.validate() == nullptr
-//   const bool slipping = slip.update(head.wheel_yaw_rate_radps, head.yaw_rate_radps, valid);
+//   const bool slipping = slip.update(head.wheel_yaw_rate_radps - head.yaw_rate_radps, valid);
 //
 // Slipping while |wheel yaw rate - gyro yaw rate| > threshold_radps, and for hold_s after the
 // last such tick: an unloaded wheel touches down and lifts again within a few ticks, and its
@@ -30,7 +30,7 @@ class WheelSlipDetector {
   explicit WheelSlipDetector(const Params& params) : p_(params) {}
   void reset() { hold_left_s_ = 0.0f; }
   // `valid`: both rates come from fresh, finite samples; otherwise only the hold runs down.
-  bool update(float wheel_yaw_rate_radps, float gyro_yaw_rate_radps, bool valid);
+  bool update(float yaw_mismatch_radps, bool valid);
 
  private:
   Params p_;

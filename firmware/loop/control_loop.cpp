@@ -201,9 +201,9 @@ ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command
   // equation (the loaded wheels') does not hold, and the EKF and the wheel disturbance
   // observer below are held.
   const bool rates_valid = head_in.imu_valid && head_in.wheels_valid;
-  const bool slipping = slip_.update(head.wheel_yaw_rate_radps, head.yaw_rate_radps, rates_valid);
-  // The wheel motion the controllers track: held at the ground speed of the tick before a slip.
   const float yaw_mismatch_radps = rates_valid ? head.wheel_yaw_rate_radps - head.yaw_rate_radps : 0.0f;
+  const bool slipping = slip_.update(yaw_mismatch_radps, rates_valid);
+  // The wheel motion the controllers track: held at the ground speed of the tick before a slip.
   const TractionHold::Wheel ground =
       traction_.update(wheel_.theta_w_rad, wheel_.dtheta_w_radps, balancing && slipping, yaw_mismatch_radps);
   const float pos_m = wheel_radius_m_ * ground.theta_w_rad;
