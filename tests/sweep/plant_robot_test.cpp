@@ -123,41 +123,51 @@ TEST_CASE("GIVEN paper-piecewise with the plant's body 40 % lighter than the fir
   }
 }
 
+namespace {
+
+// lqr-epe on a study (sim_host/scenarios/STUDY.toml, seed 1) as given and with `perturb` applied
+// to its scenario; RMS errors after the 2 s start window.
+struct AgainstNominal {
+  RunMetrics nominal;
+  RunMetrics perturbed;
+};
+template <typename Perturb>
+AgainstNominal lqr_epe_against_nominal(const char* study, Perturb perturb) {
+  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/" + study + ".toml");
+  s.controller = twip::ControllerKind::kLqrEpe;
+  AgainstNominal r;
+  r.nominal = measured_run(s, 2.0, nullptr);
+  perturb(s);
+  r.perturbed = measured_run(s, 2.0, nullptr);
+  return r;
+}
+
+}  // namespace
+
 TEST_CASE("GIVEN paper-piecewise with the plant's body 20 % lighter than the firmware's model WHEN lqr-epe runs THEN "
           "its RMS position error is within 1.3x of the nominal body's (x1.34 while the trust took lean away from a "
           "body short of it at the corners)") {
-  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/paper-piecewise.toml");
-  s.controller = twip::ControllerKind::kLqrEpe;
-  const RunMetrics nominal = measured_run(s, 2.0, nullptr);
-  s.plant.robot.m_b *= 0.8;
-  const RunMetrics lighter = measured_run(s, 2.0, nullptr);
-  MESSAGE("nominal " << nominal.rms_pos_err_m << " m, m_b x0.8 " << lighter.rms_pos_err_m << " m");
-  CHECK_FALSE(lighter.failed());
-  CHECK(lighter.rms_pos_err_m < 1.3 * nominal.rms_pos_err_m);
+  const AgainstNominal r = lqr_epe_against_nominal("paper-piecewise", [](Scenario& s) { s.plant.robot.m_b *= 0.8; });
+  MESSAGE("nominal " << r.nominal.rms_pos_err_m << " m, m_b x0.8 " << r.perturbed.rms_pos_err_m << " m");
+  CHECK_FALSE(r.perturbed.failed());
+  CHECK(r.perturbed.rms_pos_err_m < 1.3 * r.nominal.rms_pos_err_m);
 }
 
 TEST_CASE("GIVEN paper-sine with the plant's body 20 % lighter than the firmware's model WHEN lqr-epe runs THEN its RMS "
           "position error is within 1.3x of the nominal body's (x1.35 while the position error was clipped at 4.5 cm: "
           "the run-ahead of the release crept back at 1.8 N m)") {
-  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/paper-sine.toml");
-  s.controller = twip::ControllerKind::kLqrEpe;
-  const RunMetrics nominal = measured_run(s, 2.0, nullptr);
-  s.plant.robot.m_b *= 0.8;
-  const RunMetrics lighter = measured_run(s, 2.0, nullptr);
-  MESSAGE("nominal " << nominal.rms_pos_err_m << " m, m_b x0.8 " << lighter.rms_pos_err_m << " m");  // 0.056 / 0.066
-  CHECK_FALSE(lighter.failed());
-  CHECK(lighter.rms_pos_err_m < 1.3 * nominal.rms_pos_err_m);
+  const AgainstNominal r = lqr_epe_against_nominal("paper-sine", [](Scenario& s) { s.plant.robot.m_b *= 0.8; });
+  MESSAGE("nominal " << r.nominal.rms_pos_err_m << " m, m_b x0.8 " << r.perturbed.rms_pos_err_m << " m");  // 0.056 / 0.066
+  CHECK_FALSE(r.perturbed.failed());
+  CHECK(r.perturbed.rms_pos_err_m < 1.3 * r.nominal.rms_pos_err_m);
 }
 
 TEST_CASE("GIVEN paper-sine with the accelerometer reading 0.3 m/s^2 too much along the body's x axis WHEN lqr-epe runs "
           "THEN its RMS position error is within 1.35x of the unbiased run's (x1.73 with the 4.5 cm position clip; "
           "issue 12 asks 1.2x, not met)") {
-  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR) + "/paper-sine.toml");
-  s.controller = twip::ControllerKind::kLqrEpe;
-  const RunMetrics unbiased = measured_run(s, 2.0, nullptr);
-  s.sensors.imu.accel_bias_mps2[0] = 0.3;
-  const RunMetrics biased = measured_run(s, 2.0, nullptr);
-  MESSAGE("unbiased " << unbiased.rms_pos_err_m << " m, accel x +0.3 " << biased.rms_pos_err_m << " m");  // 0.056 / 0.072
-  CHECK_FALSE(biased.failed());
-  CHECK(biased.rms_pos_err_m < 1.35 * unbiased.rms_pos_err_m);
+  const AgainstNominal r =
+      lqr_epe_against_nominal("paper-sine", [](Scenario& s) { s.sensors.imu.accel_bias_mps2[0] = 0.3; });
+  MESSAGE("unbiased " << r.nominal.rms_pos_err_m << " m, accel x +0.3 " << r.perturbed.rms_pos_err_m << " m");  // 0.056 / 0.072
+  CHECK_FALSE(r.perturbed.failed());
+  CHECK(r.perturbed.rms_pos_err_m < 1.35 * r.nominal.rms_pos_err_m);
 }
