@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -95,6 +96,12 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   lag_factor_ = mot.lag_tau_s > 0.0 ? -std::expm1(-config.tick_s / mot.lag_tau_s) : 1.0;
 
   const GroundGrid ground = ground_grid(config.terrain, p, config.robot.track_m, initial_contact_x_m);
+  for (std::size_t w = 0; w < 2; ++w) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double y = ground.strips[w].y_m;
+    strip_y_m_[w] = ground.plane ? std::array<double, 2>{-kInf, kInf}
+                                 : std::array<double, 2>{y - ground.half_width_m, y + ground.half_width_m};
+  }
   Mj& mj = *mj_;
   mj.m = compile(mjcf_model(config, ground));
   mjModel* m = mj.m;
@@ -169,6 +176,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   d->qvel[mj.v_left] = d->qvel[mj.v_right] = initial.dtheta_w - initial.dtheta_b;
   mj_forward(m, d);
   kin_ = k0;
+  start_x_m_ = k0.x_m;
   last_chassis_ = chassis();  // no change over the (absent) previous tick
   read_state(velocities());
   kin_.ddtheta_w_radps2 = kin_.ddtheta_b_radps2 = kin_.axle_accel_x_mps2 = kin_.axle_accel_z_mps2 = 0.0;
@@ -240,6 +248,12 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
   pose_.dyaw_radps = w[2];
   const double half = 0.5 * config_.robot.track_m;
   pose_.wheel_z_m = {q[2] + R[7] * half, q[2] - R[7] * half};
+  pose_.wheel_y_m = {q[1] + R[4] * half, q[1] - R[4] * half};
+  pose_.off_ground_side = false;
+  for (std::size_t i = 0; i < 2; ++i)
+    if (pose_.wheel_y_m[i] < strip_y_m_[i][0] || pose_.wheel_y_m[i] > strip_y_m_[i][1]) pose_.off_ground_side = true;
+  kin_.plane_x_m = q[0] - start_x_m_;
+  kin_.plane_y_m = q[1];
 
   kin_.x_m = q[0];
   kin_.z_m = q[2];

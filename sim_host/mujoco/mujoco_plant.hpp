@@ -10,6 +10,8 @@
 //              encoders count it); p = r theta_w is the rolled distance, not the travelled
 //              one when a wheel slips
 //   x, z     = the axle centre; alpha = the slope along h of the mean contact normal
+//   plane_x, plane_y = the axle centre's world x from its start and world y: the track it
+//              really drove (the planar plant integrates r dtheta_w along its heading)
 //   ddtheta_*, axle acceleration = velocity change over the tick / tick (the planar plant's
 //              last-substep average at N = 1)
 // Motors: saturation and first-order lag as the planar plant, then MuJoCo's motor actuator
@@ -81,6 +83,9 @@ class MujocoPlant final : public SimPlant {
   PlantState state_{};
   PlantKinematics kin_{};
   Pose3d pose_{};
+  // Each wheel's ground strip across y, [lo, hi] (left, right); infinite on a plane.
+  std::array<std::array<double, 2>, 2> strip_y_m_{};
+  double start_x_m_ = 0.0;  // the axle's x at the start: plane_x_m counts from it
   BodyMotion body_{};
   ChassisMotion last_chassis_{};  // at the previous read_state, for the tick's changes
 };

@@ -24,7 +24,12 @@ struct Pose3d {
   double droll_radps = 0.0; // body-frame angular rate about forward x
   double dyaw_radps = 0.0;  // body-frame angular rate about the body's up axis
   std::array<double, 2> wheel_z_m{};   // wheel centres' heights, left and right
+  std::array<double, 2> wheel_y_m{};   // wheel centres' world y, left and right
   int contacts = 0;                    // wheel-ground contact points
+  // A wheel centre beyond the side of the ground the plant models (a height field's strip
+  // is 0.45 track either side of its wheel's line, ground_grid.hpp; a plane has no side):
+  // past it the wheel drops off the world, which is no fall of the controller's.
+  bool off_ground_side = false;
 };
 
 class SimPlant {

@@ -14,7 +14,10 @@
 //                ground on [kHarmonicCheckMin_m, kHarmonicCheckMax_m] (terrain.hpp),
 //                piecewise ground between its first and last corner (the end segments
 //                extend to infinity in the plant, but no scenario said they are there);
-//                flat ground everywhere. The run ends there (scenario_run.hpp).
+//                flat ground everywhere. Also when a 3D plant reports a wheel beyond the
+//                side of the ground it models (Pose3d::off_ground_side: MuJoCo's height-field
+//                strips are 0.45 track either side of each wheel's line). The run ends there
+//                (scenario_run.hpp).
 //
 // The defaults are twice the firmware's speed limit (1 m/s) and errors no tracking run of
 // the study comes near (its largest |p - p_ref| is 0.70 m, |v - v_ref| 0.79 m/s, both
@@ -55,6 +58,11 @@ class RunFailureMonitor {
   // the firmware reported its tracking hold this tick.
   const RunFailure& update(double t_s, double x_m, double pos_m, double pos_ref_m, double vel_mps,
                            double vel_ref_mps, bool tracking_hold);
+  // A 3D plant's wheel is beyond the side of its ground this tick: left ground. Latches.
+  const RunFailure& off_ground_side() {
+    failure_.left_ground = true;
+    return failure_;
+  }
   const RunFailure& failure() const { return failure_; }
 
  private:

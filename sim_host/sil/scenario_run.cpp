@@ -108,6 +108,7 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
     ++result.ticks;
     const RunFailure& failure =
         monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps, d.tracking_hold);
+    if (const std::optional<Pose3d> pose = plant.pose3d(); pose && pose->off_ground_side) monitor.off_ground_side();
     if (log || sink) {
       RunLogRow row;
       row.t_s = t;

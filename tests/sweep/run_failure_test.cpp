@@ -156,3 +156,14 @@ TEST_CASE("RunFailureMonitor: the validated ground is harmonic's checked range a
   CHECK(w.update(0.0, 3.001, 0, 0, 0, 0, false).left_ground);
   CHECK(failure_name(w.failure()) == "left-ground");
 }
+
+TEST_CASE("RunFailureMonitor: a 3D plant's wheel beyond the side of its ground is left-ground, and it latches") {
+  // GIVEN flat ground, which has no end along x
+  RunFailureMonitor mon(RunFailureMonitor::Params{}, TerrainSpec{});
+  CHECK_FALSE(mon.update(0.0, 1e3, 0, 0, 0, 0, false).left_ground);
+  // WHEN the plant reports a wheel off the side once
+  CHECK(mon.off_ground_side().left_ground);
+  // THEN the run has left the ground from then on
+  CHECK(mon.update(0.001, 1e3, 0, 0, 0, 0, false).left_ground);
+  CHECK(failure_name(mon.failure()) == "left-ground");
+}
