@@ -16,6 +16,7 @@ const char* HeadingEstimator::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
   if (!positive_finite(bias_tau_s)) return "bias_tau_s";
   if (!non_negative_finite(max_bias_radps)) return "max_bias_radps";
+  if (!positive_finite(max_innovation_radps)) return "max_innovation_radps";
   return nullptr;
 }
 
@@ -30,13 +31,17 @@ HeadingEstimate HeadingEstimator::update(const Input& in) {
         r_m_ * (in.wheel_dphi_radps[1] - in.wheel_dphi_radps[0]) / track_m_;
   }
   if (imu) {
-    const float vertical =
-        in.gyro_radps[2] * std::cos(in.theta_b_rad) - in.gyro_radps[0] * std::sin(in.theta_b_rad);
+    const float vertical = (in.gyro_radps[2] - calibrated_z_radps_) * std::cos(in.theta_b_rad) -
+                           (in.gyro_radps[0] - calibrated_x_radps_) * std::sin(in.theta_b_rad);
     if (wheels) {
-      const float bias = est_.gyro_bias_radps + p_.dt_s / p_.bias_tau_s *
-                                                    (vertical - est_.wheel_yaw_rate_radps -
-                                                     est_.gyro_bias_radps);
-      est_.gyro_bias_radps = std::fmax(-p_.max_bias_radps, std::fmin(p_.max_bias_radps, bias));
+      // (Comparisons, not fminf / fmaxf: those are library calls on the M4.)
+      float innovation = vertical - est_.wheel_yaw_rate_radps - est_.gyro_bias_radps;
+      if (innovation > p_.max_innovation_radps) innovation = p_.max_innovation_radps;
+      if (innovation < -p_.max_innovation_radps) innovation = -p_.max_innovation_radps;
+      float bias = est_.gyro_bias_radps + p_.dt_s / p_.bias_tau_s * innovation;
+      if (bias > p_.max_bias_radps) bias = p_.max_bias_radps;
+      if (bias < -p_.max_bias_radps) bias = -p_.max_bias_radps;
+      est_.gyro_bias_radps = bias;
     }
     est_.yaw_rate_radps = vertical - est_.gyro_bias_radps;
   } else if (wheels) {

@@ -12,11 +12,16 @@
 //    z up the body); immediate and smooth, but offset by the gyro's bias;
 //  - wheels: r (dphi_R - dphi_L) / track (the body's pitch rate cancels in the difference);
 //    no bias while the wheels roll without slip, but they slip in a hard turn or on a bump.
-// The gyro carries the rate; its bias is learnt from the difference of the two through a
-// first-order filter of time constant bias_tau_s, clamped to max_bias_radps (a wheel that
-// slips for a moment moves it by at most slip * dt / bias_tau_s). Without a valid IMU sample
-// the wheels' rate is used as is; with neither, the rate is held. The heading integrates the
-// fused rate by the trapezoid rule and is wrapped to (-pi, pi].
+// The gyro carries the rate, less the standstill calibration's x and z offsets
+// (set_gyro_bias); what bias remains is learnt from the difference of the two through a
+// first-order filter of time constant bias_tau_s, clamped to max_bias_radps, the difference
+// itself clipped to +-max_innovation_radps: a slipping wheel moves the bias by at most
+// max_innovation_radps * dt / bias_tau_s a tick. Unclipped, the 3 cm bump's spinning wheel
+// (wheels 5-10 rad/s of yaw off the gyro for ~0.15 s, MuJoCo) pushed the bias to 0.03-0.1
+// rad/s, which the yaw loop then steered as a turn decaying over bias_tau_s: 0.08-0.14 rad of
+// heading, and lqr-epe left the side of the ground 3-6 s later. Without a valid IMU sample the
+// wheels' rate is used as is; with neither, the rate is held. The heading integrates the fused
+// rate by the trapezoid rule and is wrapped to (-pi, pi].
 
 #include <array>
 
@@ -37,6 +42,7 @@ class HeadingEstimator {
     float dt_s = 1.0f / static_cast<float>(TWIP_CONTROL_RATE_HZ);  // s, update period
     float bias_tau_s = 2.0f;        // s, time constant of the gyro bias learnt from the wheels
     float max_bias_radps = 0.1f;    // rad/s, |bias| clamp (BMI088 zero-rate offset is 0.017)
+    float max_innovation_radps = 0.05f;  // rad/s, |gyro - bias - wheels| the bias filter takes (a slip: more)
 
     const char* validate(const RobotParams& robot) const;  // nullptr, "robot" or the bad field
   };
@@ -52,13 +58,26 @@ class HeadingEstimator {
   // `robot`: the wheel radius r and the track between the wheels.
   HeadingEstimator(const RobotParams& robot, const Params& params)
       : p_(params), r_m_(robot.r), track_m_(robot.track_m) {}
-  void reset() { est_ = HeadingEstimate{}; }
+  void reset() {
+    est_ = HeadingEstimate{};
+    calibrated_x_radps_ = calibrated_z_radps_ = 0.0f;
+  }
+  // The standstill calibration's gyro offsets (body axes): taken off before the vertical rate
+  // is formed; the learnt bias restarts from 0 and is only what remains (drift, the
+  // calibration's error).
+  void set_gyro_bias(const std::array<float, 3>& bias_radps) {
+    calibrated_x_radps_ = bias_radps[0];
+    calibrated_z_radps_ = bias_radps[2];
+    est_.gyro_bias_radps = 0.0f;
+  }
   HeadingEstimate update(const Input& in);
 
  private:
   Params p_;
   float r_m_;      // m, wheel radius
   float track_m_;  // m, distance between the wheels
+  float calibrated_x_radps_ = 0.0f;  // rad/s, the calibration's gyro x offset
+  float calibrated_z_radps_ = 0.0f;  // rad/s, and its z offset
   HeadingEstimate est_{};
 };
 

@@ -145,10 +145,13 @@ void ControlLoop::hold_valid_wheels(const SensorFrame& frame) {
 ControlOutput ControlLoop::step(const SensorFrame& frame, const Command& command) {
   const Mode before = supervisor_.mode();
 
-  // The first passed standstill window's gyro bias replaces the attitude estimator's before this
-  // tick's sample is integrated.
+  // The first passed standstill window's gyro bias replaces the attitude estimator's and the
+  // heading estimator's before this tick's sample is integrated.
   const ImuCalibrationResult& cal = calibration_.update(frame.imu, before != Mode::kBalance);
-  if (cal.window_done && cal.passed_windows == 1u) attitude_.set_gyro_bias(cal.gyro_bias_radps);
+  if (cal.window_done && cal.passed_windows == 1u) {
+    attitude_.set_gyro_bias(cal.gyro_bias_radps);
+    heading_.set_gyro_bias(cal.gyro_bias_radps);
+  }
 
   // Estimation. The accelerations and the path speed come from the previous tick: the
   // attitude estimator runs first because every other estimate needs this tick's pitch.

@@ -35,6 +35,9 @@ TEST_CASE("params: the defaults are valid and each bad field is named") {
   p = {};
   p.bias_tau_s = NAN;
   CHECK(std::string(p.validate(kRobot)) == "bias_tau_s");
+  p = {};
+  p.max_innovation_radps = 0.0f;
+  CHECK(std::string(p.validate(kRobot)) == "max_innovation_radps");
 }
 
 TEST_CASE("a pitched robot's yaw rate is the vertical component of the body rate") {
@@ -80,6 +83,44 @@ TEST_CASE("a momentary wheel slip moves the gyro's rate only through the slow bi
   }
   // THEN the fused rate moved by at most 1.5 rad/s * 20 ms / 2 s = 0.015 rad/s
   CHECK(std::fabs(e.yaw_rate_radps - 0.5f) <= 0.0151f);
+}
+
+TEST_CASE("a wheel spinning free on a bump's far side moves the learnt bias only at the clipped rate") {
+  // GIVEN a robot driving straight, then 0.15 s in which one wheel spins: the wheels read 5 rad/s
+  // of yaw that the gyro does not (MuJoCo's 3 cm bump at 0.6 m/s: 5-10 rad/s for ~0.15 s)
+  HeadingEstimator::Params p;
+  HeadingEstimator h(kRobot, p);
+  for (int i = 0; i < 1000; ++i) h.update(turning(0.0f, 0.0f));
+  twip::HeadingEstimate e;
+  for (int i = 0; i < 150; ++i) {
+    HeadingEstimator::Input in = turning(0.0f, 0.0f);
+    in.wheel_dphi_radps = turning(5.0f, 0.0f).wheel_dphi_radps;
+    e = h.update(in);
+  }
+  // THEN the bias moved by at most 0.05 rad/s * 0.15 s / 2 s = 3.75 mrad/s (unclipped it took
+  // 5 * 0.15 / 2 = 0.375, clamped to 0.1 rad/s: a 0.1 rad/s turn for the yaw loop to steer)
+  CHECK(std::fabs(e.gyro_bias_radps) <= 0.00376f);
+  CHECK(std::fabs(e.yaw_rate_radps) <= 0.00376f);
+}
+
+TEST_CASE("the standstill calibration's gyro offsets are taken off before the bias is learnt") {
+  // GIVEN a gyro reading 0.05 rad/s too much on z and 0.02 on x, still, for 1 s before the
+  // calibration's window ends
+  HeadingEstimator::Params p;
+  HeadingEstimator h(kRobot, p);
+  auto biased = [] {
+    HeadingEstimator::Input in = turning(0.0f, 0.2f, 0.05f);
+    in.gyro_radps[0] += 0.02f;
+    return in;
+  };
+  for (int i = 0; i < 1000; ++i) h.update(biased());
+  CHECK(h.update(biased()).gyro_bias_radps > 0.015f);  // learnt from the wheels meanwhile
+  // WHEN the calibration hands its offsets over
+  h.set_gyro_bias({0.02f, 0.0f, 0.05f});
+  const twip::HeadingEstimate e = h.update(biased());
+  // THEN the yaw rate reads 0 at once and the learnt bias starts again from 0
+  CHECK(std::fabs(e.yaw_rate_radps) < 1e-4f);
+  CHECK(std::fabs(e.gyro_bias_radps) < 1e-5f);
 }
 
 TEST_CASE("without an IMU sample the wheels' rate is used, without either the rate is held") {

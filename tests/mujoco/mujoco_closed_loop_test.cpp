@@ -17,19 +17,24 @@ namespace {
 
 struct Errors {
   bool fell;
+  bool left_ground;  // the run ended where a wheel left the modelled ground (its end or side)
   double rms_pos_m;
+  double end_heading_rad;  // the true heading at the run's end
+  double end_t_s;
 };
 
-// Whether `s` fell, and its RMS position error after 2 s.
+// Whether `s` fell or left the ground, its RMS position error after 2 s and where it ended.
 Errors errors_of(const Scenario& s) {
   double sum = 0.0;
   int n = 0;
+  double heading = 0.0;
   const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
+    heading = row.psi_rad;
     if (row.t_s < 2.0) return;
     sum += (row.pos_m - row.pos_ref_m) * (row.pos_m - row.pos_ref_m);
     ++n;
   });
-  return {r.fell, std::sqrt(sum / n)};
+  return {r.fell, r.failure.left_ground, std::sqrt(sum / n), heading, r.end_time_s};
 }
 
 Errors run(DynamicsModel model) {
@@ -135,6 +140,7 @@ TEST_CASE("GIVEN a 3 cm bump under the left wheel (3d/bump.toml) WHEN lqr-epe an
       const Errors e = run_3d("bump.toml", kind, seed);
       MESSAGE("seed " << seed << ": rms position error after 2 s: " << e.rms_pos_m << " m");
       CHECK_FALSE(e.fell);        // both fell at 4.1-5.0 s without the slip hold
+      CHECK_FALSE(e.left_ground);
       CHECK(e.rms_pos_m < 0.06);  // 0.038-0.046 m measured; lqr 0.021 / 0.022 m
     }
   }
@@ -155,6 +161,7 @@ TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.4 and 0.45 m/s WHEN
       const Errors e = errors_of(s);
       MESSAGE(speed << " m/s, seed " << seed << ": rms position error after 2 s: " << e.rms_pos_m << " m");
       CHECK_FALSE(e.fell);
+      CHECK_FALSE(e.left_ground);
     }
   }
 }
@@ -178,8 +185,52 @@ TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.55-0.6 m/s WHEN lqr
     s.run.seed = c.seed;
     s.reference.speed_mps = c.speed_mps;
     const Errors e = errors_of(s);
-    MESSAGE(twip::controller_kind_name(c.kind) << " at " << c.speed_mps << " m/s, seed " << c.seed
+    MESSAGE(std::string(twip::controller_kind_name(c.kind)) << " at " << c.speed_mps << " m/s, seed " << c.seed
                                               << ": rms position error after 2 s: " << e.rms_pos_m << " m");
     CHECK_FALSE(e.fell);
+    CHECK_FALSE(e.left_ground);
   }
+}
+
+// Past 0.55 m/s the falls were not at the bump: the robot crossed it upright, turned by 0.08-0.14
+// rad, and 3-6 s later its axle dropped off the side of the height-field strips (0.45 track
+// either side of each wheel's line). The turn was the heading estimator's: the spinning wheel's
+// yaw rate, 5-10 rad/s off the gyro's for ~0.15 s, went into the gyro bias it learns from the
+// wheels (tau 2 s), and the yaw loop steered that bias as a turn. The bias filter now takes the
+// wheels' difference clipped to 0.05 rad/s (heading_estimator.hpp).
+TEST_CASE("GIVEN the 3 cm bump under the left wheel met at 0.6-0.7 m/s WHEN lqr-epe and lqr drive over it THEN the "
+          "bump turns them by under 0.04 rad and they stay on the ground: a slipping wheel is no gyro bias") {
+  struct Case {
+    twip::ControllerKind kind;
+    double speed_mps;
+    uint64_t seed;
+  };
+  for (const Case c : {Case{twip::ControllerKind::kLqrEpe, 0.6, 1u}, Case{twip::ControllerKind::kLqrEpe, 0.7, 2u},
+                       Case{twip::ControllerKind::kLqr, 0.7, 1u}}) {
+    Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/bump.toml"));
+    s.controller = c.kind;
+    s.run.seed = c.seed;
+    s.reference.speed_mps = c.speed_mps;
+    const Errors e = errors_of(s);
+    MESSAGE(std::string(twip::controller_kind_name(c.kind)) << " at " << c.speed_mps << " m/s, seed " << c.seed << ": heading "
+                                              << e.end_heading_rad << " rad at " << e.end_t_s << " s");
+    CHECK_FALSE(e.fell);
+    CHECK_FALSE(e.left_ground);  // each left the side at 7-9 s with the bias taking the slip
+    CHECK(e.end_t_s == doctest::Approx(s.run.duration_s).epsilon(1e-3));
+    CHECK(std::fabs(e.end_heading_rad) < 0.04);  // 0.08-0.14 rad before
+  }
+}
+
+// The strips end 0.45 track either side of each wheel's line: beyond, MuJoCo has no ground and
+// the robot would drop into nothing, which is the model's edge and not the controller's fall.
+TEST_CASE("GIVEN the bump's height-field ground and a 0.5 rad/s turn WHEN lqr-epe drives THEN the run ends as "
+          "left-ground where a wheel passes the side of its strip, upright") {
+  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/bump.toml"));
+  s.reference.yaw_rate_radps = 0.5;
+  s.reference.yaw_rate_from_s = 2.0;
+  const Errors e = errors_of(s);
+  MESSAGE("ended at " << e.end_t_s << " s, heading " << e.end_heading_rad << " rad");
+  CHECK(e.left_ground);
+  CHECK_FALSE(e.fell);
+  CHECK(e.end_t_s < s.run.duration_s - 1.0);
 }
