@@ -60,6 +60,19 @@ std::array<double, 4> quat_mul(const std::array<double, 4>& a, const std::array<
   return q;
 }
 
+// The axle centre's speed in its wheels' plane (the plane normal to the axle), signed by the
+// horizontal heading: a wheel rolling without slip moves its centre at r times its absolute
+// rate, so this is r dtheta_w then; a spinning wheel adds nothing to it.
+double wheel_plane_speed(const ChassisMotion& c) {
+  double R[9];
+  mju_quat2Mat(R, c.quat.data());  // row-major: column j is the body's axis j in the world
+  const double* v = c.vel.data();
+  const double along_axle = v[0] * R[1] + v[1] * R[4] + v[2] * R[7];
+  const double p[3] = {v[0] - along_axle * R[1], v[1] - along_axle * R[4], v[2] - along_axle * R[7]};
+  const double speed = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  return p[0] * R[0] + p[1] * R[3] >= 0.0 ? speed : -speed;
+}
+
 }  // namespace
 
 struct MujocoPlant::Mj {
@@ -177,6 +190,7 @@ MujocoPlant::MujocoPlant(const PlantConfig& config, double initial_contact_x_m, 
   mj_forward(m, d);
   kin_ = k0;
   start_x_m_ = k0.x_m;
+  travel_m_ = config.robot.r * initial.theta_w;
   last_chassis_ = chassis();  // no change over the (absent) previous tick
   read_state(velocities());
   kin_.ddtheta_w_radps2 = kin_.ddtheta_b_radps2 = kin_.axle_accel_x_mps2 = kin_.axle_accel_z_mps2 = 0.0;
@@ -273,6 +287,8 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
     ++n;
   }
   pose_.contacts = n;
+  pose_.travel_m = travel_m_;
+  pose_.travel_speed_mps = wheel_plane_speed(cm);
   if (n > 0) {
     kin_.alpha_rad = std::atan2(-(nx * hx + ny * hy), nz);
     kin_.contact_x_m = cx / n;
@@ -305,7 +321,11 @@ void MujocoPlant::step(const std::array<double, 2>& tau_cmd_nm) {
   d->ctrl[0] = lagged_nm_[0];
   d->ctrl[1] = lagged_nm_[1];
   const std::array<double, 4> v0 = velocities();
-  for (int i = 0; i < steps_per_tick_; ++i) mj_step(mj_->m, d);
+  // Euler: each step moves the chassis by timestep x its new velocity, so the travel sums the same.
+  for (int i = 0; i < steps_per_tick_; ++i) {
+    mj_step(mj_->m, d);
+    travel_m_ += mj_->m->opt.timestep * wheel_plane_speed(chassis());
+  }
   if (d->warning[mjWARN_BADQACC].number > 0)
     throw std::runtime_error("MuJoCo plant: simulation unstable (bad acceleration) at t = " +
                              std::to_string(d->time) + " s");

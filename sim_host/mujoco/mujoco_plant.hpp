@@ -86,6 +86,7 @@ class MujocoPlant final : public SimPlant {
   // Each wheel's ground strip across y, [lo, hi] (left, right); infinite on a plane.
   std::array<std::array<double, 2>, 2> strip_y_m_{};
   double start_x_m_ = 0.0;  // the axle's x at the start: plane_x_m counts from it
+  double travel_m_ = 0.0;   // Pose3d::travel_m, summed over MuJoCo's steps
   BodyMotion body_{};
   ChassisMotion last_chassis_{};  // at the previous read_state, for the tick's changes
 };

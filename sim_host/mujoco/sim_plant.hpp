@@ -26,6 +26,12 @@ struct Pose3d {
   std::array<double, 2> wheel_z_m{};   // wheel centres' heights, left and right
   std::array<double, 2> wheel_y_m{};   // wheel centres' world y, left and right
   int contacts = 0;                    // wheel-ground contact points
+  // The axle centre's signed path length in its wheels' plane (forward > 0), counted from
+  // r theta_w at the start, and its rate: what r theta_w and r dtheta_w read while the wheels
+  // roll without slip (the rolling wheel's centre moves at r times its absolute rate), less
+  // what a wheel spinning in the air or skidding turns. The run's position and speed truth.
+  double travel_m = 0.0;
+  double travel_speed_mps = 0.0;
   // A wheel centre beyond the side of the ground the plant models (a height field's strip
   // is 0.45 track either side of its wheel's line, ground_grid.hpp; a plane has no side):
   // past it the wheel drops off the world, which is no fall of the controller's.

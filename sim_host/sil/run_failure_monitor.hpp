@@ -43,7 +43,7 @@ struct RunFailure {
 class RunFailureMonitor {
  public:
   struct Params {
-    double max_speed_mps = 2.0;    // m/s, |r dtheta_w|
+    double max_speed_mps = 2.0;    // m/s, |v|, the path speed (r dtheta_w; MuJoCo: the axle's travel speed)
     double max_pos_err_m = 2.0;    // m, |p - p_ref|
     double max_vel_err_mps = 1.0;  // m/s, |v - v_ref|
     double hold_s = 1.0;           // s the excess must last to count

@@ -104,11 +104,15 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
                             " s: the firmware never got ready to arm)");
       continue;
     }
+    // The path truth: r theta_w (the planar plant's wheels roll without slip), or a 3D plant's
+    // travel, which leaves out what a spinning wheel turned.
+    const std::optional<Pose3d> pose = plant.pose3d();
+    const double pos_m = pose ? pose->travel_m : r * x.theta_w;
+    const double vel_mps = pose ? pose->travel_speed_mps : r * x.dtheta_w;
     plant.step(d.tau_nm);
     ++result.ticks;
-    const RunFailure& failure =
-        monitor.update(t, kin.x_m, r * x.theta_w, d.pos_ref_m, r * x.dtheta_w, d.vel_ref_mps, d.tracking_hold);
-    if (const std::optional<Pose3d> pose = plant.pose3d(); pose && pose->off_ground_side) monitor.off_ground_side();
+    const RunFailure& failure = monitor.update(t, kin.x_m, pos_m, d.pos_ref_m, vel_mps, d.vel_ref_mps, d.tracking_hold);
+    if (const std::optional<Pose3d> after = plant.pose3d(); after && after->off_ground_side) monitor.off_ground_side();
     if (log || sink) {
       RunLogRow row;
       row.t_s = t;
@@ -121,9 +125,9 @@ RunResult run_scenario(const Scenario& s, const TickController& controller, RunL
       row.dtheta_w_radps = x.dtheta_w;
       row.tau_cmd_nm = d.mode == kOpenLoopMode ? d.tau_nm[0] + d.tau_nm[1] : d.tau_demand_nm;
       row.tau_applied_nm = plant.applied_torque_nm()[0] + plant.applied_torque_nm()[1];
-      row.pos_m = r * x.theta_w;
+      row.pos_m = pos_m;
       row.pos_ref_m = d.pos_ref_m;
-      row.vel_mps = r * x.dtheta_w;
+      row.vel_mps = vel_mps;
       row.vel_ref_mps = d.vel_ref_mps;
       row.theta_b_ref_rad = d.theta_b_ref_rad;
       row.alpha_hat_rad = d.alpha_hat_rad;

@@ -21,6 +21,7 @@ struct Errors {
   double rms_pos_m;
   double end_heading_rad;  // the true heading at the run's end
   double end_t_s;
+  double max_wheel_ahead_m;  // max |r theta_w - pos_m|: how far the wheels turned past the path truth
 };
 
 // Whether `s` fell or left the ground, its RMS position error after 2 s and where it ended.
@@ -28,13 +29,15 @@ Errors errors_of(const Scenario& s) {
   double sum = 0.0;
   int n = 0;
   double heading = 0.0;
+  double wheel_ahead = 0.0;
   const RunResult r = run_scenario(s, scenario_controller(s), nullptr, [&](const RunLogRow& row) {
     heading = row.psi_rad;
+    wheel_ahead = std::max(wheel_ahead, std::fabs(s.plant.robot.r * row.theta_w_rad - row.pos_m));
     if (row.t_s < 2.0) return;
     sum += (row.pos_m - row.pos_ref_m) * (row.pos_m - row.pos_ref_m);
     ++n;
   });
-  return {r.fell, r.failure.left_ground, std::sqrt(sum / n), heading, r.end_time_s};
+  return {r.fell, r.failure.left_ground, std::sqrt(sum / n), heading, r.end_time_s, wheel_ahead};
 }
 
 Errors run(DynamicsModel model) {
@@ -53,6 +56,10 @@ TEST_CASE("GIVEN slope-updown and lqr-epe WHEN the firmware drives the MuJoCo pl
   CHECK_FALSE(mj.fell);
   CHECK_FALSE(pl.fell);
   CHECK(mj.rms_pos_m == doctest::Approx(pl.rms_pos_m).epsilon(0.15));
+  // The position truth: r theta_w on the planar plant; on MuJoCo the axle's travel, which
+  // rolling wheels keep within MuJoCo's contact creep of r theta_w (3.9 mm measured).
+  CHECK(pl.max_wheel_ahead_m == 0.0);
+  CHECK(mj.max_wheel_ahead_m < 0.01);
 }
 
 namespace {
@@ -233,4 +240,20 @@ TEST_CASE("GIVEN the bump's height-field ground and a 0.5 rad/s turn WHEN lqr-ep
   CHECK(e.left_ground);
   CHECK_FALSE(e.fell);
   CHECK(e.end_t_s < s.run.duration_s - 1.0);
+}
+
+// A wheel spinning in the air turns without carrying the robot: at 0.8 m/s the bump's far side
+// lifts the left wheel and the wheels' mean angle runs 0.33 m past the axle's travel (seed 1).
+// Measured on the wheel angle, lqr-epe's RMS position error read 0.349 m while the axle tracked
+// its reference to 0.045 m (x - pos_ref from the log); the run's truth is the travel.
+TEST_CASE("GIVEN the 3 cm bump met at 0.8 m/s WHEN the left wheel spins in the air THEN the position error is "
+          "measured on the axle's travel, not on the spun wheel angle") {
+  Scenario s = load_scenario(std::string(TWIP_SCENARIO_DIR "/3d/bump.toml"));
+  s.reference.speed_mps = 0.8;
+  const Errors e = errors_of(s);
+  MESSAGE("wheels ahead of the travel by up to " << e.max_wheel_ahead_m << " m; RMS position error " << e.rms_pos_m
+                                                  << " m");
+  CHECK_FALSE(e.fell);
+  CHECK(e.max_wheel_ahead_m > 0.2);  // the spin happened (0.326 m)
+  CHECK(e.rms_pos_m < 0.08);         // 0.047 m on the travel
 }
