@@ -24,6 +24,18 @@ HeadingEstimator::Input turning(float rate, float theta_b, float gyro_bias_z = 0
   return in;
 }
 
+// `ticks` updates of a robot whose gyro reads a turn at `gyro_rate` while its wheels read
+// `wheel_rate` (a slip: one wheel spinning or skidding); the last estimate.
+twip::HeadingEstimate slip(HeadingEstimator& h, float gyro_rate, float wheel_rate, int ticks) {
+  twip::HeadingEstimate e;
+  for (int i = 0; i < ticks; ++i) {
+    HeadingEstimator::Input in = turning(gyro_rate, 0.0f);
+    in.wheel_dphi_radps = turning(wheel_rate, 0.0f).wheel_dphi_radps;
+    e = h.update(in);
+  }
+  return e;
+}
+
 }  // namespace
 
 TEST_CASE("params: the defaults are valid and each bad field is named") {
@@ -75,12 +87,7 @@ TEST_CASE("a momentary wheel slip moves the gyro's rate only through the slow bi
   HeadingEstimator::Params p;
   HeadingEstimator h(kRobot, p);
   for (int i = 0; i < 1000; ++i) h.update(turning(0.5f, 0.0f));
-  twip::HeadingEstimate e;
-  for (int i = 0; i < 20; ++i) {
-    HeadingEstimator::Input in = turning(0.5f, 0.0f);
-    in.wheel_dphi_radps = turning(2.0f, 0.0f).wheel_dphi_radps;
-    e = h.update(in);
-  }
+  const twip::HeadingEstimate e = slip(h, 0.5f, 2.0f, 20);
   // THEN the fused rate moved by at most 1.5 rad/s * 20 ms / 2 s = 0.015 rad/s
   CHECK(std::fabs(e.yaw_rate_radps - 0.5f) <= 0.0151f);
 }
@@ -91,12 +98,7 @@ TEST_CASE("a wheel spinning free on a bump's far side moves the learnt bias only
   HeadingEstimator::Params p;
   HeadingEstimator h(kRobot, p);
   for (int i = 0; i < 1000; ++i) h.update(turning(0.0f, 0.0f));
-  twip::HeadingEstimate e;
-  for (int i = 0; i < 150; ++i) {
-    HeadingEstimator::Input in = turning(0.0f, 0.0f);
-    in.wheel_dphi_radps = turning(5.0f, 0.0f).wheel_dphi_radps;
-    e = h.update(in);
-  }
+  const twip::HeadingEstimate e = slip(h, 0.0f, 5.0f, 150);
   // THEN the bias moved by at most 0.05 rad/s * 0.15 s / 2 s = 3.75 mrad/s (unclipped it took
   // 5 * 0.15 / 2 = 0.375, clamped to 0.1 rad/s: a 0.1 rad/s turn for the yaw loop to steer)
   CHECK(std::fabs(e.gyro_bias_radps) <= 0.00376f);
