@@ -3,16 +3,11 @@
 #include <cmath>
 
 #include "firmware/control/state_feedback_check.hpp"
+#include "firmware/loop/clamp_abs.hpp"
 #include "firmware/loop/param_checks.hpp"
 #include "firmware/loop/ticks.hpp"
 
 namespace twip {
-
-namespace {
-
-float clamp(float v, float lim) { return v > lim ? lim : (v < -lim ? -lim : v); }
-
-}  // namespace
 
 const char* LqrEpe::Params::validate(const RobotParams& robot) const {
   if (robot.validate() != nullptr) return "robot";
@@ -66,7 +61,7 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   // eq (10) with d = n22 sin(alpha): the true equilibrium lean; the measured pitch reads it
   // plus the attitude estimate's offset, which the trim learns. Until the scale learns, a body
   // heavier than the model's is asked for more lean than it needs: held to hold_lean_max_rad.
-  const float theta_eq = std::asin(clamp(d / n12_, ticks_ < adapt_ticks_ ? s_hold_max_ : s_max_));
+  const float theta_eq = std::asin(clamp_abs(d / n12_, ticks_ < adapt_ticks_ ? s_hold_max_ : s_max_));
   // The lead is held for the first adapt_ticks_ ticks after the release; the scale learns from
   // tick scale_ticks_ on.
   if (ticks_ <= adapt_ticks_) ++ticks_;
@@ -102,7 +97,7 @@ ControllerOutput LqrEpe::update(const ControllerInput& in) {
   float e_max = p_.position_error_limit_m;
   const float steep = (std::fabs(d) * inv_n22_ - s_full_) * inv_steep_width_;
   if (steep > 0.0f) e_max -= (steep < 1.0f ? steep : 1.0f) * position_clip_span_;
-  const float e_pos = clamp(in.pos_ref_m - r_m_ * in.theta_w_rad, e_max);
+  const float e_pos = clamp_abs(in.pos_ref_m - r_m_ * in.theta_w_rad, e_max);
   ControllerOutput out;
   out.tau_nm = trust_ * d + p_.gain[0] * (in.theta_b_rad - theta_ref) + p_.gain[1] * in.dtheta_b_radps -
                p_.position_gain_scale * p_.gain[2] * e_pos * inv_r +

@@ -2,14 +2,10 @@
 
 #include <cmath>
 
+#include "firmware/loop/clamp_abs.hpp"
 #include "firmware/loop/param_checks.hpp"
 
 namespace twip {
-namespace {
-
-float clamp(float v, float limit) { return v > limit ? limit : (v < -limit ? -limit : v); }
-
-}  // namespace
 
 const char* ReferenceGenerator::Params::validate() const {
   if (!positive_finite(dt_s)) return "dt_s";
@@ -86,14 +82,14 @@ float ReferenceGenerator::yaw_rate_target(const Command& cmd, bool& rejected) co
 
 Reference ReferenceGenerator::update(const Command& cmd) {
   bool rejected = false;
-  const float target = clamp(speed_target(cmd, rejected), p_.max_speed_mps);
-  const float yaw_target = clamp(yaw_rate_target(cmd, rejected), p_.max_yaw_rate_radps);
+  const float target = clamp_abs(speed_target(cmd, rejected), p_.max_speed_mps);
+  const float yaw_target = clamp_abs(yaw_rate_target(cmd, rejected), p_.max_yaw_rate_radps);
   const float w0 = ref_.yaw_rate_radps;
-  const float w1 = w0 + clamp(yaw_target - w0, p_.max_yaw_accel_radps2 * p_.dt_s);
+  const float w1 = w0 + clamp_abs(yaw_target - w0, p_.max_yaw_accel_radps2 * p_.dt_s);
   ref_.yaw_rate_radps = w1;
   ref_.yaw_accel_radps2 = (w1 - w0) / p_.dt_s;
   const float v0 = ref_.vel_mps;
-  const float v1 = v0 + clamp(target - v0, p_.max_accel_mps2 * p_.dt_s);
+  const float v1 = v0 + clamp_abs(target - v0, p_.max_accel_mps2 * p_.dt_s);
   // Kahan-compensated trapezoid integration of the speed.
   const float step = 0.5f * (v0 + v1) * p_.dt_s - pos_carry_m_;
   const float pos = ref_.pos_m + step;

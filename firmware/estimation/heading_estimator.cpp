@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/loop/clamp_abs.hpp"
 #include "firmware/loop/param_checks.hpp"
 
 namespace twip {
@@ -34,14 +35,10 @@ HeadingEstimate HeadingEstimator::update(const Input& in) {
     const float vertical = (in.gyro_radps[2] - calibrated_z_radps_) * std::cos(in.theta_b_rad) -
                            (in.gyro_radps[0] - calibrated_x_radps_) * std::sin(in.theta_b_rad);
     if (wheels) {
-      // (Comparisons, not fminf / fmaxf: those are library calls on the M4.)
-      float innovation = vertical - est_.wheel_yaw_rate_radps - est_.gyro_bias_radps;
-      if (innovation > p_.max_innovation_radps) innovation = p_.max_innovation_radps;
-      if (innovation < -p_.max_innovation_radps) innovation = -p_.max_innovation_radps;
-      float bias = est_.gyro_bias_radps + p_.dt_s / p_.bias_tau_s * innovation;
-      if (bias > p_.max_bias_radps) bias = p_.max_bias_radps;
-      if (bias < -p_.max_bias_radps) bias = -p_.max_bias_radps;
-      est_.gyro_bias_radps = bias;
+      const float innovation =
+          clamp_abs(vertical - est_.wheel_yaw_rate_radps - est_.gyro_bias_radps, p_.max_innovation_radps);
+      est_.gyro_bias_radps =
+          clamp_abs(est_.gyro_bias_radps + p_.dt_s / p_.bias_tau_s * innovation, p_.max_bias_radps);
     }
     est_.yaw_rate_radps = vertical - est_.gyro_bias_radps;
   } else if (wheels) {
