@@ -62,15 +62,20 @@ std::array<double, 4> quat_mul(const std::array<double, 4>& a, const std::array<
 
 // The axle centre's speed in its wheels' plane (the plane normal to the axle), signed by the
 // horizontal heading: a wheel rolling without slip moves its centre at r times its absolute
-// rate, so this is r dtheta_w then; a spinning wheel adds nothing to it.
-double wheel_plane_speed(const ChassisMotion& c) {
-  double R[9];
-  mju_quat2Mat(R, c.quat.data());  // row-major: column j is the body's axis j in the world
-  const double* v = c.vel.data();
+// rate, so this is r dtheta_w then; a spinning wheel adds nothing to it. R: the chassis's
+// rotation (row-major, column j is the body's axis j in the world), v its world velocity.
+double wheel_plane_speed(const double (&R)[9], const std::array<double, 3>& vel) {
+  const double* v = vel.data();
   const double along_axle = v[0] * R[1] + v[1] * R[4] + v[2] * R[7];
   const double p[3] = {v[0] - along_axle * R[1], v[1] - along_axle * R[4], v[2] - along_axle * R[7]};
   const double speed = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   return p[0] * R[0] + p[1] * R[3] >= 0.0 ? speed : -speed;
+}
+
+double wheel_plane_speed(const ChassisMotion& c) {
+  double R[9];
+  mju_quat2Mat(R, c.quat.data());
+  return wheel_plane_speed(R, c.vel);
 }
 
 }  // namespace
@@ -288,7 +293,7 @@ void MujocoPlant::read_state(const std::array<double, 4>& v0) {
   }
   pose_.contacts = n;
   pose_.travel_m = travel_m_;
-  pose_.travel_speed_mps = wheel_plane_speed(cm);
+  pose_.travel_speed_mps = wheel_plane_speed(R, cm.vel);
   if (n > 0) {
     kin_.alpha_rad = std::atan2(-(nx * hx + ny * hy), nz);
     kin_.contact_x_m = cx / n;

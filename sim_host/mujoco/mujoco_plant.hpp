@@ -7,8 +7,8 @@
 //   theta_b  = atan2(e_z . h, e_z . up)        e_z: the body's up axis in the world
 //   dtheta_b = body-frame angular rate about the axle (what a pitch gyro reads)
 //   theta_w  = theta_b + mean of the two hinge angles (so phi = theta_w - theta_b, as the
-//              encoders count it); p = r theta_w is the rolled distance, not the travelled
-//              one when a wheel slips
+//              encoders count it); r theta_w is the rolled distance, not the travelled
+//              one when a wheel slips: that is Pose3d::travel_m, the run's position truth
 //   x, z     = the axle centre; alpha = the slope along h of the mean contact normal
 //   plane_x, plane_y = the axle centre's world x from its start and world y: the track it
 //              really drove (the planar plant integrates r dtheta_w along its heading)
